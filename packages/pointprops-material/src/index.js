@@ -1,0 +1,1 @@
+export const REVISION = '0.1.0';
