@@ -1,0 +1,226 @@
+// X3D field types and their parsers for the XML encoding (19776-1, 5.3).
+// SF numeric fields become numbers or short arrays; MF numeric fields become
+// flat typed arrays (float32 for *f, float64 for *d and MFTime, int32 for MFInt32).
+import { scanNumbers } from './numbers.js';
+
+/** Components per value, for the vector-like types. */
+const WIDTH = {
+	SFVec2f: 2,
+	SFVec3f: 3,
+	SFVec4f: 4,
+	SFVec2d: 2,
+	SFVec3d: 3,
+	SFVec4d: 4,
+	SFColor: 3,
+	SFColorRGBA: 4,
+	SFRotation: 4,
+	SFMatrix3f: 9,
+	SFMatrix4f: 16,
+	SFMatrix3d: 9,
+	SFMatrix4d: 16,
+	MFFloat: 1,
+	MFDouble: 1,
+	MFTime: 1,
+	MFInt32: 1,
+	MFVec2f: 2,
+	MFVec3f: 3,
+	MFVec4f: 4,
+	MFVec2d: 2,
+	MFVec3d: 3,
+	MFVec4d: 4,
+	MFColor: 3,
+	MFColorRGBA: 4,
+	MFRotation: 4,
+	MFMatrix3f: 9,
+	MFMatrix4f: 16,
+};
+
+const MF_ARRAY = {
+	MFFloat: Float32Array,
+	MFVec2f: Float32Array,
+	MFVec3f: Float32Array,
+	MFVec4f: Float32Array,
+	MFColor: Float32Array,
+	MFColorRGBA: Float32Array,
+	MFRotation: Float32Array,
+	MFMatrix3f: Float32Array,
+	MFMatrix4f: Float32Array,
+	MFDouble: Float64Array,
+	MFTime: Float64Array,
+	MFVec2d: Float64Array,
+	MFVec3d: Float64Array,
+	MFVec4d: Float64Array,
+	MFInt32: Int32Array,
+};
+
+export const FIELD_TYPES = new Set([
+	'SFBool',
+	'SFInt32',
+	'SFFloat',
+	'SFDouble',
+	'SFTime',
+	'SFString',
+	'SFImage',
+	'SFNode',
+	'MFBool',
+	'MFString',
+	'MFNode',
+	'MFImage',
+	...Object.keys(WIDTH),
+]);
+
+/** True for SFNode and MFNode: fields that hold child nodes, not attribute text. */
+export const isNodeType = (type) => type === 'SFNode' || type === 'MFNode';
+
+/** Values per element of a vector-like type (3 for SFVec3f and MFVec3f), else 1. */
+export const componentsOf = (type) => WIDTH[type] ?? 1;
+
+/**
+ * Parses the text `text[start, end)` (a raw, entity-decoded attribute value) as a value of `type`.
+ * Problems go to `report(message)`; the value returned is then the best repair
+ * (numbers that do not parse become NaN, a short SF vector is padded from the default).
+ *
+ * @param {string} type  an X3D field type name
+ * @param {string} text
+ * @param {(message: string) => void} report
+ * @param {unknown} [fallback]  the field's default, used to repair short SF vectors
+ * @param {number} [start]
+ * @param {number} [end]
+ */
+export function parseFieldValue(type, text, report, fallback, start = 0, end = text.length) {
+	const badToken = (token, _offset, count) =>
+		report(`'${token}' is not a number${count > 1 ? ` (and ${count - 1} more bad values)` : ''}`);
+	switch (type) {
+		case 'SFString':
+			return text.slice(start, end);
+		case 'SFBool':
+			return parseBool(text.slice(start, end).trim(), report, fallback);
+		case 'MFBool':
+			return splitWords(text.slice(start, end)).map((word) => parseBool(word, report, false));
+		case 'MFString':
+			return parseMFString(text.slice(start, end), report);
+		case 'SFInt32':
+		case 'SFFloat':
+		case 'SFDouble':
+		case 'SFTime': {
+			const values = scanNumbers(text, start, end, Float64Array, badToken);
+			if (values.length !== 1) {
+				if (values.length === 0) {
+					report(`expected one number, found none`);
+					return fallback;
+				}
+				report(`expected one number, found ${values.length}; using the first`);
+			}
+			return type === 'SFInt32' ? Math.trunc(values[0]) : values[0];
+		}
+		case 'SFImage':
+			return parseImage(text, start, end, report);
+		case 'SFNode':
+		case 'MFNode':
+			report(`a node field cannot be set from an attribute`);
+			return fallback;
+		case 'MFImage':
+			report(`MFImage is not supported`);
+			return fallback;
+	}
+	const width = WIDTH[type];
+	if (width === undefined) {
+		report(`unknown field type ${type}`);
+		return text.slice(start, end);
+	}
+	const ArrayType = MF_ARRAY[type];
+	if (ArrayType) {
+		const values = scanNumbers(text, start, end, ArrayType, badToken);
+		if (values.length % width !== 0) {
+			const whole = values.length - (values.length % width);
+			report(
+				`${values.length} numbers is not a whole number of ${type} values (${width} each); the last ${values.length - whole} dropped`,
+			);
+			return values.subarray(0, whole);
+		}
+		return values;
+	}
+	// SF vectors, colours, rotations, matrices: a plain array of `width` numbers.
+	const values = scanNumbers(text, start, end, Float64Array, badToken);
+	if (values.length !== width) {
+		report(`expected ${width} numbers for ${type}, found ${values.length}`);
+		const repaired = Array.from(values.subarray(0, width));
+		for (let i = repaired.length; i < width; i++)
+			repaired.push(Array.isArray(fallback) ? fallback[i] : 0);
+		return repaired;
+	}
+	return Array.from(values);
+}
+
+function parseBool(word, report, fallback) {
+	const lower = word.toLowerCase();
+	if (lower === 'true') return true;
+	if (lower === 'false') return false;
+	report(`'${word}' is not a boolean (true or false)`);
+	return fallback;
+}
+
+function splitWords(text) {
+	return text.split(/[\s,]+/).filter(Boolean);
+}
+
+/**
+ * MFString in the XML encoding: `"a" "b \"quoted\""`, separated by white space or commas.
+ * X3DOM and many files also write a single unquoted string (`url='a.png'`): taken whole.
+ */
+export function parseMFString(text, report = () => {}) {
+	const trimmed = text.trim();
+	if (trimmed === '') return [];
+	if (trimmed[0] !== '"') return [trimmed];
+	const strings = [];
+	let i = 0;
+	const n = trimmed.length;
+	while (i < n) {
+		const c = trimmed[i];
+		if (c === '"') {
+			let value = '';
+			let j = i + 1;
+			for (; j < n; j++) {
+				const d = trimmed[j];
+				if (d === '\\' && j + 1 < n) {
+					value += trimmed[++j];
+				} else if (d === '"') {
+					break;
+				} else {
+					value += d;
+				}
+			}
+			if (j >= n) report(`unterminated string in MFString`);
+			strings.push(value);
+			i = j + 1;
+		} else if (c === ' ' || c === ',' || c === '\t' || c === '\n' || c === '\r') {
+			i++;
+		} else {
+			let j = i;
+			while (j < n && !/[\s,"]/.test(trimmed[j])) j++;
+			report(`unquoted text '${trimmed.slice(i, j)}' in MFString`);
+			strings.push(trimmed.slice(i, j));
+			i = j;
+		}
+	}
+	return strings;
+}
+
+/** SFImage: width height components, then width·height pixels as integers (often hex). */
+function parseImage(text, start, end, report) {
+	const values = scanNumbers(text, start, end, Float64Array, (token) =>
+		report(`'${token}' is not a pixel value`),
+	);
+	const [width = 0, height = 0, components = 0] = values;
+	const expected = width * height;
+	const pixels = new Uint32Array(Math.max(0, expected));
+	const available = Math.max(0, values.length - 3);
+	if (!(components >= 1 && components <= 4) || available !== expected) {
+		if (!(components >= 1 && components <= 4))
+			report(`SFImage components must be 1–4, not ${components}`);
+		if (available !== expected)
+			report(`SFImage ${width}×${height} needs ${expected} pixels, found ${available}`);
+	}
+	for (let i = 0; i < Math.min(expected, available); i++) pixels[i] = values[3 + i] >>> 0;
+	return { width, height, components, pixels };
+}

@@ -1,0 +1,14 @@
+// StaticGroup (Grouping component): Groups children that never change.
+import { defineNode } from '../../node.js';
+
+export default /* @__PURE__ */ defineNode('StaticGroup', {
+	component: 'Grouping',
+	containerField: 'children',
+	fields: {
+		children: ['MFNode'],
+		bboxCenter: ['SFVec3f', [0, 0, 0]],
+		bboxSize: ['SFVec3f', [-1, -1, -1]],
+		visible: ['SFBool', true],
+		bboxDisplay: ['SFBool', false],
+	},
+});

@@ -1,0 +1,16 @@
+// Collision (Navigation component): Groups children for collision detection (built as a group; the proxy is not drawn).
+import { defineNode } from '../../node.js';
+
+export default /* @__PURE__ */ defineNode('Collision', {
+	component: 'Navigation',
+	containerField: 'children',
+	fields: {
+		children: ['MFNode'],
+		bboxCenter: ['SFVec3f', [0, 0, 0]],
+		bboxSize: ['SFVec3f', [-1, -1, -1]],
+		visible: ['SFBool', true],
+		bboxDisplay: ['SFBool', false],
+		enabled: ['SFBool', true],
+		proxy: ['SFNode'],
+	},
+});

@@ -1,0 +1,20 @@
+// IndexedTriangleSet (Rendering component): Indexed triangles.
+import { defineNode } from '../../node.js';
+
+export default /* @__PURE__ */ defineNode('IndexedTriangleSet', {
+	component: 'Rendering',
+	containerField: 'geometry',
+	fields: {
+		attrib: ['MFNode'],
+		color: ['SFNode'],
+		coord: ['SFNode'],
+		fogCoord: ['SFNode'],
+		normal: ['SFNode'],
+		texCoord: ['SFNode'],
+		ccw: ['SFBool', true],
+		colorPerVertex: ['SFBool', true],
+		normalPerVertex: ['SFBool', true],
+		solid: ['SFBool', true],
+		index: ['MFInt32'],
+	},
+});

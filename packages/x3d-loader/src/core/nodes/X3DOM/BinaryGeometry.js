@@ -1,0 +1,36 @@
+// BinaryGeometry (X3DOM component): X3DOM's quantized binary geometry (.bin buffers); see DESIGN §2 of the project.
+import { defineNode } from '../../node.js';
+
+export default /* @__PURE__ */ defineNode('BinaryGeometry', {
+	component: 'X3DOM',
+	containerField: 'geometry',
+	fields: {
+		position: ['SFVec3f', [0, 0, 0]],
+		size: ['SFVec3f', [1, 1, 1]],
+		vertexCount: ['MFInt32', [0]],
+		primType: ['MFString', ['TRIANGLES']],
+		index: ['SFString', ''],
+		coord: ['SFString', ''],
+		normal: ['SFString', ''],
+		texCoord: ['SFString', ''],
+		color: ['SFString', ''],
+		tangent: ['SFString', ''],
+		binormal: ['SFString', ''],
+		indexType: ['SFString', 'Uint16'],
+		coordType: ['SFString', 'Float32'],
+		normalType: ['SFString', 'Float32'],
+		texCoordType: ['SFString', 'Float32'],
+		colorType: ['SFString', 'Float32'],
+		tangentType: ['SFString', 'Float32'],
+		binormalType: ['SFString', 'Float32'],
+		normalAsSphericalCoordinates: ['SFBool', false],
+		rgbaColors: ['SFBool', false],
+		numTexCoordComponents: ['SFInt32', 2],
+		normalPerVertex: ['SFBool', true],
+		idsPerVertex: ['SFBool', false],
+		compressed: ['SFBool', false],
+		solid: ['SFBool', true],
+		ccw: ['SFBool', true],
+		lit: ['SFBool', true],
+	},
+});

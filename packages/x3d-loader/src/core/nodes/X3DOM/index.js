@@ -1,0 +1,5 @@
+// The X3DOM component's node types.
+import BinaryGeometry from './BinaryGeometry.js';
+
+export { BinaryGeometry };
+export const x3DOMNodes = [BinaryGeometry];

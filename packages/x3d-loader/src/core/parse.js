@@ -1,0 +1,418 @@
+// X3D text (XML, or HTML/XHTML pages with <x3d> elements) to a tree of X3DNodes,
+// with every field parsed by its declared type. Knows nothing of three.js.
+import { XMLParser, XMLValidator } from 'fast-xml-parser';
+import { isNodeType, parseFieldValue } from './fields.js';
+import { Diagnostics, X3DLoadError } from './diagnostics.js';
+import { X3DNode } from './node.js';
+import { NodeRegistry } from './registry.js';
+import { SOURCE_ATTRIBUTE, SPAN_PREFIX, SourceText } from './source.js';
+
+const ATTRIBUTES = ':@';
+
+/** Attributes of the XML and HTML encodings that are not X3D fields. */
+const IGNORED_ATTRIBUTE =
+	/^(id|class|style|on[a-z]+|xmlns(:.*)?|xsd:.*|render|width|height|showstat|showlog|showprogress|disabledoubleclick|x3dom-.*)$/i;
+
+/** Elements that are not nodes, and what becomes of them. */
+const NOT_NODES = {
+	route: 'route',
+	import: 'unsupported',
+	export: 'unsupported',
+	protodeclare: 'unsupported',
+	externprotodeclare: 'unsupported',
+	protoinstance: 'unsupported',
+	field: 'skip',
+	fieldvalue: 'skip',
+	is: 'skip',
+	connect: 'skip',
+	head: 'head',
+	scene: 'scene',
+	x3d: 'x3d',
+};
+
+/**
+ * @typedef {{ fromNode: string, fromField: string, toNode: string, toField: string, source: object }} Route
+ * @typedef {{ root: X3DNode, routes: Route[], defs: Map<string, X3DNode>, url: string }} X3DScene
+ * @typedef {{ url: string, isPage: boolean, version: string, profile: string,
+ *   meta: Record<string, string>, components: { name: string, level: number }[],
+ *   units: { category: string, name: string, conversionFactor: number }[], scenes: X3DScene[],
+ *   diagnostics: Diagnostics }} X3DDocument
+ */
+
+/**
+ * Parses X3D text into node trees, one per scene (a page may hold several <x3d> elements).
+ *
+ * @param {string} text
+ * @param {{ url?: string, registry?: NodeRegistry, diagnostics?: Diagnostics, allScenes?: boolean, strict?: boolean }} [options]
+ * @returns {X3DDocument}
+ */
+export function parseX3D(text, options = {}) {
+	const url = options.url ?? '';
+	const registry = options.registry ?? new NodeRegistry();
+	const diagnostics = options.diagnostics ?? new Diagnostics({ strict: options.strict });
+	const source = new SourceText(text, { url, allScenes: options.allScenes });
+	if (source.isPage && source.regions.length === 0) {
+		throw new X3DLoadError({ severity: 'error', url, message: 'the page holds no <x3d> element' });
+	}
+	checkWellFormed(source, diagnostics);
+	const parsed = new XMLParser(PARSER_OPTIONS).parse(source.compact);
+	const reader = new TreeReader(source, registry, diagnostics);
+	const document = {
+		url,
+		isPage: source.isPage,
+		version: '',
+		profile: '',
+		meta: {},
+		components: [],
+		units: [],
+		scenes: [],
+		diagnostics,
+	};
+	reader.readTop(parsed, document);
+	if (document.scenes.length === 0) {
+		throw new X3DLoadError({ severity: 'error', url, message: 'no <Scene> found' });
+	}
+	return document;
+}
+
+const PARSER_OPTIONS = {
+	preserveOrder: true,
+	ignoreAttributes: false,
+	attributeNamePrefix: '',
+	parseAttributeValue: false,
+	parseTagValue: false,
+	trimValues: true,
+	processEntities: true,
+	htmlEntities: true,
+	allowBooleanAttributes: true,
+	ignoreDeclaration: true,
+	ignorePiTags: true,
+	cdataPropName: '#cdata',
+	commentPropName: false,
+	maxNestedTags: 10000,
+};
+
+/** Malformed XML is an error with line and column; a page's HTML is forgiven with a warning. */
+function checkWellFormed(source, diagnostics) {
+	const result = XMLValidator.validate(source.compact, { allowBooleanAttributes: true });
+	if (result === true) return;
+	const { line, column } = source.originalPosition(result.err.line, result.err.col);
+	// The validator's message may cite another position of the text it saw: map that one back too.
+	const detail = result.err.msg.replace(/line (\d+), col (\d+)/g, (_, l, c) => {
+		const original = source.originalPosition(Number(l), Number(c));
+		return `line ${original.line}, column ${original.column}`;
+	});
+	const message = `malformed XML: ${detail}`;
+	if (!source.isPage)
+		throw new X3DLoadError({ severity: 'error', message, url: source.url, line, column });
+	diagnostics.warn(null, `${message} (HTML page: read as far as possible)`, {
+		url: source.url,
+		line,
+		column,
+	});
+}
+
+class TreeReader {
+	constructor(source, registry, diagnostics) {
+		this.source = source;
+		this.registry = registry;
+		this.diagnostics = diagnostics;
+		this.scene = null;
+		/** DEF names of nodes whose element is still open: a USE of one is a cycle. */
+		this.open = new Set();
+	}
+
+	readTop(items, document) {
+		for (const item of items) {
+			const name = elementName(item);
+			if (!name) continue;
+			const kind = NOT_NODES[name.toLowerCase()];
+			if (kind === 'x3d') this.readX3D(item, name, document);
+			else if (kind === 'scene') document.scenes.push(this.readScene(item, name));
+		}
+	}
+
+	readX3D(item, name, document) {
+		const attributes = item[ATTRIBUTES] ?? {};
+		for (const [key, value] of Object.entries(attributes)) {
+			const lower = key.toLowerCase();
+			if (lower === 'version') document.version = value;
+			else if (lower === 'profile') document.profile = value;
+		}
+		for (const child of item[name]) {
+			const childName = elementName(child);
+			if (!childName) continue;
+			const kind = NOT_NODES[childName.toLowerCase()];
+			if (kind === 'head') this.readHead(child, childName, document);
+			else if (kind === 'scene') document.scenes.push(this.readScene(child, childName));
+		}
+	}
+
+	readHead(item, name, document) {
+		for (const child of item[name]) {
+			const childName = elementName(child);
+			if (!childName) continue;
+			const attributes = lowerKeys(child[ATTRIBUTES]);
+			const lower = childName.toLowerCase();
+			if (lower === 'meta' && attributes.name !== undefined) {
+				document.meta[attributes.name] = attributes.content ?? '';
+			} else if (lower === 'component') {
+				document.components.push({
+					name: attributes.name ?? '',
+					level: Number(attributes.level ?? 1),
+				});
+			} else if (lower === 'unit') {
+				const unit = {
+					category: attributes.category ?? '',
+					name: attributes.name ?? '',
+					conversionFactor: Number(attributes.conversionfactor ?? 1),
+				};
+				document.units.push(unit);
+				if (unit.conversionFactor !== 1) {
+					this.diagnostics.warn(
+						null,
+						`UNIT ${unit.category} "${unit.name}" (factor ${unit.conversionFactor}) is not applied: values are read as written`,
+						this.where(child),
+					);
+				}
+			}
+		}
+	}
+
+	readScene(item, name) {
+		const root = new X3DNode(this.registry.get('Group') ?? null, 'Scene');
+		root.type = 'Scene';
+		root.source = this.where(item);
+		this.scene = { root, routes: [], defs: new Map(), url: this.source.url };
+		this.readChildren(item[name], root);
+		return this.scene;
+	}
+
+	readChildren(items, parent) {
+		for (const item of items) {
+			const name = elementName(item);
+			if (!name) continue;
+			this.readElement(item, name, parent);
+		}
+	}
+
+	readElement(item, name, parent) {
+		const kind = NOT_NODES[name.toLowerCase()];
+		if (kind === 'route') return this.readRoute(item);
+		if (kind === 'skip') return;
+		if (kind === 'unsupported' || kind === 'head' || kind === 'x3d' || kind === 'scene') {
+			this.diagnostics.warn(
+				parent,
+				`<${name}> is not supported here and is ignored`,
+				this.where(item),
+			);
+			return;
+		}
+		const attributes = item[ATTRIBUTES] ?? {};
+		const use = attributeCaseless(attributes, 'USE');
+		const node =
+			use !== undefined
+				? this.resolveUse(use, item, name, parent)
+				: this.createNode(item, name, attributes, parent);
+		if (!node) return;
+		this.place(node, parent, attributeCaseless(attributes, 'containerField'), item);
+	}
+
+	createNode(item, name, attributes, parent) {
+		const type = this.registry.get(name) ?? null;
+		const node = new X3DNode(type, name);
+		node.source = this.where(item);
+		node.parent = parent;
+		const def = attributeCaseless(attributes, 'DEF');
+		if (def !== undefined && def !== '') {
+			node.def = def;
+			if (this.scene.defs.has(def)) {
+				this.diagnostics.warn(node, `DEF "${def}" is defined again; later USEs refer to this one`);
+			}
+			this.scene.defs.set(def, node);
+			this.open.add(def);
+		}
+		const explicitContainer = attributeCaseless(attributes, 'containerField');
+		if (explicitContainer) node.containerField = explicitContainer;
+		for (const [key, raw] of Object.entries(attributes)) this.setAttribute(node, key, raw);
+		this.readChildren(item[name], node);
+		if (def) this.open.delete(def);
+		return node;
+	}
+
+	setAttribute(node, key, raw) {
+		const lower = key.toLowerCase();
+		if (
+			lower === SOURCE_ATTRIBUTE ||
+			lower === 'def' ||
+			lower === 'use' ||
+			lower === 'containerfield'
+		)
+			return;
+		if (!node.nodeType) {
+			node.attributes[key] = this.valueText(raw);
+			return;
+		}
+		const field = node.nodeType.field(key);
+		if (!field) {
+			if (!IGNORED_ATTRIBUTE.test(key))
+				this.diagnostics.warn(node, `unknown field "${key}" ignored`);
+			return;
+		}
+		if (isNodeType(field.type)) {
+			this.diagnostics.warn(node, `a node field cannot be set from an attribute; ignored`, {
+				field: field.name,
+			});
+			return;
+		}
+		const report = (message) => this.diagnostics.warn(node, message, { field: field.name });
+		if (raw.startsWith(SPAN_PREFIX)) {
+			const index = Number(raw.slice(SPAN_PREFIX.length));
+			const [start, end, hasEntity] = this.source.spans[index];
+			node.fields[field.name] = hasEntity
+				? parseFieldValue(field.type, this.source.spanText(index), report, field.value)
+				: parseFieldValue(field.type, this.source.text, report, field.value, start, end);
+		} else {
+			node.fields[field.name] = parseFieldValue(field.type, raw, report, field.value);
+		}
+	}
+
+	valueText(raw) {
+		return raw.startsWith(SPAN_PREFIX)
+			? this.source.spanText(Number(raw.slice(SPAN_PREFIX.length)))
+			: raw;
+	}
+
+	resolveUse(use, item, name, parent) {
+		const where = this.where(item);
+		const target = this.scene.defs.get(use);
+		if (!target) {
+			this.diagnostics.error(
+				parent,
+				`USE "${use}" before its DEF (or no DEF "${use}"); <${name}> left out`,
+				where,
+			);
+			return null;
+		}
+		if (this.open.has(use)) {
+			this.diagnostics.error(
+				parent,
+				`USE "${use}" inside its own DEF makes a cycle; left out`,
+				where,
+			);
+			return null;
+		}
+		if (target.type.toLowerCase() !== name.toLowerCase()) {
+			this.diagnostics.warn(parent, `<${name} USE="${use}"> refers to a ${target.type}`, where);
+		}
+		return target;
+	}
+
+	/** Puts `node` in the parent's field named by containerField (the element's, or the type's default). */
+	place(node, parent, explicitContainer, item) {
+		const fieldName = explicitContainer || node.nodeType?.containerField || 'children';
+		const parentType = parent.nodeType;
+		const field = parentType ? parentType.field(fieldName) : undefined;
+		const where = this.where(item);
+		if (!parentType || parent.type === 'Scene') {
+			// Unknown parents and the scene root keep whatever they hold as children.
+			if (parent.type === 'Scene' && fieldName !== 'children' && !isRootChild(node)) {
+				this.diagnostics.warn(
+					node,
+					`containerField "${fieldName}" at the scene root; kept as a child`,
+					where,
+				);
+			}
+			pushNode(parent, 'children', node);
+			return;
+		}
+		if (!field || !isNodeType(field.type)) {
+			const fallback =
+				explicitContainer && node.nodeType
+					? parentType.field(node.nodeType.containerField)
+					: undefined;
+			if (fallback && isNodeType(fallback.type)) {
+				this.diagnostics.warn(
+					node,
+					`${parent.type} has no field "${fieldName}"; placed in "${fallback.name}"`,
+					where,
+				);
+				return this.putInField(parent, fallback, node, where);
+			}
+			this.diagnostics.warn(
+				node,
+				`${parent.type} has no node field "${fieldName}"; ignored`,
+				where,
+			);
+			return;
+		}
+		this.putInField(parent, field, node, where);
+	}
+
+	putInField(parent, field, node, where) {
+		if (field.type === 'MFNode') {
+			pushNode(parent, field.name, node);
+		} else if (parent.has(field.name) && parent.fields[field.name] !== null) {
+			this.diagnostics.warn(
+				node,
+				`${parent.type}.${field.name} holds one node and already has a ${parent.fields[field.name].type}; ignored`,
+				where,
+			);
+		} else {
+			parent.fields[field.name] = node;
+		}
+	}
+
+	readRoute(item) {
+		const a = lowerKeys(item[ATTRIBUTES]);
+		const route = {
+			fromNode: a.fromnode ?? '',
+			fromField: a.fromfield ?? '',
+			toNode: a.tonode ?? '',
+			toField: a.tofield ?? '',
+			source: this.where(item),
+		};
+		if (!route.fromNode || !route.fromField || !route.toNode || !route.toField) {
+			this.diagnostics.warn(
+				null,
+				`ROUTE needs fromNode, fromField, toNode and toField; ignored`,
+				route.source,
+			);
+			return;
+		}
+		this.scene.routes.push(route);
+	}
+
+	where(item) {
+		const index = item[ATTRIBUTES]?.[SOURCE_ATTRIBUTE];
+		const position = index === undefined ? undefined : this.source.tagPosition(Number(index));
+		return { url: this.source.url, line: position?.line, column: position?.column };
+	}
+}
+
+function isRootChild(node) {
+	return !node.nodeType || node.nodeType.containerField === 'children';
+}
+
+function pushNode(parent, fieldName, node) {
+	if (!Object.hasOwn(parent.fields, fieldName)) parent.fields[fieldName] = [];
+	parent.fields[fieldName].push(node);
+}
+
+function elementName(item) {
+	for (const key in item) if (key !== ATTRIBUTES && key[0] !== '#') return key;
+	return '';
+}
+
+function attributeCaseless(attributes, name) {
+	if (name in attributes) return attributes[name];
+	const lower = name.toLowerCase();
+	for (const key in attributes) if (key.toLowerCase() === lower) return attributes[key];
+	return undefined;
+}
+
+function lowerKeys(attributes = {}) {
+	const out = {};
+	for (const [key, value] of Object.entries(attributes)) out[key.toLowerCase()] = value;
+	return out;
+}

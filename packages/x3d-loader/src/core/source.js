@@ -1,0 +1,381 @@
+// A cheap pre-pass over the source text, before fast-xml-parser sees it.
+//
+// It does three things the parser cannot:
+//  - finds the X3D in an HTML page (the first <x3d> element, or all of them),
+//    so that the surrounding HTML and scripts never reach an XML parser;
+//  - tags every start tag with its source offset (the attribute `x3d-src`),
+//    because the parser's output carries no positions and warnings must name
+//    line and column;
+//  - lifts long attribute values (the MF arrays of a point cloud, megabytes
+//    each) out of the text and leaves a reference, so the parser handles a
+//    small document and the number scanner reads the values straight from the
+//    original string.
+// It also quotes HTML's unquoted attribute values and closes HTML void elements.
+
+/** Attribute values longer than this are lifted out of the text the parser sees. */
+export const LONG_VALUE = 512;
+
+/** Attribute carrying a start tag's source offset. */
+export const SOURCE_ATTRIBUTE = 'x3d-src';
+/** Prefix of the placeholder value for a lifted attribute value. */
+export const SPAN_PREFIX = '\u0001span:';
+
+const HTML_VOID = new Set([
+	'img',
+	'br',
+	'hr',
+	'input',
+	'meta',
+	'link',
+	'source',
+	'area',
+	'base',
+	'col',
+	'embed',
+	'param',
+	'track',
+	'wbr',
+]);
+const RAW_TEXT = new Set(['script', 'style']);
+
+export class SourceText {
+	/**
+	 * @param {string} text  the whole document
+	 * @param {{ url?: string, allScenes?: boolean }} [options]
+	 */
+	constructor(text, { url = '', allScenes = false } = {}) {
+		if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
+		this.text = text;
+		this.url = url;
+		/** Original offsets of start tags; index = the value of the x3d-src attribute. */
+		this.tagOffsets = [];
+		/** Lifted attribute values: [start, end) in `text`, and whether it holds entities. */
+		this.spans = [];
+		/** Pairs (compact offset, original offset) at each tag, for mapping parser errors back. */
+		this.compactMarks = [];
+		this.lineStarts = null;
+		this.nextAmpersand = -1;
+		// A document whose root element is not <X3D> is a page holding X3D (HTML, XHTML).
+		const root = rootElementName(text);
+		this.isPage = root !== '' && root.toLowerCase() !== 'x3d';
+		this.regions = this.isPage ? findX3DElements(text, allScenes) : [[0, text.length]];
+		const pieces = [];
+		this.compactLength = 0;
+		for (const [start, end] of this.regions) this.#compact(start, end, pieces);
+		this.compact = pieces.join('');
+	}
+
+	/** 1-based line and column of an offset in the original text. */
+	position(offset) {
+		if (!this.lineStarts) this.lineStarts = indexLines(this.text);
+		const starts = this.lineStarts;
+		let lo = 0;
+		let hi = starts.length - 1;
+		while (lo < hi) {
+			const mid = (lo + hi + 1) >> 1;
+			if (starts[mid] <= offset) lo = mid;
+			else hi = mid - 1;
+		}
+		return { line: lo + 1, column: offset - starts[lo] + 1 };
+	}
+
+	/** Source position of the start tag numbered `tagIndex` (the x3d-src attribute). */
+	tagPosition(tagIndex) {
+		const offset = this.tagOffsets[tagIndex];
+		return offset === undefined ? undefined : this.position(offset);
+	}
+
+	/** Maps a line/column in the compact text (as the parser reports them) to the original text. */
+	originalPosition(line, column) {
+		let offset = 0;
+		for (let l = 1; l < line; l++) {
+			const next = this.compact.indexOf('\n', offset);
+			if (next < 0) break;
+			offset = next + 1;
+		}
+		offset += column - 1;
+		const marks = this.compactMarks;
+		let best = 0;
+		for (let i = 0; i < marks.length; i += 2) {
+			if (marks[i] <= offset) best = i;
+			else break;
+		}
+		if (marks.length === 0) return this.position(offset);
+		return this.position(marks[best + 1] + (offset - marks[best]));
+	}
+
+	/** The raw text of a lifted value, entity-decoded. */
+	spanText(index) {
+		const [start, end, hasEntity] = this.spans[index];
+		const raw = this.text.slice(start, end);
+		return hasEntity ? decodeEntities(raw) : raw;
+	}
+
+	// The next '&' at or after `offset`; searches move forward only, so all of them cost one pass.
+	#ampersandAfter(offset) {
+		if (this.nextAmpersand !== Infinity && this.nextAmpersand < offset) {
+			const at = this.text.indexOf('&', offset);
+			this.nextAmpersand = at < 0 ? Infinity : at;
+		}
+		return this.nextAmpersand;
+	}
+
+	#compact(start, end, pieces) {
+		const text = this.text;
+		let i = start;
+		let copied = start;
+		const emit = (piece) => {
+			pieces.push(piece);
+			this.compactLength += piece.length;
+		};
+		const flushTo = (offset) => {
+			if (offset > copied) emit(text.slice(copied, offset));
+		};
+		while (i < end) {
+			const lt = text.indexOf('<', i);
+			if (lt < 0 || lt >= end) break;
+			if (text.startsWith('<!--', lt)) {
+				flushTo(lt);
+				const close = text.indexOf('-->', lt + 4);
+				i = copied = close < 0 ? end : close + 3;
+				continue;
+			}
+			if (text.startsWith('<![CDATA[', lt)) {
+				const close = text.indexOf(']]>', lt + 9);
+				i = close < 0 ? end : close + 3;
+				continue; // copied verbatim with the text around it
+			}
+			if (text.startsWith('<?', lt)) {
+				flushTo(lt);
+				const close = text.indexOf('?>', lt + 2);
+				i = copied = close < 0 ? end : close + 2;
+				continue;
+			}
+			if (text.startsWith('<!', lt)) {
+				flushTo(lt);
+				i = copied = skipDeclaration(text, lt, end);
+				continue;
+			}
+			if (text.charCodeAt(lt + 1) === 47 /* / */) {
+				const close = text.indexOf('>', lt + 2);
+				i = close < 0 ? end : close + 1;
+				continue; // end tags are copied verbatim
+			}
+			if (!isNameStart(text.charCodeAt(lt + 1))) {
+				// A bare '<' in text: HTML tolerates it, XML does not; escape it for the parser.
+				flushTo(lt);
+				emit('&lt;');
+				i = copied = lt + 1;
+				continue;
+			}
+			flushTo(lt);
+			this.compactMarks.push(this.compactLength, lt);
+			const tag = this.#startTag(lt, end);
+			emit(tag.markup);
+			i = copied = tag.end;
+			if (this.isPage && RAW_TEXT.has(tag.lowerName) && !tag.selfClosing) {
+				// Script and style bodies are text, whatever they contain.
+				const closeAt = indexOfCaseless(text, `</${tag.lowerName}`, i, end);
+				const bodyEnd = closeAt < 0 ? end : closeAt;
+				const body = text.slice(i, bodyEnd);
+				if (body.trim() !== '')
+					emit(
+						body.includes('<![CDATA[')
+							? body
+							: `<![CDATA[${body.replaceAll(']]>', ']]]]><![CDATA[>')}]]>`,
+					);
+				i = copied = bodyEnd;
+			}
+		}
+		flushTo(end);
+	}
+
+	#startTag(lt, end) {
+		const text = this.text;
+		let i = lt + 1;
+		while (i < end && !isTagNameEnd(text.charCodeAt(i))) i++;
+		const name = text.slice(lt + 1, i);
+		const index = this.tagOffsets.length;
+		this.tagOffsets.push(lt);
+		let markup = `<${name} ${SOURCE_ATTRIBUTE}="${index}"`;
+		let selfClosing = false;
+		for (;;) {
+			while (i < end && isSpace(text.charCodeAt(i))) i++;
+			if (i >= end) break;
+			const c = text.charCodeAt(i);
+			if (c === 62 /* > */) {
+				i++;
+				break;
+			}
+			if (c === 47 /* / */) {
+				i++;
+				if (text.charCodeAt(i) === 62) {
+					selfClosing = true;
+					i++;
+					break;
+				}
+				continue;
+			}
+			const nameStart = i;
+			while (i < end && !isAttributeNameEnd(text.charCodeAt(i))) i++;
+			if (i === nameStart) {
+				i++; // a stray character, e.g. a quote; skip it
+				continue;
+			}
+			const attribute = text.slice(nameStart, i);
+			while (i < end && isSpace(text.charCodeAt(i))) i++;
+			if (text.charCodeAt(i) !== 61 /* = */) {
+				markup += ` ${attribute}=""`; // HTML boolean attribute
+				continue;
+			}
+			i++;
+			while (i < end && isSpace(text.charCodeAt(i))) i++;
+			const quote = text.charCodeAt(i);
+			let valueStart;
+			let valueEnd;
+			if (quote === 34 || quote === 39) {
+				valueStart = i + 1;
+				valueEnd = text.indexOf(quote === 34 ? '"' : "'", valueStart);
+				if (valueEnd < 0 || valueEnd > end) valueEnd = end;
+				i = valueEnd + 1;
+			} else {
+				valueStart = i;
+				while (i < end && !isSpace(text.charCodeAt(i)) && text.charCodeAt(i) !== 62) i++;
+				valueEnd = i;
+			}
+			if (valueEnd - valueStart > LONG_VALUE) {
+				this.spans.push([valueStart, valueEnd, this.#ampersandAfter(valueStart) < valueEnd]);
+				markup += ` ${attribute}="${SPAN_PREFIX}${this.spans.length - 1}"`;
+			} else {
+				let value = text.slice(valueStart, valueEnd);
+				if (value.includes('"')) value = value.replaceAll('"', '&quot;');
+				if (value.includes('<')) value = value.replaceAll('<', '&lt;');
+				markup += ` ${attribute}="${value}"`;
+			}
+		}
+		const lowerName = name.toLowerCase();
+		if (!selfClosing && this.isPage && HTML_VOID.has(lowerName)) selfClosing = true;
+		markup += selfClosing ? '/>' : '>';
+		return { markup, end: i, lowerName, selfClosing };
+	}
+}
+
+/** The name of the document's first element, skipping the prolog. */
+function rootElementName(text) {
+	let i = 0;
+	for (;;) {
+		const lt = text.indexOf('<', i);
+		if (lt < 0) return '';
+		if (text.startsWith('<?', lt)) {
+			i = text.indexOf('?>', lt) + 2;
+		} else if (text.startsWith('<!--', lt)) {
+			i = text.indexOf('-->', lt) + 3;
+		} else if (text.startsWith('<!', lt)) {
+			i = skipDeclaration(text, lt, text.length);
+		} else {
+			let j = lt + 1;
+			while (j < text.length && !isTagNameEnd(text.charCodeAt(j))) j++;
+			return text.slice(lt + 1, j);
+		}
+		if (i <= 1) return '';
+	}
+}
+
+/** [start, end) of each <x3d …>…</x3d> element of a page (case-insensitive), outside comments and scripts. */
+function findX3DElements(text, all) {
+	const regions = [];
+	let i = 0;
+	while (i < text.length) {
+		const at = indexOfCaseless(text, '<x3d', i, text.length);
+		if (at < 0) break;
+		const after = text.charCodeAt(at + 4);
+		if (!(isSpace(after) || after === 62 || after === 47)) {
+			i = at + 4;
+			continue;
+		}
+		if (insideCommentOrScript(text, at)) {
+			i = at + 4;
+			continue;
+		}
+		const close = indexOfCaseless(text, '</x3d', at, text.length);
+		const end = close < 0 ? text.length : text.indexOf('>', close) + 1 || text.length;
+		regions.push([at, end]);
+		if (!all) break;
+		i = end;
+	}
+	return regions;
+}
+
+function insideCommentOrScript(text, offset) {
+	const comment = text.lastIndexOf('<!--', offset);
+	if (comment >= 0 && text.indexOf('-->', comment) > offset) return true;
+	const head = text.slice(0, offset).toLowerCase();
+	const script = head.lastIndexOf('<script');
+	return script >= 0 && head.indexOf('</script', script) < 0;
+}
+
+function skipDeclaration(text, lt, end) {
+	// <!DOCTYPE …> may hold an internal subset in brackets.
+	let depth = 0;
+	for (let i = lt + 2; i < end; i++) {
+		const c = text.charCodeAt(i);
+		if (c === 91) depth++;
+		else if (c === 93) depth--;
+		else if (c === 62 && depth <= 0) return i + 1;
+	}
+	return end;
+}
+
+function indexOfCaseless(text, needle, from, end) {
+	const lower = needle.toLowerCase();
+	const upper = needle.toUpperCase();
+	let i = from;
+	while (i < end) {
+		const a = text.indexOf(lower[0], i);
+		const b = text.indexOf(upper[0], i);
+		const at = a < 0 ? b : b < 0 ? a : Math.min(a, b);
+		if (at < 0 || at >= end) return -1;
+		if (text.substr(at, needle.length).toLowerCase() === lower) return at;
+		i = at + 1;
+	}
+	return -1;
+}
+
+function indexLines(text) {
+	const starts = [0];
+	let i = text.indexOf('\n');
+	while (i >= 0) {
+		starts.push(i + 1);
+		i = text.indexOf('\n', i + 1);
+	}
+	return Int32Array.from(starts);
+}
+
+const ENTITIES = { amp: '&', lt: '<', gt: '>', quot: '"', apos: "'" };
+
+/** XML's predefined entities and character references. */
+export function decodeEntities(text) {
+	return text.replace(/&(#x[0-9a-f]+|#[0-9]+|[a-z]+);/gi, (whole, name) => {
+		if (name[0] === '#') {
+			const code =
+				name[1] === 'x' || name[1] === 'X'
+					? parseInt(name.slice(2), 16)
+					: parseInt(name.slice(1), 10);
+			return String.fromCodePoint(code);
+		}
+		return ENTITIES[name] ?? whole;
+	});
+}
+
+function isSpace(c) {
+	return c === 32 || c === 9 || c === 10 || c === 13 || c === 12;
+}
+function isNameStart(c) {
+	return (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95 || c === 58 || c > 127;
+}
+function isTagNameEnd(c) {
+	return isSpace(c) || c === 62 || c === 47 || Number.isNaN(c);
+}
+function isAttributeNameEnd(c) {
+	return isSpace(c) || c === 61 || c === 62 || c === 47 || c === 34 || c === 39;
+}
