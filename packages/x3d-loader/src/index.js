@@ -1,1 +1,39 @@
-export const REVISION = '0.1.0';
+// @pointprops/x3d-loader: the X3DLoader with every supported node type registered.
+import { X3DLoaderBase } from './X3DLoader.js';
+import * as handlers from './handlers.js';
+
+export const allHandlers = Object.values(handlers).flat();
+
+/**
+ * Loads X3D scenes into three.js: X3D XML (`.x3d`, optionally gzipped) and X3D
+ * inside HTML/XHTML pages as X3DOM writes them.
+ *
+ * ```js
+ * import { X3DLoader } from '@pointprops/x3d-loader';
+ * const { scene, cameras, animations, warnings } = await new X3DLoader().loadAsync('scene.x3d');
+ * ```
+ *
+ * Supported nodes: see the package README (and `loader.handlers`).
+ */
+export class X3DLoader extends X3DLoaderBase {
+	constructor(manager) {
+		super(manager);
+		this.register(allHandlers);
+	}
+}
+
+export { X3DLoaderBase } from './X3DLoader.js';
+export { BuildContext } from './three/BuildContext.js';
+export { computeStats } from './three/stats.js';
+export { colorFromX3D, linearColors, srgbToLinear } from './three/color.js';
+export * from './handlers.js';
+export {
+	parseX3D,
+	NodeRegistry,
+	NodeType,
+	X3DNode,
+	defineNode,
+	Diagnostics,
+	X3DLoadError,
+	formatDiagnostic,
+} from './core/index.js';

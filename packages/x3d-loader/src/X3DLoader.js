@@ -1,0 +1,288 @@
+// X3DLoader: X3D scenes (XML .x3d, and X3D in HTML pages as X3DOM writes them)
+// to three.js objects, in three.js's loader conventions.
+import { DirectionalLight, FileLoader, Group, Loader, LoaderUtils, Scene } from 'three';
+import { Diagnostics, X3DLoadError } from './core/diagnostics.js';
+import { parseX3D } from './core/parse.js';
+import { NodeRegistry } from './core/registry.js';
+import { BuildContext } from './three/BuildContext.js';
+import { computeStats } from './three/stats.js';
+
+/**
+ * The loader without node handlers: register the components a scene needs
+ * (`register(...grouping, ...shape, ...)`), or use `X3DLoader` from the
+ * package's main entry, which registers all of them.
+ *
+ * ```js
+ * const loader = new X3DLoaderBase().register(...groupingHandlers, ...shapeHandlers, ...pointHandlers);
+ * const { scene, cameras, warnings } = await loader.loadAsync('cloud.x3d');
+ * ```
+ */
+export class X3DLoaderBase extends Loader {
+	/** @param {import('three').LoadingManager} [manager] */
+	constructor(manager) {
+		super(manager);
+		/** @type {Map<string, NodeHandler>} */
+		this.handlers = new Map();
+		this.options = {
+			strict: false,
+			allScenes: false,
+			/** Lighting of points without PointProperties' own choice: 'unlit' (X3D), 'sphere' or 'normals'. */
+			pointLighting: undefined,
+			/** Keep CPU copies of binary buffers after upload (for raycasting). */
+			keepBinaryData: false,
+			onWarning: undefined,
+		};
+		this.textureLoader = null;
+	}
+
+	/**
+	 * Adds handlers for node types; a handler replaces an earlier one of the same node name.
+	 * @param {...NodeHandler} handlers
+	 */
+	register(...handlers) {
+		for (const handler of handlers.flat()) {
+			if (!handler?.type?.name)
+				throw new Error(
+					'THREE.X3DLoader: register() needs handlers of the form { type: NodeType, build?, geometry?, texture? }',
+				);
+			this.handlers.set(handler.type.name.toLowerCase(), handler);
+		}
+		this.registry = null;
+		return this;
+	}
+
+	/** Removes the handler of a node type. */
+	unregister(typeName) {
+		this.handlers.delete(typeName.toLowerCase());
+		this.registry = null;
+		return this;
+	}
+
+	handlerOf(typeName) {
+		return this.handlers.get(typeName.toLowerCase());
+	}
+
+	/** Options: strict (warnings become errors), allScenes (every <x3d> of a page), pointLighting, keepBinaryData, onWarning. */
+	setOptions(options) {
+		Object.assign(this.options, options);
+		return this;
+	}
+
+	/** A loader for images (TextureLoader by default in browsers; ImageBitmapLoader in workers). */
+	setTextureLoader(textureLoader) {
+		this.textureLoader = textureLoader;
+		return this;
+	}
+
+	/**
+	 * @param {string} url
+	 * @param {(result: X3DResult) => void} onLoad
+	 * @param {(event: ProgressEvent) => void} [onProgress]
+	 * @param {(error: unknown) => void} [onError]
+	 */
+	load(url, onLoad, onProgress, onError) {
+		const resourcePath = this.#resourcePathFor(url);
+		// An extra item keeps manager.onLoad from firing before the scene's own resources are in.
+		this.manager.itemStart(url);
+		const fail = (error) => {
+			if (onError) onError(error);
+			else console.error(error);
+			this.manager.itemError(url);
+			this.manager.itemEnd(url);
+		};
+		const fileLoader = new FileLoader(this.manager);
+		fileLoader.setPath(this.path);
+		fileLoader.setResponseType('arraybuffer');
+		fileLoader.setRequestHeader(this.requestHeader);
+		fileLoader.setWithCredentials(this.withCredentials);
+		fileLoader.load(
+			url,
+			(data) => {
+				this.parse(
+					data,
+					resourcePath,
+					this.manager.resolveURL(LoaderUtils.resolveURL(url, this.path)),
+				)
+					.then((result) => {
+						onLoad(result);
+						this.manager.itemEnd(url);
+					})
+					.catch(fail);
+			},
+			onProgress,
+			fail,
+		);
+	}
+
+	#resourcePathFor(url) {
+		if (this.resourcePath !== '') return this.resourcePath;
+		if (this.path !== '') return LoaderUtils.resolveURL(LoaderUtils.extractUrlBase(url), this.path);
+		return LoaderUtils.extractUrlBase(url);
+	}
+
+	/**
+	 * Parses X3D text (or its bytes, UTF-8, optionally gzipped) and builds the scene.
+	 * External resources (Inline, textures, binary buffers) load asynchronously.
+	 *
+	 * @param {string | ArrayBuffer | Uint8Array} data
+	 * @param {string} [path]  base URL for relative references
+	 * @param {string} [url]  the file's URL, named in warnings
+	 * @returns {Promise<X3DResult>}
+	 */
+	async parse(data, path = '', url = '') {
+		const text = await decodeText(data);
+		const diagnostics = new Diagnostics({
+			strict: this.options.strict,
+			onWarning: this.options.onWarning,
+		});
+		const shared = createShared();
+		const document = this.parseDocument(text, url || path || '', diagnostics);
+		const scene = new Scene();
+		scene.name = document.meta.title ?? '';
+		const roots = [];
+		for (const x3dScene of document.scenes) {
+			const context = new BuildContext({
+				loader: this,
+				diagnostics,
+				scene: x3dScene,
+				baseURL: path,
+				shared,
+			});
+			roots.push(await this.buildScene(context));
+		}
+		if (roots.length === 1) {
+			for (const child of [...roots[0].children]) scene.add(child);
+		} else {
+			for (const root of roots) scene.add(root);
+		}
+		scene.userData.x3d = {
+			type: 'Scene',
+			version: document.version,
+			profile: document.profile,
+			meta: document.meta,
+			components: document.components,
+			units: document.units,
+		};
+		const navigationInfo = shared.navigationInfos[0] ?? null;
+		const headlightOn = navigationInfo ? navigationInfo.headlight : true;
+		return {
+			scene,
+			cameras: orderCameras(shared.cameras),
+			animations: shared.animations,
+			lights: shared.lights,
+			background: shared.backgrounds[0] ?? null,
+			navigationInfo,
+			warnings: diagnostics.list,
+			metadata: {
+				...document.meta,
+				worldInfo: shared.worldInfo,
+				version: document.version,
+				profile: document.profile,
+			},
+			stats: computeStats(scene),
+			/** Adds X3D's headlight (NavigationInfo headlight, on by default) to a camera; returns it, or null when off. */
+			attachHeadlight: (camera) => (headlightOn ? attachHeadlight(camera) : null),
+		};
+	}
+
+	/** Text to the X3D node tree (the three.js-free core), with this loader's node types. */
+	parseDocument(text, url, diagnostics) {
+		if (!this.registry)
+			this.registry = new NodeRegistry([...this.handlers.values()].map((handler) => handler.type));
+		return parseX3D(text, {
+			url,
+			registry: this.registry,
+			diagnostics,
+			allScenes: this.options.allScenes,
+		});
+	}
+
+	/** Builds one X3D scene into a Group, then runs the handlers' scene-wide passes (ROUTEs → animations). */
+	async buildScene(context) {
+		const root = new Group();
+		root.userData.x3d = { type: 'Scene' };
+		await context.addChildren(root, context.scene.root.nodes('children'));
+		for (const handler of new Set(this.handlers.values())) {
+			if (handler.afterBuild) await handler.afterBuild(context);
+		}
+		if (context.scene.routes.length && !context.routesHandled) {
+			context.warn(
+				null,
+				`${context.scene.routes.length} ROUTE(s) ignored: no animation handlers are registered`,
+				{ url: context.scene.url },
+			);
+		}
+		return root;
+	}
+}
+
+function createShared() {
+	return {
+		cameras: [],
+		lights: [],
+		animations: [],
+		backgrounds: [],
+		navigationInfos: [],
+		worldInfo: null,
+		inlines: new Map(),
+	};
+}
+
+/** The first bound Viewpoint first: the first in the file, unless a later one says otherwise. */
+function orderCameras(cameras) {
+	return cameras.slice();
+}
+
+function attachHeadlight(camera) {
+	// X3D: a directional light of intensity 1 along the view direction. In three.js's
+	// units a Lambert surface under a light of intensity π looks as X3D's intensity 1.
+	const light = new DirectionalLight(0xffffff, Math.PI);
+	light.name = 'X3D headlight';
+	light.position.set(0, 0, 0);
+	light.target.position.set(0, 0, -1);
+	camera.add(light);
+	camera.add(light.target);
+	return light;
+}
+
+async function decodeText(data) {
+	if (typeof data === 'string') return data;
+	let bytes = data instanceof Uint8Array ? data : new Uint8Array(data);
+	if (bytes[0] === 0x1f && bytes[1] === 0x8b) bytes = await gunzip(bytes);
+	return new TextDecoder('utf-8').decode(bytes);
+}
+
+async function gunzip(bytes) {
+	if (typeof DecompressionStream === 'undefined') {
+		throw new X3DLoadError({
+			severity: 'error',
+			message: 'gzipped X3D needs DecompressionStream, which this runtime lacks',
+		});
+	}
+	const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
+	return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+
+/**
+ * @typedef {object} NodeHandler  how one X3D node type becomes three.js objects
+ * @property {import('./core/node.js').NodeType} type  the node type (name, fields, containerField)
+ * @property {(node: import('./core/node.js').X3DNode, context: BuildContext) => Promise<import('three').Object3D | null>} [build]  child nodes: an Object3D
+ * @property {(node: import('./core/node.js').X3DNode, context: BuildContext) => Promise<object | object[] | null>} [geometry]  geometry nodes: GeometryPart(s)
+ * @property {(node: import('./core/node.js').X3DNode, context: BuildContext) => Promise<import('three').Texture | null>} [texture]  texture nodes
+ * @property {(context: BuildContext) => Promise<void> | void} [afterBuild]  a pass over the built scene (ROUTEs)
+ * Handlers without any of these declare node types that others read (Coordinate, Material…).
+ */
+
+/**
+ * @typedef {object} X3DResult
+ * @property {Scene} scene
+ * @property {import('three').Camera[]} cameras
+ * @property {import('three').AnimationClip[]} animations
+ * @property {import('three').Light[]} lights
+ * @property {object | null} background
+ * @property {object | null} navigationInfo
+ * @property {import('./core/diagnostics.js').Diagnostic[]} warnings
+ * @property {object} metadata
+ * @property {ReturnType<typeof computeStats>} stats
+ * @property {(camera: import('three').Camera) => DirectionalLight | null} attachHeadlight
+ */

@@ -1,0 +1,9 @@
+// Node handlers by X3D component. Register only the components a scene needs
+// (see ./points.js), or all of them (./index.js).
+export { coreHandlers } from './three/handlers/Core/index.js';
+export { groupingHandlers } from './three/handlers/Grouping/index.js';
+export { networkingHandlers } from './three/handlers/Networking/index.js';
+export { navigationGroupHandlers } from './three/handlers/Navigation/grouping.js';
+export { shapeHandlers } from './three/handlers/Shape/index.js';
+export { texturingHandlers } from './three/handlers/Texturing/index.js';
+export { renderingHandlers, renderingPropertyHandlers } from './three/handlers/Rendering/index.js';

@@ -1,0 +1,304 @@
+// State of one build: from an X3D scene tree to three.js objects. Handlers (one
+// per node type) get the context and ask it for what they need: child objects,
+// geometry, textures, files. Everything is cached per X3D node, so a USE shares
+// the geometry, material and texture of its DEF and clones only the Object3D.
+import { FileLoader, Group, ImageBitmapLoader, LoaderUtils, Texture, TextureLoader } from 'three';
+
+/** Nodes that are recognised but deliberately not executed or drawn. */
+const NOT_EXECUTED =
+	/^(Script|.*Sensor|ProtoInstance|ComposedShader|PackagedShader|ProgramShader|EspduTransform|Sound|AudioClip|MovieTexture)$/;
+
+export class BuildContext {
+	/**
+	 * @param {object} options
+	 * @param {import('../X3DLoader.js').X3DLoader} options.loader
+	 * @param {import('../core/diagnostics.js').Diagnostics} options.diagnostics
+	 * @param {import('../core/parse.js').X3DScene} options.scene
+	 * @param {string} options.baseURL  where relative URLs of this scene resolve
+	 * @param {object} options.shared  state shared with the contexts of Inlines: results and caches
+	 */
+	constructor({ loader, diagnostics, scene, baseURL, shared }) {
+		this.loader = loader;
+		this.manager = loader.manager;
+		this.options = loader.options;
+		this.diagnostics = diagnostics;
+		this.scene = scene;
+		this.baseURL = baseURL;
+		this.shared = shared;
+		this.objects = new Map(); // X3DNode → Promise<Object3D | null>
+		this.geometries = new Map(); // X3DNode → Promise<GeometryPart[] | null>
+		this.textures = new Map(); // X3DNode → Promise<Texture | null>
+		this.cache = new Map(); // any per-build memo, keyed by handlers
+		/** @type {Map<import('../core/node.js').X3DNode, import('three').Object3D[]>} */
+		this.instances = new Map();
+		this.unsupported = new Set();
+	}
+
+	handlerOf(node) {
+		return this.loader.handlerOf(node.type);
+	}
+
+	warn(node, message, where) {
+		return this.diagnostics.warn(node, message, where);
+	}
+
+	error(node, message, where) {
+		return this.diagnostics.error(node, message, where);
+	}
+
+	/**
+	 * The Object3D of a child node (grouping node, Shape, light, camera…), or null
+	 * for nodes that build none. The first request builds it; later ones (USE) get
+	 * a clone that shares geometry and materials.
+	 */
+	async object(node) {
+		let pending = this.objects.get(node);
+		const first = pending === undefined;
+		if (first) {
+			pending = this.#buildObject(node);
+			this.objects.set(node, pending);
+		}
+		const built = await pending;
+		if (!built) return null;
+		const object = first ? built : built.clone(true);
+		if (!first) this.instances.get(node).push(object);
+		return object;
+	}
+
+	async #buildObject(node) {
+		const handler = this.handlerOf(node);
+		if (!handler?.build) return this.#buildUnsupported(node, handler);
+		let object;
+		try {
+			object = await handler.build(node, this);
+		} catch (error) {
+			if (error?.name === 'X3DLoadError') throw error;
+			this.error(node, `could not be built: ${error?.message ?? error}`);
+			return null;
+		}
+		if (!object) return null;
+		if (node.def) object.name = node.def;
+		object.userData.x3d = {
+			type: node.type,
+			...(node.def ? { def: node.def } : {}),
+			...object.userData.x3d,
+		};
+		this.instances.set(node, [object]);
+		this.#attachMetadata(node, object);
+		return object;
+	}
+
+	/** Unknown or unsupported nodes: a warning, and their children where they hold any. */
+	async #buildUnsupported(node, handler) {
+		if (!this.unsupported.has(node)) {
+			this.unsupported.add(node);
+			let why;
+			if (handler) why = `${node.type} is not a child node; ignored here`;
+			else if (NOT_EXECUTED.test(node.type))
+				why = `${node.type} is not executed or drawn by this loader; ignored`;
+			else if (node.known)
+				why = `${node.type} is not supported by this loader (its component is not registered); ignored`;
+			else
+				why = `unknown node ${node.type}${node.nodes('children').length ? '; its children are read' : '; ignored'}`;
+			this.warn(node, why);
+		}
+		const children = node.nodes('children');
+		if (children.length === 0 || handler) return null;
+		const group = new Group();
+		await this.addChildren(group, children);
+		group.userData.x3d = { type: node.type, unsupported: true };
+		return group;
+	}
+
+	#attachMetadata(node, object) {
+		const metadata = node.fields.metadata;
+		if (metadata && typeof metadata === 'object')
+			object.userData.x3d.metadata = metadataValue(metadata);
+	}
+
+	/** Builds `nodes` and adds their objects to `parent`, in order. */
+	async addChildren(parent, nodes) {
+		const objects = await Promise.all(nodes.map((child) => this.object(child)));
+		for (const object of objects) if (object) parent.add(object);
+		return parent;
+	}
+
+	/**
+	 * Geometry parts of a geometry node, cached per node (one GPU geometry per DEF'd geometry).
+	 * @returns {Promise<GeometryPart[] | null>}
+	 */
+	geometry(node) {
+		let pending = this.geometries.get(node);
+		if (!pending) {
+			pending = this.#buildGeometry(node);
+			this.geometries.set(node, pending);
+		}
+		return pending;
+	}
+
+	async #buildGeometry(node) {
+		const handler = this.handlerOf(node);
+		if (!handler?.geometry) {
+			if (!this.unsupported.has(node)) {
+				this.unsupported.add(node);
+				this.warn(node, `${node.type} is not a supported geometry; the Shape is left out`);
+			}
+			return null;
+		}
+		try {
+			const result = await handler.geometry(node, this);
+			if (!result) return null;
+			const parts = Array.isArray(result) ? result : [result];
+			for (const part of parts)
+				part.geometry.userData.x3d = { type: node.type, ...(node.def ? { def: node.def } : {}) };
+			return parts.length ? parts : null;
+		} catch (error) {
+			if (error?.name === 'X3DLoadError') throw error;
+			this.error(node, `geometry could not be built: ${error?.message ?? error}`);
+			return null;
+		}
+	}
+
+	/** The texture of a texture node (ImageTexture, PixelTexture…), or null after a warning. */
+	texture(node) {
+		let pending = this.textures.get(node);
+		if (!pending) {
+			const handler = this.handlerOf(node);
+			if (!handler?.texture) {
+				this.warn(node, `${node.type} is not a supported texture; ignored`);
+				pending = Promise.resolve(null);
+			} else {
+				pending = Promise.resolve(handler.texture(node, this)).catch((error) => {
+					if (error?.name === 'X3DLoadError') throw error;
+					this.warn(node, `texture could not be made: ${error?.message ?? error}`);
+					return null;
+				});
+			}
+			this.textures.set(node, pending);
+		}
+		return pending;
+	}
+
+	/** Memoises `make()` under `key` for this build. */
+	memo(key, make) {
+		if (!this.cache.has(key)) this.cache.set(key, make());
+		return this.cache.get(key);
+	}
+
+	/** Absolute URL of a reference in this scene (relative to the scene's file). */
+	resolveURL(url) {
+		if (/^(data:|blob:|[a-z][a-z0-9+.-]*:\/\/|\/)/i.test(url)) return url;
+		return LoaderUtils.resolveURL(url, this.baseURL);
+	}
+
+	/**
+	 * Fetches the first URL of `urls` that loads, through the LoadingManager.
+	 * @returns {Promise<{ data: ArrayBuffer | string, url: string } | null>} null after a warning when none loads
+	 */
+	async loadFile(urls, node, { responseType = 'arraybuffer', field = 'url', quiet = false } = {}) {
+		const failures = [];
+		for (const url of urls) {
+			const resolved = this.resolveURL(url);
+			try {
+				const data = await this.#fetch(resolved, responseType);
+				return { data, url: resolved };
+			} catch (error) {
+				failures.push(`${url}: ${error?.message ?? error}`);
+			}
+		}
+		if (!quiet)
+			this.warn(node, urls.length ? `could not load ${failures.join('; ')}` : 'no URL given', {
+				field,
+			});
+		return null;
+	}
+
+	#fetch(url, responseType) {
+		const loader = new FileLoader(this.manager);
+		loader.setResponseType(responseType);
+		loader.setRequestHeader(this.loader.requestHeader);
+		loader.setWithCredentials(this.loader.withCredentials);
+		return loader.loadAsync(url);
+	}
+
+	/**
+	 * Loads an image texture from the first URL that works (colour space sRGB).
+	 * @returns {Promise<Texture | null>} null after a warning
+	 */
+	async loadTexture(urls, node) {
+		const imageLoader = this.#imageLoader();
+		if (!imageLoader) {
+			this.warn(
+				node,
+				'images cannot be decoded here (no DOM or createImageBitmap); texture left out',
+				{ field: 'url' },
+			);
+			return null;
+		}
+		const failures = [];
+		for (const url of urls) {
+			const resolved = this.resolveURL(url);
+			try {
+				const loaded = await imageLoader.loadAsync(resolved);
+				const texture = loaded instanceof Texture ? loaded : new Texture(loaded);
+				if (!(loaded instanceof Texture)) texture.flipY = false; // ImageBitmaps arrive flipped by the loader
+				texture.userData.url = resolved;
+				return texture;
+			} catch (error) {
+				failures.push(`${url}${error?.message ? `: ${error.message}` : ''}`);
+			}
+		}
+		this.warn(
+			node,
+			urls.length
+				? `texture not loaded (${failures.join('; ')}); drawn without it`
+				: 'no URL given; drawn without a texture',
+			{
+				field: 'url',
+			},
+		);
+		return null;
+	}
+
+	#imageLoader() {
+		if (this.loader.textureLoader) return this.loader.textureLoader;
+		if (typeof document !== 'undefined') {
+			return new TextureLoader(this.manager)
+				.setCrossOrigin(this.loader.crossOrigin)
+				.setWithCredentials(this.loader.withCredentials);
+		}
+		if (typeof createImageBitmap !== 'undefined') {
+			const loader = new ImageBitmapLoader(this.manager);
+			loader.setOptions({ imageOrientation: 'flipY' });
+			loader.setCrossOrigin(this.loader.crossOrigin);
+			return loader;
+		}
+		return null;
+	}
+
+	/** The Object3Ds built for a node: the first and the clones made for its USEs. */
+	instancesOf(node) {
+		return this.instances.get(node) ?? [];
+	}
+}
+
+function metadataValue(node) {
+	if (!node || typeof node !== 'object' || !node.fields) return undefined;
+	const value =
+		node.type === 'MetadataSet'
+			? node.nodes('value').map(metadataValue)
+			: Array.from(node.fields.value ?? []);
+	return { type: node.type, name: node.fields.name, reference: node.fields.reference, value };
+}
+
+/**
+ * @typedef {object} GeometryPart  what a geometry handler gives the Shape
+ * @property {import('three').BufferGeometry} geometry
+ * @property {'points' | 'lines' | 'triangles'} primitive  lines are drawn as LineSegments
+ * @property {boolean} [vertexColors]  the geometry has a colour attribute to use
+ * @property {boolean} [vertexAlpha]  its colours have alpha (ColorRGBA, rgbaColors)
+ * @property {boolean} [normals]  it has a normal attribute meant for lighting
+ * @property {boolean} [solid]  back faces may be culled (default true)
+ * @property {boolean} [lit]  false when the node asks for no lighting (BinaryGeometry lit="false")
+ * @property {import('three').Matrix4} [matrix]  local matrix for the drawn object (dequantisation, CoordinateDouble offset)
+ */

@@ -1,0 +1,38 @@
+// Shape: its geometry's parts (one, or several for BinaryGeometry's primType
+// lists) drawn with the material of its Appearance.
+import { Group, LineSegments, Mesh, Points } from 'three';
+import ShapeType from '../../../core/nodes/Shape/Shape.js';
+import { shapeMaterial } from '../../materials.js';
+
+async function build(node, context) {
+	const geometryNode = node.fields.geometry;
+	if (!geometryNode) return null; // valid X3D: nothing to draw
+	const parts = await context.geometry(geometryNode);
+	if (!parts) return null;
+	const appearance = node.fields.appearance;
+	const objects = await Promise.all(
+		parts.map(async (part) => drawable(part, await shapeMaterial(appearance, part, context), node)),
+	);
+	if (objects.length === 1) {
+		objects[0].visible = node.fields.visible !== false;
+		return objects[0];
+	}
+	const group = new Group();
+	group.visible = node.fields.visible !== false;
+	for (const object of objects) group.add(object);
+	return group;
+}
+
+function drawable(part, material, node) {
+	const Type =
+		part.primitive === 'points' ? Points : part.primitive === 'lines' ? LineSegments : Mesh;
+	const object = new Type(part.geometry, material);
+	if (part.matrix) object.applyMatrix4(part.matrix);
+	if (part.primitive === 'triangles') {
+		object.castShadow = node.fields.castShadow;
+		object.receiveShadow = true;
+	}
+	return object;
+}
+
+export default { type: ShapeType, build };
