@@ -339,11 +339,10 @@ class TreeReader {
 				);
 				return this.putInField(parent, fallback, node, where);
 			}
-			this.diagnostics.warn(
-				node,
-				`${parent.type} has no node field "${fieldName}"; ignored`,
-				where,
-			);
+			const what = node.nodeType
+				? `${parent.type} has no node field "${fieldName}"`
+				: `unknown node ${node.type} (not registered with this loader) in ${parent.type}`;
+			this.diagnostics.warn(node, `${what}; ignored`, where);
 			return;
 		}
 		this.putInField(parent, field, node, where);
