@@ -1,1 +1,236 @@
-export const REVISION = '0.1.0';
+// A float64 JavaScript model of what PointPropertiesMaterial's shaders compute:
+// the point size and the colour (and sphere depth) of every fragment. It is the
+// oracle the browser tests compare rendered pixels with, and a readable statement
+// of every edge-case rule. Plain JS, no three.js.
+//
+// Conventions (the same as the shaders):
+// - eye (view) space is three.js's: the camera looks down -z, y is up;
+// - colours are linear-light RGB(A) in [0, 1] (three.js's working space);
+// - pointCoord is gl_PointCoord: [0, 1]², origin at the splat's top-left, y down;
+// - directions are unit vectors in eye space; a light direction points towards the light.
+
+export const COLOR_MODES = Object.freeze([
+	'POINT_COLOR',
+	'TEXTURE_COLOR',
+	'TEXTURE_AND_POINT_COLOR',
+]);
+
+/** The attenuation denominator never goes below this, so 0 0 0 gives the formula's limit, not NaN. */
+export const MIN_DENOMINATOR = 1e-30;
+
+/** Distances are capped here so c·r² stays finite in float32 and 0·∞ can never make NaN. */
+export const MAX_DISTANCE = 1e18;
+
+/** The distance the size formula uses: the eye-space Euclidean length, as X3DOM and X_ITE do. */
+export function viewDistance(eyePosition) {
+	return Math.min(Math.hypot(eyePosition[0], eyePosition[1], eyePosition[2]), MAX_DISTANCE);
+}
+
+/**
+ * X3D 4 PointProperties: clamp(scale / (a + b·r + c·r²), min, max) in CSS pixels,
+ * written min(max(size, min), max) (the thesis's form), so min > max yields max.
+ * Negative attenuation components count as 0 (X3D's range is [0, ∞)).
+ */
+export function attenuatedSize(params, distance) {
+	const [a, b, c] = params.attenuation.map((k) => Math.max(k, 0));
+	const denominator = Math.max(a + b * distance + c * distance * distance, MIN_DENOMINATOR);
+	const size = params.pointSizeScaleFactor / denominator;
+	return Math.min(Math.max(size, params.pointSizeMinValue), params.pointSizeMaxValue);
+}
+
+/**
+ * gl_PointSize in device pixels: the attenuated size times the pixel ratio, clamped
+ * to the GPU's ALIASED_POINT_SIZE_RANGE (so 0 draws at the device minimum, 1 px).
+ */
+export function pointSize(params, eyePosition, pixelRatio = 1, deviceRange = [1, Infinity]) {
+	const size = attenuatedSize(params, viewDistance(eyePosition)) * pixelRatio;
+	return Math.min(Math.max(size, deviceRange[0]), deviceRange[1]);
+}
+
+/** The point is drawn iff its clip position is finite and inside the clip volume. */
+export function isPointDrawn(clipPosition) {
+	const [x, y, z, w] = clipPosition;
+	if (!clipPosition.every(Number.isFinite)) return false;
+	return Math.abs(x) <= w && Math.abs(y) <= w && Math.abs(z) <= w;
+}
+
+// sRGB transfer functions with three.js's constants (ColorManagement.js, colorspace_pars_fragment).
+
+export function srgbToLinear(c) {
+	return c < 0.04045 ? c * 0.0773993808 : Math.pow(c * 0.9478672986 + 0.0521327014, 2.4);
+}
+
+export function linearToSrgb(c) {
+	return c <= 0.0031308 ? c * 12.92 : 1.055 * Math.pow(c, 0.41666) - 0.055;
+}
+
+/** What lands in an 8-bit sRGB canvas for a linear colour: three's output encoding, then rounding. */
+export function encodeSRGB8(rgb) {
+	return rgb.slice(0, 3).map((c) => Math.round(clamp01(linearToSrgb(clamp01(c))) * 255));
+}
+
+/**
+ * Normal blending (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) as the canvas does it: on the
+ * encoded values, since the default framebuffer stores sRGB-encoded bytes.
+ */
+export function blendOverSRGB8(rgba, background8) {
+	const source = encodeSRGB8(rgba);
+	const alpha = clamp01(rgba[3]);
+	return source.map((s, i) => Math.round(s * alpha + background8[i] * (1 - alpha)));
+}
+
+/** gl_PointCoord mapped to [-1, 1]² with y up (eye-space orientation). */
+export function discCoord(pointCoord) {
+	return [pointCoord[0] * 2 - 1, 1 - pointCoord[1] * 2];
+}
+
+/**
+ * The thesis's hemisphere normal, N = (x, y, √(1 − x² − y²)), with the root's argument
+ * clamped at 0: outside the disc (a square splat's corners) N lies in the screen plane.
+ */
+export function sphereNormal(pointCoord) {
+	const [x, y] = discCoord(pointCoord);
+	return normalize([x, y, Math.sqrt(Math.max(1 - x * x - y * y, 0))]);
+}
+
+/**
+ * The nearest texel of an RGBA8 texture at the sprite's pointCoord. `data` is in
+ * upload order (row 0 = v 0, the bottom, as for a DataTexture with flipY false);
+ * the sprite shows v = 1 at its top: uv = (pc.x, 1 − pc.y), as X_ITE does.
+ * @param {{ width: number, height: number, data: ArrayLike<number>, srgb?: boolean }} texture
+ */
+export function sampleSprite(texture, pointCoord) {
+	const u = pointCoord[0];
+	const v = 1 - pointCoord[1];
+	const column = Math.min(Math.max(Math.floor(u * texture.width), 0), texture.width - 1);
+	const row = Math.min(Math.max(Math.floor(v * texture.height), 0), texture.height - 1);
+	const i = (row * texture.width + column) * 4;
+	const bytes = [0, 1, 2, 3].map((k) => texture.data[i + k] / 255);
+	const decode = texture.srgb ? srgbToLinear : (c) => c;
+	return [decode(bytes[0]), decode(bytes[1]), decode(bytes[2]), bytes[3]];
+}
+
+/**
+ * The colour one fragment of a splat gets, before output encoding.
+ *
+ * @param {object} params material state (linear colours):
+ *   { color, emissive, specular: [r,g,b], shininess, ambientIntensity, opacity,
+ *     lighting: 'unlit'|'sphere'|'normals', shape: 'square'|'round',
+ *     colorMode, additiveColorMode, alphaTest }
+ * @param {[number, number]} pointCoord gl_PointCoord
+ * @param {object} [context] { vertexColor?: [r,g,b(,a)] (linear), texture? (see sampleSprite),
+ *   normal?: eye-space normal (lighting 'normals'), viewDirection?: towards the eye (default +z),
+ *   lights?: [{ direction, color }] (color = colour × intensity), ambientLight?: [r,g,b] }
+ * @returns {{ discarded: true } | { discarded: false, rgba: number[] }}
+ */
+export function fragmentColor(params, pointCoord, context = {}) {
+	const [x, y] = discCoord(pointCoord);
+	if (params.shape === 'round' && x * x + y * y > 1) return { discarded: true };
+
+	const lit = params.lighting === 'sphere' || params.lighting === 'normals';
+	const surface = surfaceColor(params, pointCoord, context, lit);
+	if (params.alphaTest > 0 && surface[3] < params.alphaTest) return { discarded: true };
+	if (!lit) return { discarded: false, rgba: surface };
+
+	const viewDirection = context.viewDirection ?? [0, 0, 1];
+	const normal =
+		params.lighting === 'sphere'
+			? sphereNormal(pointCoord)
+			: normalizeOr(context.normal ?? [0, 0, 0], viewDirection);
+	const rgb = blinnPhong(params, surface, normal, viewDirection, context);
+	return { discarded: false, rgba: [...rgb, surface[3]] };
+}
+
+/** The point colour (vertex colour, else diffuse when lit, else emissive) combined with the texture. */
+function surfaceColor(params, pointCoord, context, lit) {
+	const base = context.vertexColor ?? (lit ? params.color : params.emissive);
+	const point = [base[0], base[1], base[2], (base[3] ?? 1) * params.opacity];
+	if (!context.texture) return point;
+	const texel = sampleSprite(context.texture, pointCoord);
+	switch (params.colorMode ?? 'TEXTURE_AND_POINT_COLOR') {
+		case 'POINT_COLOR': // RGB from the point, alpha from the texture (the draft's rule)
+			return [point[0], point[1], point[2], point[3] * texel[3]];
+		case 'TEXTURE_COLOR': // the texture alone; the material's opacity still applies
+			return [texel[0], texel[1], texel[2], texel[3] * params.opacity];
+		default:
+			if (params.additiveColorMode) {
+				// The draft's rule: add RGB (clamped to 1), multiply alpha.
+				return [0, 1, 2].map((k) => Math.min(point[k] + texel[k], 1)).concat(point[3] * texel[3]);
+			}
+			return point.map((p, k) => p * texel[k]); // final X3D 4 and the thesis: modulate
+	}
+}
+
+/**
+ * X3D's lighting equation for directional lights: emissive + ambient·diffuse·ambientIntensity
+ * + Σ lightColour·(diffuse·max(N·L, 0) + specular·max(N·H, 0)^(shininess·128)).
+ * The ambient light stands for Σ ambientIntensity_i·colour_i of X3D's lights.
+ */
+export function blinnPhong(params, surface, normal, viewDirection, context) {
+	const ambient = context.ambientLight ?? [0, 0, 0];
+	const rgb = [0, 1, 2].map(
+		(k) => params.emissive[k] + ambient[k] * surface[k] * params.ambientIntensity,
+	);
+	for (const light of context.lights ?? []) {
+		const nDotL = Math.max(dot(normal, light.direction), 0);
+		const specular = specularFactor(params.shininess, normal, light.direction, viewDirection);
+		for (let k = 0; k < 3; k++) {
+			rgb[k] += light.color[k] * (surface[k] * nDotL + params.specular[k] * specular);
+		}
+	}
+	return rgb;
+}
+
+/**
+ * max(N·H, 0)^(shininess·128) with pow(0, 0) taken as 1 (shininess 0 means a flat
+ * specular term), and 0 when L = −V leaves the half vector undefined.
+ */
+export function specularFactor(shininess, normal, lightDirection, viewDirection) {
+	const sum = [0, 1, 2].map((k) => lightDirection[k] + viewDirection[k]);
+	const length = Math.hypot(...sum);
+	if (length < 1e-6) return 0;
+	const nDotH = Math.max(dot(normal, sum) / length, 0);
+	return shininess > 0 ? Math.pow(nDotH, shininess * 128) : 1;
+}
+
+/**
+ * depth 'sphere': the splat is a sphere of radius `radius` (eye units) around
+ * eyeCenter; a fragment's depth is that of the sphere's front surface under it
+ * (the screen plane through the centre outside the disc). Window depth in [0, 1]
+ * for a column-major projection matrix and glDepthRange(0, 1).
+ */
+export function sphereFragmentDepth(projection, eyeCenter, radius, pointCoord) {
+	const [x, y] = discCoord(pointCoord);
+	const z = Math.sqrt(Math.max(1 - x * x - y * y, 0));
+	const eye = [eyeCenter[0] + radius * x, eyeCenter[1] + radius * y, eyeCenter[2] + radius * z, 1];
+	const clipZ = eye.reduce((sum, e, i) => sum + projection[i * 4 + 2] * e, 0);
+	const clipW = eye.reduce((sum, e, i) => sum + projection[i * 4 + 3] * e, 0);
+	return 0.5 * (clipZ / clipW) + 0.5;
+}
+
+/**
+ * The eye-space radius of a splat `deviceSize` pixels wide: half its size times the
+ * eye-space height of one pixel at clip w, (2 / viewportHeight) · w / P[1][1].
+ */
+export function splatEyeRadius(deviceSize, clipW, projection, viewportHeight) {
+	return (deviceSize * clipW) / (viewportHeight * projection[5]);
+}
+
+function clamp01(value) {
+	return Math.min(Math.max(value, 0), 1);
+}
+
+function dot(a, b) {
+	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+function normalize(v) {
+	const length = Math.hypot(v[0], v[1], v[2]);
+	return [v[0] / length, v[1] / length, v[2] / length];
+}
+
+/** normalize(v), or `fallback` for a zero (or non-finite) vector. */
+function normalizeOr(v, fallback) {
+	const length = Math.hypot(v[0], v[1], v[2]);
+	return length > 1e-19 && Number.isFinite(length) ? normalize(v) : fallback;
+}

@@ -1,0 +1,117 @@
+// Vertex stage: PointProperties' attenuated size, and for lighting 'normals' the
+// whole lighting equation (N, L and V are constant across a splat, so per-vertex
+// lighting is exact for points and saves the per-fragment work).
+import common from './pointprops_common.glsl.js';
+import lighting from './pointprops_lighting.glsl.js';
+
+export default /* glsl */ `
+${common}
+
+uniform float pointSizeScaleFactor;
+uniform float pointSizeMinValue;
+uniform float pointSizeMaxValue;
+uniform vec3 attenuation;
+uniform float pixelRatio;
+uniform vec2 devicePointSizeRange;
+
+#ifdef USE_SRGB_VERTEX_COLORS
+	vec3 sRGBToLinear( vec3 c ) {
+		return mix( pow( c * 0.9478672986 + vec3( 0.0521327014 ), vec3( 2.4 ) ), c * 0.0773993808, vec3( lessThanEqual( c, vec3( 0.04045 ) ) ) );
+	}
+#endif
+
+#ifdef USE_SPHERE_LIGHTING
+	flat varying vec3 vViewDirection;
+#endif
+
+#ifdef USE_NORMAL_LIGHTING
+	${lighting}
+	flat varying vec3 vDiffuseLight;
+	flat varying vec3 vSpecularLight;
+#endif
+
+#ifdef USE_SPHERE_DEPTH
+	uniform float viewportHeight;
+	flat varying vec3 vViewCenter;
+	flat varying float vSplatRadius;
+#endif
+
+#include <common>
+#include <color_pars_vertex>
+#include <fog_pars_vertex>
+#include <logdepthbuf_pars_vertex>
+#include <clipping_planes_pars_vertex>
+
+// Non-finite positions (NaN, ±Inf, or huge ones that overflow) make every clip
+// coordinate suspect; test the bits, which fast-math cannot fold away like isnan().
+bool isFiniteVec4( vec4 v ) {
+	uvec4 exponent = floatBitsToUint( v ) & 0x7f800000u;
+	return all( notEqual( exponent, uvec4( 0x7f800000u ) ) );
+}
+
+// clamp( scale / ( a + b r + c r^2 ), min, max ) in CSS pixels; see reference.js.
+float attenuatedPointSize( float r ) {
+	vec3 k = max( attenuation, 0.0 );
+	float denominator = max( k.x + k.y * r + k.z * r * r, MIN_DENOMINATOR );
+	float size = pointSizeScaleFactor / denominator;
+	return min( max( size, pointSizeMinValue ), pointSizeMaxValue );
+}
+
+// Unit vector from the point towards the eye; +z for orthographic cameras and for
+// a point at the eye. Scaled by its largest component first so that huge
+// distances cannot overflow the squared length.
+vec3 directionToEye( vec3 viewPosition ) {
+	vec3 toEye = - viewPosition;
+	float largest = max( max( abs( toEye.x ), abs( toEye.y ) ), abs( toEye.z ) );
+	if ( isOrthographic || largest == 0.0 ) return vec3( 0.0, 0.0, 1.0 );
+	return normalize( toEye / largest );
+}
+
+void main() {
+
+	#include <color_vertex>
+	#ifdef USE_SRGB_VERTEX_COLORS
+		vColor.rgb = sRGBToLinear( vColor.rgb );
+	#endif
+	#include <begin_vertex>
+	#include <project_vertex>
+
+	if ( ! isFiniteVec4( gl_Position ) ) {
+		// Outside the clip volume: the point is dropped and nothing else is touched.
+		gl_Position = vec4( 2.0, 2.0, 2.0, 1.0 );
+		gl_PointSize = devicePointSizeRange.x;
+		return;
+	}
+
+	float distanceToEye = min( length( mvPosition.xyz ), MAX_DISTANCE );
+	// GLES leaves sizes <= 0 undefined: clamp to the device's range ourselves.
+	gl_PointSize = clamp( attenuatedPointSize( distanceToEye ) * pixelRatio, devicePointSizeRange.x, devicePointSizeRange.y );
+
+	#if defined( USE_SPHERE_LIGHTING ) || defined( USE_NORMAL_LIGHTING )
+		vec3 viewDirection = directionToEye( mvPosition.xyz );
+	#endif
+
+	#ifdef USE_SPHERE_LIGHTING
+		vViewDirection = viewDirection;
+	#endif
+
+	#ifdef USE_NORMAL_LIGHTING
+		vec3 viewNormal = normalMatrix * normal;
+		float normalLength2 = dot( viewNormal, viewNormal );
+		// A zero normal faces the viewer rather than becoming NaN.
+		viewNormal = normalLength2 > 1e-38 ? viewNormal * inversesqrt( normalLength2 ) : viewDirection;
+		directionalLighting( viewNormal, viewDirection, vDiffuseLight, vSpecularLight );
+	#endif
+
+	#ifdef USE_SPHERE_DEPTH
+		vViewCenter = mvPosition.xyz;
+		// Half the splat's size times one pixel's eye-space height at this depth.
+		vSplatRadius = gl_PointSize * gl_Position.w / ( viewportHeight * projectionMatrix[ 1 ][ 1 ] );
+	#endif
+
+	#include <logdepthbuf_vertex>
+	#include <clipping_planes_vertex>
+	#include <fog_vertex>
+
+}
+`;

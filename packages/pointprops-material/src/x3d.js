@@ -1,0 +1,165 @@
+// X3D field values (as a loader has them) to PointPropertiesMaterial parameters.
+// Accepts the legacy inputs real files carry: the draft's pointSizeAttenuation,
+// lower-case HTML attribute names, and values still as attribute strings.
+import { Color, SRGBColorSpace } from 'three';
+
+/** PointProperties' fields and X3D defaults (X3D 4.0, 12.4.7; the draft's colorMode). */
+export const X3D_POINT_PROPERTIES = Object.freeze({
+	pointSizeScaleFactor: 1,
+	pointSizeMinValue: 1,
+	pointSizeMaxValue: 1,
+	attenuation: Object.freeze([1, 0, 0]),
+	colorMode: 'TEXTURE_AND_POINT_COLOR',
+});
+
+/** Material's defaults (X3D 4.0, 12.4.4); colours are sRGB. */
+export const X3D_MATERIAL = Object.freeze({
+	diffuseColor: Object.freeze([0.8, 0.8, 0.8]),
+	emissiveColor: Object.freeze([0, 0, 0]),
+	specularColor: Object.freeze([0, 0, 0]),
+	shininess: 0.2,
+	ambientIntensity: 0.2,
+	transparency: 0,
+});
+
+/** UnlitMaterial's defaults (X3D 4.0, 12.4.8). */
+export const X3D_UNLIT_MATERIAL = Object.freeze({
+	emissiveColor: Object.freeze([1, 1, 1]),
+	transparency: 0,
+});
+
+/** X3DOM and the thesis alpha-test textured points at 0.5 instead of sorting them. */
+const SPRITE_ALPHA_TEST = 0.5;
+
+const COLOR_MODES = ['POINT_COLOR', 'TEXTURE_COLOR', 'TEXTURE_AND_POINT_COLOR'];
+
+/** Builds constructor parameters for PointPropertiesMaterial.fromX3D (see README.md). */
+export function x3dMaterialParameters(pointProperties, material, texture, options = {}) {
+	const points = fieldsOf(pointProperties);
+	const appearance = materialParameters(material, options);
+	const transparent = appearance.opacity < 1 || !!options.vertexAlpha;
+	return {
+		pointSizeScaleFactor: readNumber(points, 'pointSizeScaleFactor', X3D_POINT_PROPERTIES),
+		pointSizeMinValue: readNumber(points, 'pointSizeMinValue', X3D_POINT_PROPERTIES),
+		pointSizeMaxValue: readNumber(points, 'pointSizeMaxValue', X3D_POINT_PROPERTIES),
+		attenuation: readAttenuation(points),
+		colorMode: options.colorMode ?? readColorMode(points),
+		additiveColorMode: !!options.additiveColorMode,
+		map: texture ?? null,
+		vertexColors: !!options.vertexColors,
+		vertexColorSpace: options.vertexColorSpace ?? 'linear',
+		shape: options.shape ?? 'square',
+		depth: options.depth ?? 'flat',
+		...appearance,
+		transparent,
+		alphaTest: texture && !transparent ? SPRITE_ALPHA_TEST : 0,
+	};
+}
+
+function materialParameters(material, options) {
+	if (!material) {
+		// No Material: X3D turns lighting off and draws white (or the Color node's colours).
+		return { lighting: 'unlit', emissive: srgb([1, 1, 1]), opacity: 1 };
+	}
+	const fields = fieldsOf(material);
+	const type = String(material.type ?? 'Material').toLowerCase();
+	if (type === 'unlitmaterial') {
+		return {
+			lighting: 'unlit',
+			emissive: srgb(readVector(fields, 'emissiveColor', X3D_UNLIT_MATERIAL)),
+			opacity: 1 - readNumber(fields, 'transparency', X3D_UNLIT_MATERIAL),
+		};
+	}
+	return {
+		lighting: chooseLighting(options),
+		color: srgb(readVector(fields, 'diffuseColor', X3D_MATERIAL)),
+		emissive: srgb(readVector(fields, 'emissiveColor', X3D_MATERIAL)),
+		specular: srgb(readVector(fields, 'specularColor', X3D_MATERIAL)),
+		shininess: readNumber(fields, 'shininess', X3D_MATERIAL),
+		ambientIntensity: readNumber(fields, 'ambientIntensity', X3D_MATERIAL),
+		opacity: 1 - readNumber(fields, 'transparency', X3D_MATERIAL),
+	};
+}
+
+// X3D 4: points are lit only with normals; 'sphere' is this project's opt-in.
+function chooseLighting({ lighting, normals }) {
+	if (lighting === 'normals' && !normals) {
+		warn("lighting 'normals' needs a normal per point; drawing the points unlit");
+		return 'unlit';
+	}
+	return lighting ?? (normals ? 'normals' : 'unlit');
+}
+
+function srgb([r, g, b]) {
+	return new Color().setRGB(r, g, b, SRGBColorSpace);
+}
+
+/** The object's fields by lower-case name, so `pointsizescalefactor` finds `pointSizeScaleFactor`. */
+function fieldsOf(object) {
+	const fields = new Map();
+	for (const [name, value] of Object.entries(object ?? {})) {
+		if (value !== undefined && value !== null) fields.set(name.toLowerCase(), value);
+	}
+	return fields;
+}
+
+/** Numbers from a number, an array, or an attribute string ("1 0 0.01", "1,0,0"). */
+function toNumbers(value) {
+	if (typeof value === 'number') return [value];
+	if (typeof value === 'string')
+		return value
+			.split(/[\s,]+/)
+			.filter(Boolean)
+			.map(Number);
+	if (Array.isArray(value) || ArrayBuffer.isView(value)) return Array.from(value, Number);
+	return [NaN];
+}
+
+function readNumber(fields, name, defaults) {
+	if (!fields.has(name.toLowerCase())) return defaults[name];
+	const [value] = toNumbers(fields.get(name.toLowerCase()));
+	if (Number.isFinite(value)) return value;
+	warn(
+		`${name} ${JSON.stringify(fields.get(name.toLowerCase()))} is not a number; using ${defaults[name]}`,
+	);
+	return defaults[name];
+}
+
+function readVector(fields, name, defaults) {
+	if (!fields.has(name.toLowerCase())) return defaults[name];
+	const values = toNumbers(fields.get(name.toLowerCase()));
+	if (values.length === 3 && values.every(Number.isFinite)) return values;
+	warn(
+		`${name} ${JSON.stringify(fields.get(name.toLowerCase()))} is not 3 numbers; using ${defaults[name].join(' ')}`,
+	);
+	return defaults[name];
+}
+
+/**
+ * attenuation (SFVec3f), else the draft's pointSizeAttenuation (MFFloat of any
+ * length: the first three entries, missing ones filled from 1 0 0).
+ */
+function readAttenuation(fields) {
+	if (fields.has('attenuation')) return readVector(fields, 'attenuation', X3D_POINT_PROPERTIES);
+	if (!fields.has('pointsizeattenuation')) return [...X3D_POINT_PROPERTIES.attenuation];
+	const values = toNumbers(fields.get('pointsizeattenuation'));
+	return X3D_POINT_PROPERTIES.attenuation.map((fallback, i) =>
+		Number.isFinite(values[i]) ? values[i] : fallback,
+	);
+}
+
+function readColorMode(fields) {
+	if (!fields.has('colormode')) return X3D_POINT_PROPERTIES.colorMode;
+	const raw = fields.get('colormode');
+	// SFString may still carry its quotes ('"POINT_COLOR"'); X3D enumerations are upper case.
+	const mode = String(raw).trim().replace(/^"|"$/g, '').toUpperCase();
+	if (COLOR_MODES.includes(mode)) return mode;
+	warn(
+		`colorMode ${JSON.stringify(raw)} is not one of ${COLOR_MODES.join(', ')}; using ${X3D_POINT_PROPERTIES.colorMode}`,
+	);
+	return X3D_POINT_PROPERTIES.colorMode;
+}
+
+function warn(message) {
+	console.warn(`PointPropertiesMaterial.fromX3D: ${message}`);
+}
