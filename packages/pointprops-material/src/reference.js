@@ -79,6 +79,28 @@ export function blendOverSRGB8(rgba, background8) {
 	return source.map((s, i) => Math.round(s * alpha + background8[i] * (1 - alpha)));
 }
 
+/**
+ * The pixels a splat covers (GLES 3.0 §3.4: those whose centre lies inside the
+ * size × size square around the point), each with its gl_PointCoord. `center` is
+ * in window pixels with y down (image rows), pixel (x, y) having its centre at
+ * (x + 0.5, y + 0.5). Centres exactly on the square's edge are left out.
+ * @returns {Array<{ x: number, y: number, pointCoord: [number, number] }>}
+ */
+export function splatPixels(center, size) {
+	const pixels = [];
+	const half = size / 2;
+	for (let y = Math.floor(center[1] - half); y <= Math.ceil(center[1] + half); y++) {
+		for (let x = Math.floor(center[0] - half); x <= Math.ceil(center[0] + half); x++) {
+			const dx = x + 0.5 - center[0];
+			const dy = y + 0.5 - center[1];
+			if (Math.abs(dx) < half && Math.abs(dy) < half) {
+				pixels.push({ x, y, pointCoord: [(dx + half) / size, (dy + half) / size] });
+			}
+		}
+	}
+	return pixels;
+}
+
 /** gl_PointCoord mapped to [-1, 1]² with y up (eye-space orientation). */
 export function discCoord(pointCoord) {
 	return [pointCoord[0] * 2 - 1, 1 - pointCoord[1] * 2];
