@@ -172,6 +172,7 @@ export class SourceText {
 			this.compactMarks.push(this.compactLength, lt);
 			const tag = this.#startTag(lt, end);
 			emit(tag.markup);
+			this.compactMarks.push(this.compactLength, tag.end); // the rewritten tag is longer: re-anchor after it
 			i = copied = tag.end;
 			if (this.isPage && RAW_TEXT.has(tag.lowerName) && !tag.selfClosing) {
 				// Script and style bodies are text, whatever they contain.
