@@ -1,10 +1,11 @@
 // X3DLoader: X3D scenes (XML .x3d, and X3D in HTML pages as X3DOM writes them)
 // to three.js objects, in three.js's loader conventions.
-import { DirectionalLight, FileLoader, Group, Loader, LoaderUtils, Scene } from 'three';
+import { DirectionalLight, Group, Loader, LoaderUtils, Scene } from 'three';
 import { Diagnostics, X3DLoadError } from './core/diagnostics.js';
 import { parseX3D } from './core/parse.js';
 import { NodeRegistry } from './core/registry.js';
 import { BuildContext } from './three/BuildContext.js';
+import { fetchResource } from './three/fetch.js';
 import { computeStats } from './three/stats.js';
 
 /**
@@ -90,28 +91,18 @@ export class X3DLoaderBase extends Loader {
 			this.manager.itemError(url);
 			this.manager.itemEnd(url);
 		};
-		const fileLoader = new FileLoader(this.manager);
-		fileLoader.setPath(this.path);
-		fileLoader.setResponseType('arraybuffer');
-		fileLoader.setRequestHeader(this.requestHeader);
-		fileLoader.setWithCredentials(this.withCredentials);
-		fileLoader.load(
-			url,
-			(data) => {
-				this.parse(
-					data,
-					resourcePath,
-					this.manager.resolveURL(LoaderUtils.resolveURL(url, this.path)),
-				)
-					.then((result) => {
-						onLoad(result);
-						this.manager.itemEnd(url);
-					})
-					.catch(fail);
-			},
+		fetchResource(this.manager, url, {
+			path: this.path,
+			requestHeader: this.requestHeader,
+			withCredentials: this.withCredentials,
 			onProgress,
-			fail,
-		);
+		})
+			.then((data) => this.parse(data, resourcePath, LoaderUtils.resolveURL(url, this.path)))
+			.then((result) => {
+				onLoad(result);
+				this.manager.itemEnd(url);
+			})
+			.catch(fail);
 	}
 
 	#resourcePathFor(url) {

@@ -2,7 +2,8 @@
 // per node type) get the context and ask it for what they need: child objects,
 // geometry, textures, files. Everything is cached per X3D node, so a USE shares
 // the geometry, material and texture of its DEF and clones only the Object3D.
-import { FileLoader, Group, ImageBitmapLoader, LoaderUtils, Texture, TextureLoader } from 'three';
+import { Group, ImageBitmapLoader, LoaderUtils, Texture, TextureLoader } from 'three';
+import { fetchResource } from './fetch.js';
 
 /** Nodes that are recognised but deliberately not executed or drawn. */
 const NOT_EXECUTED =
@@ -185,17 +186,29 @@ export class BuildContext {
 		return this.cache.get(key);
 	}
 
-	/** Absolute URL of a reference in this scene (relative to the scene's file). */
+	/** URL of a reference in this scene: relative to the scene's file, with `.` and `..` resolved. */
 	resolveURL(url) {
-		if (/^(data:|blob:|[a-z][a-z0-9+.-]*:\/\/|\/)/i.test(url)) return url;
-		return LoaderUtils.resolveURL(url, this.baseURL);
+		if (/^(data:|blob:)/i.test(url)) return url;
+		if (/^[a-z][a-z0-9+.-]*:/i.test(this.baseURL) || /^[a-z][a-z0-9+.-]*:/i.test(url)) {
+			try {
+				return new URL(url, this.baseURL || undefined).href;
+			} catch {
+				// not a URL the platform can parse: fall through
+			}
+		}
+		return normalizePath(LoaderUtils.resolveURL(url, this.baseURL));
 	}
 
 	/**
 	 * Fetches the first URL of `urls` that loads, through the LoadingManager.
 	 * @returns {Promise<{ data: ArrayBuffer | string, url: string } | null>} null after a warning when none loads
+	 *   (with `detailed`, `{ data: null, failure }` instead of null)
 	 */
-	async loadFile(urls, node, { responseType = 'arraybuffer', field = 'url', quiet = false } = {}) {
+	async loadFile(
+		urls,
+		node,
+		{ responseType = 'arraybuffer', field = 'url', quiet = false, detailed = false } = {},
+	) {
 		const failures = [];
 		for (const url of urls) {
 			const resolved = this.resolveURL(url);
@@ -210,15 +223,17 @@ export class BuildContext {
 			this.warn(node, urls.length ? `could not load ${failures.join('; ')}` : 'no URL given', {
 				field,
 			});
-		return null;
+		return detailed
+			? { data: null, failure: failures.map((f) => f.replace(/^[^:]*: /, '')).join('; ') }
+			: null;
 	}
 
 	#fetch(url, responseType) {
-		const loader = new FileLoader(this.manager);
-		loader.setResponseType(responseType);
-		loader.setRequestHeader(this.loader.requestHeader);
-		loader.setWithCredentials(this.loader.withCredentials);
-		return loader.loadAsync(url);
+		return fetchResource(this.manager, url, {
+			responseType,
+			requestHeader: this.loader.requestHeader,
+			withCredentials: this.loader.withCredentials,
+		});
 	}
 
 	/**
@@ -280,6 +295,24 @@ export class BuildContext {
 	instancesOf(node) {
 		return this.instances.get(node) ?? [];
 	}
+}
+
+/** Removes `.` and `x/..` segments of a relative or rooted path. */
+function normalizePath(path) {
+	const [head, query = ''] = path.split(/(?=[?#])/);
+	const out = [];
+	for (const segment of head.split('/')) {
+		if (segment === '.') continue;
+		if (
+			segment === '..' &&
+			out.length &&
+			out[out.length - 1] !== '..' &&
+			out[out.length - 1] !== ''
+		)
+			out.pop();
+		else out.push(segment);
+	}
+	return out.join('/') + query;
 }
 
 function metadataValue(node) {

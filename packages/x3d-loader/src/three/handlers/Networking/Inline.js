@@ -1,6 +1,7 @@
 // Inline: loads the referenced X3D file relative to the file that references
 // it, once per URL (later Inlines of the same URL get a clone), and builds its
-// scene with its own DEF names. load="false" builds an empty group.
+// scene with its own DEF names. URLs are tried in order; load="false" builds an
+// empty group.
 import { Group, LoaderUtils } from 'three';
 import InlineType from '../../../core/nodes/Networking/Inline.js';
 import { BuildContext } from '../../BuildContext.js';
@@ -18,26 +19,38 @@ async function build(node, context) {
 		return group;
 	}
 	const chain = context.inlineChain ?? [];
-	const key = urls.map((url) => context.resolveURL(url)).join(' ');
-	if (chain.includes(key) || chain.length >= MAX_DEPTH) {
-		context.error(node, `Inline cycle: ${[...chain, key].join(' → ')}`, { field: 'url' });
-		return group;
+	const failures = [];
+	for (const url of urls) {
+		const resolved = context.resolveURL(url);
+		if (chain.includes(resolved) || chain.length >= MAX_DEPTH) {
+			context.error(node, `Inline cycle: ${[...chain, resolved].join(' → ')}`, { field: 'url' });
+			return group;
+		}
+		let pending = context.shared.inlines.get(resolved);
+		const first = !pending;
+		if (first) {
+			pending = loadInline(node, resolved, context, [...chain, resolved]);
+			context.shared.inlines.set(resolved, pending);
+		}
+		const { root, failure } = await pending;
+		if (root) {
+			group.add(first ? root : root.clone(true));
+			return group;
+		}
+		failures.push(`${url}: ${failure}`);
 	}
-	const inlines = context.shared.inlines;
-	let pending = inlines.get(key);
-	const first = !pending;
-	if (first) {
-		pending = loadInline(node, urls, context, [...chain, key]);
-		inlines.set(key, pending);
-	}
-	const built = await pending;
-	if (built) group.add(first ? built : built.clone(true));
+	context.warn(node, `could not load ${failures.join('; ')}`, { field: 'url' });
 	return group;
 }
 
-async function loadInline(node, urls, context, chain) {
-	const file = await context.loadFile(urls, node, { responseType: 'text' });
-	if (!file) return null;
+/** Fetches, parses and builds one Inline file: { root } or { failure }. */
+async function loadInline(node, url, context, chain) {
+	const file = await context.loadFile([url], node, {
+		responseType: 'text',
+		quiet: true,
+		detailed: true,
+	});
+	if (!file?.data) return { failure: file?.failure ?? 'not loaded' };
 	const loader = context.loader;
 	let document;
 	try {
@@ -49,7 +62,7 @@ async function loadInline(node, urls, context, chain) {
 			`Inline ${file.url} could not be read: ${error.message.replace(/^THREE\.X3DLoader: /, '')}`,
 			{ field: 'url' },
 		);
-		return null;
+		return { failure: 'unreadable' };
 	}
 	const root = new Group();
 	for (const scene of document.scenes) {
@@ -64,7 +77,7 @@ async function loadInline(node, urls, context, chain) {
 		const built = await loader.buildScene(inner);
 		for (const child of [...built.children]) root.add(child);
 	}
-	return root;
+	return { root };
 }
 
 export default { type: InlineType, build };
