@@ -1,6 +1,7 @@
 // X3D field types and their parsers for the XML encoding (19776-1, 5.3).
 // SF numeric fields become numbers or short arrays; MF numeric fields become
 // flat typed arrays (float32 for *f, float64 for *d and MFTime, int32 for MFInt32).
+import { parseCSSColor } from './css-colors.js';
 import { scanNumbers } from './numbers.js';
 
 /** Components per value, for the vector-like types. */
@@ -129,6 +130,10 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 		return text.slice(start, end);
 	}
 	const ArrayType = MF_ARRAY[type];
+	if ((type === 'MFColor' || type === 'MFColorRGBA') && end - start < 256) {
+		const css = cssColor(text.slice(start, end), width);
+		if (css) return Float32Array.from(css);
+	}
 	if (ArrayType) {
 		const values = scanNumbers(text, start, end, ArrayType, badToken);
 		if (values.length % width !== 0) {
@@ -141,6 +146,10 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 		return values;
 	}
 	// SF vectors, colours, rotations, matrices: a plain array of `width` numbers.
+	if (type === 'SFColor' || type === 'SFColorRGBA') {
+		const css = cssColor(text.slice(start, end), width);
+		if (css) return css;
+	}
 	const values = scanNumbers(text, start, end, Float64Array, badToken);
 	if (values.length !== width) {
 		report(`expected ${width} numbers for ${type}, found ${values.length}`);
@@ -150,6 +159,21 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 		return repaired;
 	}
 	return Array.from(values);
+}
+
+/** X3DOM's CSS colours (a name, #hex, rgb()) for a colour field, or null when the text is numbers. */
+function cssColor(text, width) {
+	const first = text.trimStart().charCodeAt(0);
+	if (
+		(first >= 48 && first <= 57) ||
+		first === 45 ||
+		first === 46 ||
+		first === 43 ||
+		Number.isNaN(first)
+	)
+		return null;
+	const rgba = parseCSSColor(text);
+	return rgba ? rgba.slice(0, width) : null;
 }
 
 function parseBool(word, report, fallback) {

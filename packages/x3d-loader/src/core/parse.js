@@ -50,6 +50,14 @@ export function parseX3D(text, options = {}) {
 	const url = options.url ?? '';
 	const registry = options.registry ?? new NodeRegistry();
 	const diagnostics = options.diagnostics ?? new Diagnostics({ strict: options.strict });
+	if (/^\s*#(VRML|X3D) V/.test(text.slice(0, 64))) {
+		throw new X3DLoadError({
+			severity: 'error',
+			url,
+			message:
+				"this is the ClassicVRML encoding (.x3dv/.wrl), not XML: it is not supported (three.js's VRMLLoader reads VRML97)",
+		});
+	}
 	const source = new SourceText(text, { url, allScenes: options.allScenes });
 	if (source.isPage && source.regions.length === 0) {
 		throw new X3DLoadError({ severity: 'error', url, message: 'the page holds no <x3d> element' });
@@ -314,15 +322,13 @@ class TreeReader {
 		const parentType = parent.nodeType;
 		const field = parentType ? parentType.field(fieldName) : undefined;
 		const where = this.where(item);
+		if (parent.type === 'Scene' && node.nodeType && node.nodeType.containerField !== 'children') {
+			// The scene root holds children nodes only (a Coordinate or a Material cannot stand there).
+			this.diagnostics.warn(node, `${node.type} cannot stand at the scene root; ignored`, where);
+			return;
+		}
 		if (!parentType || parent.type === 'Scene') {
 			// Unknown parents and the scene root keep whatever they hold as children.
-			if (parent.type === 'Scene' && fieldName !== 'children' && !isRootChild(node)) {
-				this.diagnostics.warn(
-					node,
-					`containerField "${fieldName}" at the scene root; kept as a child`,
-					where,
-				);
-			}
 			pushNode(parent, 'children', node);
 			return;
 		}
@@ -387,10 +393,6 @@ class TreeReader {
 		const position = index === undefined ? undefined : this.source.tagPosition(Number(index));
 		return { url: this.source.url, line: position?.line, column: position?.column };
 	}
-}
-
-function isRootChild(node) {
-	return !node.nodeType || node.nodeType.containerField === 'children';
 }
 
 function pushNode(parent, fieldName, node) {

@@ -93,13 +93,18 @@ function facesMaterial(node, texture, part, appearance, context) {
 	}
 	if (type === 'PhysicalMaterial') {
 		const f = node.fields;
+		// X3DOM wrote glTF's names (baseColorFactor…) before X3D 4.0 named the fields.
+		const x3dom = (name, x3dName) => (node.has(name) ? f[name] : f[x3dName]);
+		const base = node.has('baseColorFactor') ? f.baseColorFactor : f.baseColor;
 		const material = new MeshStandardMaterial({
 			...common,
-			color: vertexColors ? 0xffffff : colorFromX3D(f.baseColor),
-			emissive: colorFromX3D(f.emissiveColor),
-			metalness: f.metallic,
-			roughness: f.roughness,
+			color: vertexColors ? 0xffffff : colorFromX3D(base),
+			emissive: colorFromX3D(x3dom('emissiveFactor', 'emissiveColor')),
+			metalness: x3dom('metallicFactor', 'metallic'),
+			roughness: x3dom('roughnessFactor', 'roughness'),
 		});
+		if (node.has('baseColorFactor') && f.baseColorFactor[3] < 1)
+			return withTransparency(material, 1 - f.baseColorFactor[3], part);
 		warnUnusedTextures(node, context, [
 			'baseTexture',
 			'emissiveTexture',

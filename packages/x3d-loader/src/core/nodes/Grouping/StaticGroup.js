@@ -10,5 +10,8 @@ export default /* @__PURE__ */ defineNode('StaticGroup', {
 		bboxSize: ['SFVec3f', [-1, -1, -1]],
 		visible: ['SFBool', true],
 		bboxDisplay: ['SFBool', false],
+		// X3DOM's bounding-box display
+		bboxMargin: ['SFFloat', 0.01],
+		bboxColor: ['SFColor', [1, 1, 0]],
 	},
 });

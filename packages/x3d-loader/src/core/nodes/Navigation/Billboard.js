@@ -10,6 +10,9 @@ export default /* @__PURE__ */ defineNode('Billboard', {
 		bboxSize: ['SFVec3f', [-1, -1, -1]],
 		visible: ['SFBool', true],
 		bboxDisplay: ['SFBool', false],
+		// X3DOM's bounding-box display
+		bboxMargin: ['SFFloat', 0.01],
+		bboxColor: ['SFColor', [1, 1, 0]],
 		axisOfRotation: ['SFVec3f', [0, 1, 0]],
 	},
 });

@@ -9,11 +9,17 @@ export default /* @__PURE__ */ defineNode('Inline', {
 		bboxSize: ['SFVec3f', [-1, -1, -1]],
 		visible: ['SFBool', true],
 		bboxDisplay: ['SFBool', false],
+		// X3DOM's bounding-box display
+		bboxMargin: ['SFFloat', 0.01],
+		bboxColor: ['SFColor', [1, 1, 0]],
 		url: ['MFString'],
 		load: ['SFBool', true],
 		global: ['SFBool', false],
 		description: ['SFString', ''],
 		autoRefresh: ['SFTime', 0],
 		autoRefreshTimeLimit: ['SFTime', 3600],
+		// X3DOM
+		nameSpaceName: ['SFString', ''],
+		mapDEFToID: ['SFBool', false],
 	},
 });

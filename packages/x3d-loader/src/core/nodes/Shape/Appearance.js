@@ -19,5 +19,9 @@ export default /* @__PURE__ */ defineNode('Appearance', {
 		blendMode: ['SFNode'],
 		depthMode: ['SFNode'],
 		colorMaskMode: ['SFNode'],
+		// X3DOM: transparency sorting and alpha clipping
+		sortType: ['SFString', 'auto'],
+		sortKey: ['SFInt32', 0],
+		alphaClipThreshold: ['SFFloat', 0.1],
 	},
 });

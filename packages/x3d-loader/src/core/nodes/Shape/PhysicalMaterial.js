@@ -22,5 +22,16 @@ export default /* @__PURE__ */ defineNode('PhysicalMaterial', {
 		occlusionTexture: ['SFNode'],
 		occlusionTextureMapping: ['SFString', ''],
 		transparency: ['SFFloat', 0],
+		// X3DOM's glTF-style PhysicalMaterial (before X3D 4.0 named it)
+		model: ['SFString', 'roughnessMetallic'],
+		baseColorFactor: ['SFColorRGBA', [1, 1, 1, 1]],
+		metallicFactor: ['SFFloat', 1],
+		roughnessFactor: ['SFFloat', 1],
+		emissiveFactor: ['SFColor', [0, 0, 0]],
+		diffuseFactor: ['SFColorRGBA', [1, 1, 1, 1]],
+		specularFactor: ['SFColor', [1, 1, 1]],
+		glossinessFactor: ['SFFloat', 1],
+		alphaMode: ['SFString', 'OPAQUE'],
+		alphaCutoff: ['SFFloat', 0.5],
 	},
 });
