@@ -191,11 +191,13 @@ function programs(descriptions) {
 	const built = descriptions.map(buildScene);
 	for (const { scene, camera } of built) renderer.render(scene, camera);
 	const gl = renderer.getContext();
+	const list = renderer.info.programs;
+	// The program three.js drew each material with (its per-material state).
+	const programOf = (material) => list.indexOf(renderer.properties.get(material).currentProgram);
 	const report = {
-		newPrograms: renderer.info.programs.length - before,
-		materialKeys: built.map(({ materials }) => materials.map((m) => m.customProgramCacheKey())),
-		programs: renderer.info.programs.map((program) => ({
-			name: program.name,
+		newPrograms: list.length - before,
+		materialPrograms: built.map(({ materials }) => materials.map(programOf)),
+		programs: list.map((program) => ({
 			usedTimes: program.usedTimes,
 			vertex: preprocess(shaderSources.get(program.vertexShader)),
 			fragment: preprocess(shaderSources.get(program.fragmentShader)),
