@@ -69,12 +69,14 @@ describe('PointProperties fields', () => {
 		expect(attenuation([1, 0.5])).toEqual([1, 0.5, 0]);
 		expect(attenuation('1 0 0.01 7')).toEqual([1, 0, 0.01]);
 		expect(attenuation([])).toEqual([1, 0, 0]);
-		const both = PointPropertiesMaterial.fromX3D(
-			{ attenuation: [3, 2, 1], pointsizeattenuation: [9] },
-			null,
-			null,
-		);
-		expect(both.attenuation.toArray()).toEqual([3, 2, 1]); // the final name wins
+		const both = (fields) =>
+			PointPropertiesMaterial.fromX3D(fields, null, null).attenuation.toArray();
+		// The final name wins when it says something; a default-valued one (as a loader
+		// that fills defaults hands over) gives way to the draft name.
+		expect(both({ attenuation: [3, 2, 1], pointsizeattenuation: [9] })).toEqual([3, 2, 1]);
+		expect(both({ attenuation: [1, 0, 0], pointSizeAttenuation: [1, 0, 0.01] })).toEqual([
+			1, 0, 0.01,
+		]);
 	});
 
 	it('keep out-of-range values for the shader to handle (negative attenuation, min > max)', () => {

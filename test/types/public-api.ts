@@ -4,3 +4,68 @@ import { REVISION as materialRevision } from '@pointprops/pointprops-material';
 
 const revisions: string[] = [loaderRevision, materialRevision];
 export default revisions;
+
+// @pointprops/pointprops-material: the constructor, properties, fromX3D contract and the reference.
+import { DataTexture, Points, BufferGeometry } from 'three';
+import {
+	PointPropertiesMaterial,
+	type ClampedToDeviceRangeEvent,
+	type PointLighting,
+} from '@pointprops/pointprops-material';
+import { fragmentColor, pointSize } from '@pointprops/pointprops-material/reference';
+
+const pointMaterial = new PointPropertiesMaterial({
+	pointSizeScaleFactor: 20,
+	pointSizeMinValue: 1,
+	pointSizeMaxValue: 20,
+	attenuation: [1, 0, 0.01],
+	colorMode: 'TEXTURE_AND_POINT_COLOR',
+	map: new DataTexture(),
+	color: 0xcccccc,
+	emissive: 'black',
+	specular: 0x222222,
+	shininess: 0.2,
+	ambientIntensity: 0.2,
+	opacity: 1,
+	vertexColors: true,
+	lighting: 'sphere',
+	shape: 'round',
+	depth: 'sphere',
+	transparent: false,
+});
+pointMaterial.attenuation = [0, 1, 0];
+pointMaterial.color = 0xff0000;
+const lighting: PointLighting = pointMaterial.lighting;
+const clamped: boolean = pointMaterial.clampedToDeviceRange;
+pointMaterial.addEventListener('clampedToDeviceRange', (event: ClampedToDeviceRangeEvent) => {
+	const deviceMax: number = event.range[1];
+	return deviceMax;
+});
+pointMaterial.addEventListener('dispose', () => {});
+export const points = new Points(new BufferGeometry(), pointMaterial);
+export const fromX3D = PointPropertiesMaterial.fromX3D(
+	{ pointsizescalefactor: '100', pointSizeAttenuation: [1, 1] },
+	{ type: 'Material', diffuseColor: [0.8, 0.8, 0.8], transparency: 0 },
+	null,
+	{ vertexColors: true, vertexAlpha: false, normals: false, lighting: 'sphere' },
+);
+export const referenceSize: number = pointSize(
+	{ pointSizeScaleFactor: 1, pointSizeMinValue: 1, pointSizeMaxValue: 1, attenuation: [1, 0, 0] },
+	[0, 0, -1],
+	2,
+	[1, 1023],
+);
+export const referenceColor = fragmentColor(
+	{
+		color: [1, 1, 1],
+		emissive: [0, 0, 0],
+		specular: [0, 0, 0],
+		shininess: 0.2,
+		ambientIntensity: 0.2,
+		opacity: 1,
+		lighting: 'unlit',
+		shape: 'square',
+	},
+	[0.5, 0.5],
+);
+export const pointChecks = [lighting, clamped];

@@ -136,12 +136,17 @@ function readVector(fields, name, defaults) {
 }
 
 /**
- * attenuation (SFVec3f), else the draft's pointSizeAttenuation (MFFloat of any
- * length: the first three entries, missing ones filled from 1 0 0).
+ * attenuation (SFVec3f), or the draft's pointSizeAttenuation (MFFloat of any
+ * length: the first three entries, missing ones filled from 1 0 0). A loader that
+ * fills every field with its default hands over attenuation 1 0 0 even for a file
+ * that only has the draft name, so a default-valued attenuation gives way to it.
  */
 function readAttenuation(fields) {
-	if (fields.has('attenuation')) return readVector(fields, 'attenuation', X3D_POINT_PROPERTIES);
-	if (!fields.has('pointsizeattenuation')) return [...X3D_POINT_PROPERTIES.attenuation];
+	const attenuation = fields.has('attenuation')
+		? readVector(fields, 'attenuation', X3D_POINT_PROPERTIES)
+		: X3D_POINT_PROPERTIES.attenuation;
+	const isDefault = attenuation.every((k, i) => k === X3D_POINT_PROPERTIES.attenuation[i]);
+	if (!isDefault || !fields.has('pointsizeattenuation')) return [...attenuation];
 	const values = toNumbers(fields.get('pointsizeattenuation'));
 	return X3D_POINT_PROPERTIES.attenuation.map((fallback, i) =>
 		Number.isFinite(values[i]) ? values[i] : fallback,

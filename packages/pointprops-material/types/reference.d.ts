@@ -1,1 +1,110 @@
-export declare const REVISION: string;
+// The float64 model of PointPropertiesMaterial's shaders (no three.js).
+export type Vec2 = [number, number];
+export type Vec3 = [number, number, number];
+/** RGB, or RGBA when a fourth component is given. */
+export type Color3Or4 = [number, number, number] | [number, number, number, number];
+
+export type PointColorMode = 'POINT_COLOR' | 'TEXTURE_COLOR' | 'TEXTURE_AND_POINT_COLOR';
+
+export declare const COLOR_MODES: readonly PointColorMode[];
+export declare const MIN_DENOMINATOR: number;
+export declare const MAX_DISTANCE: number;
+
+export interface SizeParams {
+	pointSizeScaleFactor: number;
+	pointSizeMinValue: number;
+	pointSizeMaxValue: number;
+	attenuation: readonly number[];
+}
+
+/** Material state with linear colours. */
+export interface FragmentParams {
+	color: Vec3;
+	emissive: Vec3;
+	specular: Vec3;
+	shininess: number;
+	ambientIntensity: number;
+	opacity: number;
+	lighting: 'unlit' | 'sphere' | 'normals';
+	shape: 'square' | 'round';
+	colorMode?: PointColorMode;
+	additiveColorMode?: boolean;
+	alphaTest?: number;
+}
+
+/** An RGBA8 texture in upload order (row 0 = v 0). */
+export interface SpriteTexture {
+	width: number;
+	height: number;
+	data: ArrayLike<number>;
+	srgb?: boolean;
+}
+
+export interface DirectionalLightInput {
+	/** Towards the light, eye space, unit length. */
+	direction: Vec3;
+	/** Colour × intensity, linear. */
+	color: Vec3;
+}
+
+export interface FragmentContext {
+	vertexColor?: Color3Or4;
+	texture?: SpriteTexture;
+	normal?: Vec3;
+	viewDirection?: Vec3;
+	lights?: DirectionalLightInput[];
+	ambientLight?: Vec3;
+}
+
+export type FragmentResult = { discarded: true } | { discarded: false; rgba: number[] };
+
+export declare function viewDistance(eyePosition: ArrayLike<number>): number;
+export declare function attenuatedSize(params: SizeParams, distance: number): number;
+export declare function pointSize(
+	params: SizeParams,
+	eyePosition: ArrayLike<number>,
+	pixelRatio?: number,
+	deviceRange?: [number, number],
+): number;
+export declare function isPointDrawn(clipPosition: number[]): boolean;
+export declare function srgbToLinear(c: number): number;
+export declare function linearToSrgb(c: number): number;
+export declare function encodeSRGB8(rgb: number[]): number[];
+export declare function blendOverSRGB8(rgba: number[], background8: number[]): number[];
+export declare function splatPixels(
+	center: Vec2,
+	size: number,
+): Array<{ x: number; y: number; pointCoord: Vec2 }>;
+export declare function discCoord(pointCoord: Vec2): Vec2;
+export declare function sphereNormal(pointCoord: Vec2): Vec3;
+export declare function sampleSprite(texture: SpriteTexture, pointCoord: Vec2): number[];
+export declare function fragmentColor(
+	params: FragmentParams,
+	pointCoord: Vec2,
+	context?: FragmentContext,
+): FragmentResult;
+export declare function blinnPhong(
+	params: FragmentParams,
+	surface: number[],
+	normal: Vec3,
+	viewDirection: Vec3,
+	context: FragmentContext,
+): number[];
+export declare function specularFactor(
+	shininess: number,
+	normal: Vec3,
+	lightDirection: Vec3,
+	viewDirection: Vec3,
+): number;
+export declare function sphereFragmentDepth(
+	projection: ArrayLike<number>,
+	eyeCenter: Vec3,
+	radius: number,
+	pointCoord: Vec2,
+): number;
+export declare function splatEyeRadius(
+	deviceSize: number,
+	clipW: number,
+	projection: ArrayLike<number>,
+	viewportHeight: number,
+): number;
