@@ -97,9 +97,13 @@ void main() {
 	#include <alphatest_fragment>
 
 	#if defined( USE_SPHERE_LIGHTING )
-		// The thesis's normal: each splat is a hemisphere facing the viewer. Outside the
-		// disc (square corners) N lies in the screen plane; its length is never 0.
-		vec3 normal = normalize( vec3( disc, discHeight ) );
+		// The thesis's normal: each splat is a hemisphere facing the viewer. Inside the
+		// disc it has unit length; outside (square corners) it lies in the screen plane
+		// and needs normalizing, its length being > 1, never 0.
+		vec3 normal = vec3( disc, discHeight );
+		#ifndef USE_ROUND_POINTS
+			normal = normalize( normal );
+		#endif
 		vec3 diffuseLight, specularLight;
 		directionalLighting( normal, vViewDirection, diffuseLight, specularLight );
 		vec3 outgoingLight = specularLight + diffuseColor.rgb * diffuseLight;

@@ -35,12 +35,14 @@ float specularFactor( vec3 N, vec3 L, vec3 V ) {
 void directionalLighting( vec3 N, vec3 V, out vec3 diffuseLight, out vec3 specularLight ) {
 	diffuseLight = ambientLightColor * ambientIntensity;
 	specularLight = emissive;
+	// X3D's default specularColor is black: skip the pow() then (a uniform, so coherent).
+	bool hasSpecular = any( greaterThan( specular, vec3( 0.0 ) ) );
 	#if NUM_DIR_LIGHTS > 0
 		for ( int i = 0; i < NUM_DIR_LIGHTS; i ++ ) {
 			vec3 L = directionalLights[ i ].direction;
 			vec3 lightColor = directionalLights[ i ].color;
 			diffuseLight += lightColor * max( dot( N, L ), 0.0 );
-			specularLight += lightColor * specular * specularFactor( N, L, V );
+			if ( hasSpecular ) specularLight += lightColor * specular * specularFactor( N, L, V );
 		}
 	#endif
 }

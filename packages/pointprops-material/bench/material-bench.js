@@ -1,0 +1,72 @@
+#!/usr/bin/env node
+// PointPropertiesMaterial's cost in headless Chromium (SwiftShader without a GPU):
+// every feature off against three.js's PointsMaterial, and each feature's extra
+// cost, on the same points and camera path in the same run. Prints numbers; it
+// asserts nothing (absolute times on a software rasterizer mean little, ratios do).
+//
+//   node packages/pointprops-material/bench/material-bench.js [--points 200000] [--frames 20] [--size 4] [--width 256] [--height 256]
+import { parseArgs } from 'node:util';
+// The workspace's browser harness (test/harness); this script is not published.
+import { openHarness } from '../../../test/harness/index.js';
+
+const { values } = parseArgs({
+	options: {
+		points: { type: 'string', default: '200000' },
+		frames: { type: 'string', default: '20' },
+		size: { type: 'string', default: '4' },
+		width: { type: 'string', default: '256' },
+		height: { type: 'string', default: '256' },
+	},
+});
+const settings = Object.fromEntries(
+	Object.entries(values).map(([key, value]) => [key, Number(value)]),
+);
+
+const median = (values) => {
+	const sorted = [...values].sort((a, b) => a - b);
+	const middle = sorted.length >> 1;
+	return sorted.length % 2 ? sorted[middle] : (sorted[middle - 1] + sorted[middle]) / 2;
+};
+
+const harness = await openHarness({
+	entry: new URL('./material-bench.page.js', import.meta.url),
+	uncapped: true,
+	timeout: 600_000,
+});
+try {
+	const { renderer, results } = await harness.call('run', settings);
+	// The first frame of each configuration compiles its program: dropped.
+	const medians = new Map(results.map(({ name, times }) => [name, median(times.slice(1))]));
+	const baseline = medians.get('three PointsMaterial');
+	const off = medians.get('all features off');
+
+	console.log(
+		`material bench: ${settings.points} points, ${settings.frames} frames (first dropped), ${settings.size} px, ${settings.width}×${settings.height}`,
+	);
+	console.log(`renderer: ${renderer}; point size range ${harness.webgl.pointSizeRange.join('–')}`);
+	console.log('');
+	console.log(
+		`${'configuration'.padEnd(44)}${'median ms'.padStart(10)}${'× Points'.padStart(10)}${'vs off'.padStart(16)}`,
+	);
+	for (const [name, ms] of medians) {
+		const extra =
+			name === 'three PointsMaterial' || name === 'all features off'
+				? ''
+				: `${ms - off >= 0 ? '+' : ''}${(ms - off).toFixed(1)} ms`;
+		console.log(
+			`${name.padEnd(44)}${ms.toFixed(1).padStart(10)}${(ms / baseline).toFixed(2).padStart(10)}${extra.padStart(16)}`,
+		);
+	}
+	const perLight =
+		(medians.get('sphere lighting, 4 lights') - medians.get('sphere lighting, 1 light')) / 3;
+	console.log('');
+	console.log(
+		`all features off / PointsMaterial: ${(off / baseline).toFixed(3)}× (target ≤ 1.05×)`,
+	);
+	console.log(
+		`per extra directional light (sphere lighting, 1 → 4 lights): ${perLight >= 0 ? '+' : ''}${perLight.toFixed(2)} ms`,
+	);
+	if (harness.errors.length) console.log(`page errors:\n${harness.errors.join('\n')}`);
+} finally {
+	await harness.close();
+}
