@@ -385,3 +385,49 @@ describe('normal lighting', () => {
 		expect(result.image.at(16, 10)).toEqual(result.image.at(20, 36));
 	});
 });
+
+describe('three.js scene features', () => {
+	it("fog: a fogged splat matches three's PointsMaterial under the same fog", async () => {
+		const at = (x, z) => [x, HEIGHT / 2, z];
+		const clouds = (material) => [
+			{
+				positions: [...at(20.5, -1), ...at(60.5, -3), ...at(100.5, -5), ...at(140.5, -8)],
+				...material,
+			},
+		];
+		const scene = (material) => ({
+			width: WIDTH,
+			height: HEIGHT,
+			camera,
+			fog: { color: 0x336699, near: 2, far: 7 },
+			clouds: clouds(material),
+		});
+		const ours = await harness.call(
+			'render',
+			scene({ material: { emissive: 0xffcc00, pointSizeScaleFactor: 9, pointSizeMaxValue: 9 } }),
+		);
+		const three = await harness.call(
+			'render',
+			scene({ pointsMaterial: { color: 0xffcc00, size: 9, sizeAttenuation: false } }),
+		);
+		const [a, b] = [new Pixels(ours.image), new Pixels(three.image)];
+		for (const x of [20, 60, 100, 140]) expect(a.at(x, HEIGHT / 2)).toEqual(b.at(x, HEIGHT / 2));
+		expect(a.at(20, HEIGHT / 2)).not.toEqual(a.at(100, HEIGHT / 2)); // the fog does something
+	});
+
+	it('clipping planes: points on the clipped side are not drawn', async () => {
+		const keepRightOf80 = { clippingPlanes: [[1, 0, 0, -80]] };
+		const result = await harness.call('render', {
+			width: WIDTH,
+			height: HEIGHT,
+			camera,
+			clouds: [
+				splat(slot(1), 15, { emissive: 0xff0000, ...keepRightOf80 }).cloud,
+				splat(slot(3), 15, { emissive: 0x00ff00, ...keepRightOf80 }).cloud,
+			],
+		});
+		const image = new Pixels(result.image);
+		expect(image.at(48, 24).slice(0, 3)).toEqual([0, 0, 0]);
+		expect(image.at(112, 24).slice(0, 3)).toEqual([0, 255, 0]);
+	});
+});

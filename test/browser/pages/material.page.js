@@ -22,13 +22,17 @@ console.warn = (...args) => {
 
 /**
  * @param {object} description
- *   { width, height, pixelRatio?, clearColor?, camera, lights?, ambientLight?, headlight?, clouds }
+ *   { width, height, pixelRatio?, rendererOptions?, clearColor?, camera, fog?, lights?, ambientLight?, headlight?, clouds }
  *   camera: { type: 'orthographic', left, right, top, bottom, near, far, position?, lookAt? }
  *         | { type: 'perspective', fov, near, far, position?, lookAt? }
- *   clouds: [{ positions, colors?, colorItemSize?, normals?, position?, material?, fromX3D?, renderOrder? }]
+ *   clouds: [{ positions, colors?, colorItemSize?, normals?, position?, material? | fromX3D? | pointsMaterial?, renderOrder? }]
  */
 function buildScene(description) {
 	const scene = new THREE.Scene();
+	if (description.fog) {
+		const { color, near, far } = description.fog;
+		scene.fog = new THREE.Fog(color, near, far);
+	}
 	const camera = buildCamera(description.camera, description.width / description.height);
 	scene.add(camera);
 	if (description.ambientLight) {
@@ -99,6 +103,8 @@ function buildPoints(cloud) {
 }
 
 function buildMaterial(cloud) {
+	// three.js's own point material, as a yardstick.
+	if (cloud.pointsMaterial) return new THREE.PointsMaterial(cloud.pointsMaterial);
 	if (cloud.fromX3D) {
 		const [pointProperties, material, texture, options] = cloud.fromX3D;
 		return PointPropertiesMaterial.fromX3D(
@@ -108,7 +114,12 @@ function buildMaterial(cloud) {
 			options,
 		);
 	}
-	const { map, ...parameters } = cloud.material ?? {};
+	const { map, clippingPlanes, ...parameters } = cloud.material ?? {};
+	if (clippingPlanes) {
+		parameters.clippingPlanes = clippingPlanes.map(
+			([x, y, z, constant]) => new THREE.Plane(new THREE.Vector3(x, y, z), constant),
+		);
+	}
 	if (parameters.attenuation) parameters.attenuation = parameters.attenuation.map(Number);
 	for (const key of ['pointSizeScaleFactor', 'pointSizeMinValue', 'pointSizeMaxValue']) {
 		if (key in parameters) parameters[key] = Number(parameters[key]);
@@ -145,13 +156,26 @@ function finiteBoundingSphere(positions) {
 	return box.isEmpty() ? sphere : box.getBoundingSphere(sphere);
 }
 
+const dedicatedRenderers = new Map();
+
+/** The shared harness renderer, or one made for `rendererOptions` (e.g. a logarithmic depth buffer). */
 function prepareRenderer(description) {
-	const renderer = getRenderer({
-		width: description.width,
-		height: description.height,
-		pixelRatio: description.pixelRatio ?? 1,
-	});
+	const { width, height, pixelRatio = 1, rendererOptions } = description;
+	let renderer;
+	if (rendererOptions) {
+		const key = JSON.stringify(rendererOptions);
+		if (!dedicatedRenderers.has(key)) {
+			const options = { antialias: false, preserveDrawingBuffer: true, alpha: false };
+			dedicatedRenderers.set(key, new THREE.WebGLRenderer({ ...options, ...rendererOptions }));
+		}
+		renderer = dedicatedRenderers.get(key);
+		renderer.setPixelRatio(pixelRatio);
+		renderer.setSize(width, height, false);
+	} else {
+		renderer = getRenderer({ width, height, pixelRatio });
+	}
 	renderer.setClearColor(description.clearColor ?? 0x000000, 1);
+	renderer.localClippingEnabled = true;
 	return renderer;
 }
 
