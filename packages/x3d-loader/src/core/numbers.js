@@ -7,27 +7,20 @@ const POW10 = [
 	1e18, 1e19, 1e20, 1e21, 1e22,
 ];
 
-const SPACE = 32;
 const COMMA = 44;
 const PLUS = 43;
 const MINUS = 45;
-const DOT = 46;
-const ZERO = 48;
-const NINE = 57;
-const LOWER_E = 101;
-const UPPER_E = 69;
-
-/** A separator in X3D's XML encoding: white space or commas (X3DOM also writes '[' ']'). */
-function isSeparator(c) {
-	return c === SPACE || c === COMMA || (c >= 9 && c <= 13) || c === 91 || c === 93;
-}
+const DOT_MINUS_ZERO = 46 - 48;
+const CLOSE_BRACKET = 93;
 
 /**
- * Scans the numbers in `text[start, end)` into a typed array.
- * Integers and decimals with ≤ 15 digits and |exponent| ≤ 22 take
- * the exact fast path (one correctly rounded multiply or divide); anything else
- * (long mantissas, hex, NaN, Infinity) goes through Number() on the token.
- * Tokens that are not numbers become NaN and are reported once through `onBadToken`.
+ * Scans the numbers in `text[start, end)` into a typed array. Separators are
+ * white space (any code ≤ 32), commas and X3DOM's '[' ']'.
+ * Decimals without exponent and with ≤ 15 digits take the exact fast path (an
+ * integer mantissa, then one correctly rounded division by a power of ten);
+ * anything else (exponents, long mantissas, hex, NaN, Infinity) goes through
+ * Number() on the token. Tokens that are not numbers become NaN and are
+ * reported once, with their count, through `onBadToken`.
  *
  * @param {string} text
  * @param {number} start
@@ -37,71 +30,61 @@ function isSeparator(c) {
  * @returns {Float32Array | Float64Array | Int32Array}
  */
 export function scanNumbers(text, start, end, ArrayType, onBadToken) {
-	// Every number takes at least two characters with its separator.
-	let capacity = Math.min(Math.max(16, ((end - start) >> 3) + 16), ((end - start + 1) >> 1) + 1);
+	// A guess of one number per 8 characters; the array doubles when it is short.
+	let capacity = Math.max(16, ((end - start) >> 3) + 16);
 	let out = new ArrayType(capacity);
 	let count = 0;
 	let badTokens = 0;
 	let firstBad = -1;
+	// The digit loops below need no bounds checks because the character at `end`
+	// is never a digit. Past the string charCodeAt gives NaN, and NaN >>> 0 is 0,
+	// which looks like a digit: so a value that ends the string gets a sentinel.
+	if (end >= text.length) text += ' ';
 	let i = start;
-	while (i < end) {
+	scan: while (i < end) {
 		let c = text.charCodeAt(i);
-		if (isSeparator(c)) {
-			i++;
-			continue;
+		while (c <= 32 || c === COMMA || c === 91 || c === CLOSE_BRACKET) {
+			if (++i >= end) break scan;
+			c = text.charCodeAt(i);
 		}
-		// The digit loops need no bounds check: the character at `end` is a
-		// closing quote or past the string (NaN), neither of which is a digit.
 		const tokenStart = i;
 		const negative = c === MINUS;
 		if (negative || c === PLUS) c = text.charCodeAt(++i);
 		let mantissa = 0;
 		let digits = 0;
-		let scale = 0;
-		while (c >= ZERO && c <= NINE) {
-			mantissa = mantissa * 10 + (c - ZERO);
+		let d = c - 48;
+		while (d >>> 0 < 10) {
+			mantissa = mantissa * 10 + d;
 			digits++;
-			c = text.charCodeAt(++i);
+			d = text.charCodeAt(++i) - 48;
 		}
-		if (c === DOT) {
-			c = text.charCodeAt(++i);
-			while (c >= ZERO && c <= NINE) {
-				mantissa = mantissa * 10 + (c - ZERO);
-				digits++;
-				scale--;
-				c = text.charCodeAt(++i);
+		let fractionDigits = 0;
+		if (d === DOT_MINUS_ZERO) {
+			d = text.charCodeAt(++i) - 48;
+			const fractionStart = i;
+			while (d >>> 0 < 10) {
+				mantissa = mantissa * 10 + d;
+				d = text.charCodeAt(++i) - 48;
 			}
+			fractionDigits = i - fractionStart;
+			digits += fractionDigits;
 		}
-		let wellFormed = digits > 0;
-		if (wellFormed && (c === LOWER_E || c === UPPER_E)) {
-			c = text.charCodeAt(++i);
-			const expNegative = c === MINUS;
-			if (expNegative || c === PLUS) c = text.charCodeAt(++i);
-			let exponent = 0;
-			let expDigits = 0;
-			while (c >= ZERO && c <= NINE) {
-				if (exponent < 100000) exponent = exponent * 10 + (c - ZERO);
-				expDigits++;
-				c = text.charCodeAt(++i);
-			}
-			wellFormed = expDigits > 0;
-			scale += expNegative ? -exponent : exponent;
-		}
+		c = d + 48;
 		let value;
-		if (wellFormed && (i >= end || isSeparator(c))) {
-			if (digits <= 15 && scale >= -22 && scale <= 22) {
-				value = scale < 0 ? mantissa / POW10[-scale] : mantissa * POW10[scale];
-				if (negative) value = -value;
-			} else {
-				value = Number(text.slice(tokenStart, i));
-			}
+		if (digits > 0 && digits <= 15 && (i >= end || c <= 32 || c === COMMA || c === CLOSE_BRACKET)) {
+			value = fractionDigits === 0 ? mantissa : mantissa / POW10[fractionDigits];
+			if (negative) value = -value;
 		} else {
-			// Not a plain decimal: read to the next separator and let Number() decide (0x1F, NaN, inf).
-			while (i < end && !isSeparator(text.charCodeAt(i))) i++;
+			while (i < end) {
+				const e = text.charCodeAt(i);
+				if (e <= 32 || e === COMMA || e === CLOSE_BRACKET) break;
+				i++;
+			}
 			const token = text.slice(tokenStart, i);
-			value = parseSpecial(token);
-			if (Number.isNaN(value) && !/^[+-]?nan$/i.test(token)) {
-				if (badTokens++ === 0) firstBad = tokenStart;
+			value = Number(token);
+			if (Number.isNaN(value)) {
+				value = parseSpecial(token);
+				if (Number.isNaN(value) && !/^[+-]?nan$/i.test(token) && badTokens++ === 0) firstBad = tokenStart;
 			}
 		}
 		if (count === capacity) {
@@ -114,7 +97,7 @@ export function scanNumbers(text, start, end, ArrayType, onBadToken) {
 	}
 	if (badTokens > 0 && onBadToken) {
 		let tokenEnd = firstBad;
-		while (tokenEnd < end && !isSeparator(text.charCodeAt(tokenEnd))) tokenEnd++;
+		while (tokenEnd < end && text.charCodeAt(tokenEnd) > 32 && text.charCodeAt(tokenEnd) !== COMMA) tokenEnd++;
 		onBadToken(text.slice(firstBad, tokenEnd), firstBad, badTokens);
 	}
 	// Trim: a copy only when the slack is worth giving back.

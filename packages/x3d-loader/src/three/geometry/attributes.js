@@ -1,7 +1,7 @@
 // Reading the property nodes of a geometry (Coordinate, CoordinateDouble,
 // Color, ColorRGBA, Normal, TextureCoordinate) into arrays ready for three.js,
 // with the checks every geometry node needs.
-import { Box3, Matrix4, Sphere, Vector3 } from 'three';
+import { Box3, Matrix4, Sphere } from 'three';
 import { linearColors } from '../color.js';
 
 /**
@@ -73,6 +73,23 @@ export function readColors(node, context) {
 	};
 }
 
+/**
+ * Colours of `node.fields.color` as the file gives them (sRGB, no copy): for
+ * large point clouds, where the shader decodes sRGB instead of the CPU.
+ * @returns {{ colors: Float32Array, components: 3 | 4, count: number, colorNode: object } | null}
+ */
+export function readRawColors(node, context) {
+	const colorNode = node.fields.color;
+	if (!colorNode) return null;
+	if (colorNode.type !== 'Color' && colorNode.type !== 'ColorRGBA') {
+		context.warn(colorNode, `${colorNode.type} cannot give colours to ${node.type}; left out`);
+		return null;
+	}
+	const components = colorNode.type === 'ColorRGBA' ? 4 : 3;
+	const values = colorNode.fields.color;
+	return { colors: values, components, count: values.length / components, colorNode };
+}
+
 /** Normal vectors of `node.fields.normal`, or null. */
 export function readNormals(node, context) {
 	const normalNode = node.fields.normal;
@@ -100,30 +117,49 @@ export function readTexCoords(node, context) {
 /**
  * Sets geometry.boundingBox and boundingSphere from the finite positions only
  * (a NaN point must not make the bounds NaN and get the whole object culled).
+ * Plain loops: this runs over every point of million-point clouds.
  */
 export function setFiniteBounds(geometry, positions) {
-	const box = new Box3();
-	const point = new Vector3();
+	let minX = Infinity;
+	let minY = Infinity;
+	let minZ = Infinity;
+	let maxX = -Infinity;
+	let maxY = -Infinity;
+	let maxZ = -Infinity;
 	for (let i = 0; i < positions.length; i += 3) {
 		const x = positions[i];
 		const y = positions[i + 1];
 		const z = positions[i + 2];
-		if (Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))
-			box.expandByPoint(point.set(x, y, z));
+		// x - x is 0 for finite x and NaN for NaN and ±Infinity.
+		if (x - x + (y - y) + (z - z) !== 0) continue;
+		if (x < minX) minX = x;
+		if (x > maxX) maxX = x;
+		if (y < minY) minY = y;
+		if (y > maxY) maxY = y;
+		if (z < minZ) minZ = z;
+		if (z > maxZ) maxZ = z;
 	}
-	geometry.boundingBox = box;
+	const box = new Box3();
 	const sphere = new Sphere();
-	if (box.isEmpty()) {
+	if (minX === Infinity) {
 		sphere.makeEmpty();
 	} else {
-		box.getCenter(sphere.center);
+		box.min.set(minX, minY, minZ);
+		box.max.set(maxX, maxY, maxZ);
+		const cx = (minX + maxX) / 2;
+		const cy = (minY + maxY) / 2;
+		const cz = (minZ + maxZ) / 2;
 		let maxSq = 0;
 		for (let i = 0; i < positions.length; i += 3) {
-			point.set(positions[i], positions[i + 1], positions[i + 2]);
-			const d = sphere.center.distanceToSquared(point);
-			if (d > maxSq) maxSq = d; // NaN comparisons are false: NaN points are skipped
+			const dx = positions[i] - cx;
+			const dy = positions[i + 1] - cy;
+			const dz = positions[i + 2] - cz;
+			const d = dx * dx + dy * dy + dz * dz;
+			if (d > maxSq) maxSq = d; // NaN comparisons are false: non-finite points are skipped
 		}
+		sphere.center.set(cx, cy, cz);
 		sphere.radius = Math.sqrt(maxSq);
 	}
+	geometry.boundingBox = box;
 	geometry.boundingSphere = sphere;
 }

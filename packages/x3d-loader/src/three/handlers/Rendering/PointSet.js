@@ -1,13 +1,10 @@
 // PointSet: one point per coordinate, coloured by Color/ColorRGBA (per point),
-// with optional normals (X3D 4) for lit points.
-import { BufferGeometry, Float32BufferAttribute } from 'three';
+// with optional normals (X3D 4) for lit points. The parsed arrays are uploaded
+// as they are (no copies; colours stay sRGB and are decoded in the shader), so a
+// million-point cloud costs no CPU pass beyond its bounds.
+import { BufferAttribute, BufferGeometry } from 'three';
 import PointSetType from '../../../core/nodes/Rendering/PointSet.js';
-import {
-	readColors,
-	readCoordinates,
-	readNormals,
-	setFiniteBounds,
-} from '../../geometry/attributes.js';
+import { readCoordinates, readNormals, readRawColors, setFiniteBounds } from '../../geometry/attributes.js';
 
 async function geometry(node, context) {
 	const coords = readCoordinates(node, context);
@@ -17,14 +14,15 @@ async function geometry(node, context) {
 	}
 	if (coords.count === 0) return null;
 	const result = new BufferGeometry();
-	result.setAttribute('position', new Float32BufferAttribute(coords.positions, 3));
+	result.setAttribute('position', new BufferAttribute(coords.positions, 3));
 	const part = { geometry: result, primitive: 'points', matrix: coords.matrix ?? undefined };
-	const colors = readColors(node, context);
+	const colors = readRawColors(node, context);
 	if (colors) {
 		if (colors.count === coords.count) {
-			result.setAttribute('color', new Float32BufferAttribute(colors.colors, colors.components));
+			result.setAttribute('color', new BufferAttribute(colors.colors, colors.components));
 			part.vertexColors = true;
 			part.vertexAlpha = colors.components === 4;
+			part.colorSpace = 'srgb';
 		} else {
 			context.warn(node, `${colors.count} colours for ${coords.count} points; colours left out`, {
 				field: 'color',
@@ -34,7 +32,7 @@ async function geometry(node, context) {
 	const normals = readNormals(node, context);
 	if (normals) {
 		if (normals.count === coords.count) {
-			result.setAttribute('normal', new Float32BufferAttribute(normals.normals, 3));
+			result.setAttribute('normal', new BufferAttribute(normals.normals, 3));
 			part.normals = true;
 		} else {
 			context.warn(node, `${normals.count} normals for ${coords.count} points; normals left out`, {

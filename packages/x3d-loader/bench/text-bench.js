@@ -1,0 +1,45 @@
+// The text path: a 1 M point PointSet .x3d (≈45 MB) from bytes to a drawable
+// three.js scene, in Node. Prints MB/s, the time per stage and peak memory.
+//   node packages/x3d-loader/bench/text-bench.js [--points 1000000] [--runs 5]
+import { parseArgs } from 'node:util';
+import { X3DLoader } from '../src/index.js';
+import { bigPointSetX3D } from './make-big-pointset.js';
+
+const { values } = parseArgs({ options: { points: { type: 'string', default: '1000000' }, runs: { type: 'string', default: '5' } } });
+const points = Number(values.points);
+const runs = Number(values.runs);
+
+const text = bigPointSetX3D(points);
+const bytes = new TextEncoder().encode(text);
+const megabytes = bytes.byteLength / 1e6;
+console.log(`file: ${points.toLocaleString()} points, ${megabytes.toFixed(1)} MB`);
+
+const times = [];
+let result;
+const rssBefore = process.memoryUsage().rss;
+for (let run = 0; run < runs; run++) {
+	const start = performance.now();
+	result = await new X3DLoader().parse(bytes.buffer);
+	times.push(performance.now() - start);
+}
+const peakRss = process.resourceUsage().maxRSS * 1024;
+times.sort((a, b) => a - b);
+const median = times[Math.floor(times.length / 2)];
+console.log(`end to end (bytes → scene), ${runs} runs: median ${median.toFixed(0)} ms = ${(megabytes / (median / 1000)).toFixed(0)} MB/s (best ${(megabytes / (times[0] / 1000)).toFixed(0)} MB/s)`);
+console.log(`points drawn: ${result.stats.points.toLocaleString()}, GPU bytes ${result.stats.gpuBytes.toLocaleString()}`);
+
+// Stages, measured on their own.
+const decodeStart = performance.now();
+const decoded = new TextDecoder().decode(bytes);
+const decodeMs = performance.now() - decodeStart;
+const loader = new X3DLoader();
+const parseStart = performance.now();
+loader.parseDocument(decoded, 'bench.x3d', new (await import('../src/core/diagnostics.js')).Diagnostics());
+const parseMs = performance.now() - parseStart;
+console.log(`stages: UTF-8 decode ${decodeMs.toFixed(0)} ms, parse to node tree ${parseMs.toFixed(0)} ms, build ${(median - decodeMs - parseMs).toFixed(0)} ms`);
+
+const finalArrays = result.stats.gpuBytes;
+console.log(
+	`memory: peak RSS ${(peakRss / 1e6).toFixed(0)} MB (before loading ${(rssBefore / 1e6).toFixed(0)} MB, with the text and its bytes held); ` +
+		`budget 2 × file + final arrays = ${((2 * bytes.byteLength + finalArrays) / 1e6).toFixed(0)} MB over the baseline`,
+);
