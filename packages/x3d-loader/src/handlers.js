@@ -7,3 +7,4 @@ export { navigationGroupHandlers } from './three/handlers/Navigation/grouping.js
 export { shapeHandlers } from './three/handlers/Shape/index.js';
 export { texturingHandlers } from './three/handlers/Texturing/index.js';
 export { renderingHandlers, renderingPropertyHandlers } from './three/handlers/Rendering/index.js';
+export { x3domHandlers } from './three/handlers/X3DOM/index.js';

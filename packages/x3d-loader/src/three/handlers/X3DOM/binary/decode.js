@@ -1,0 +1,136 @@
+// From fetched buffers to three.js attributes, without converting what the GPU
+// can read as it is: 8- and 16-bit integers become normalized attributes (WebGL
+// divides by the same precisionMax X3DOM's shader does), Float32 stays, and one
+// interleaved file becomes one InterleavedBuffer shared by its attributes.
+import { BufferAttribute, InterleavedBuffer, InterleavedBufferAttribute } from 'three';
+import { BinaryDataError } from './errors.js';
+import { formatCount } from './types.js';
+
+/**
+ * A typed array over a whole fetched buffer.
+ * @param {ArrayBuffer} buffer
+ * @param {import('./types.js').BinaryType} type
+ * @param {string} what  e.g. "coord 'a.bin'", for messages
+ */
+export function typedView(buffer, type, what, field) {
+	if (buffer.byteLength % type.bytes !== 0)
+		throw new BinaryDataError(
+			`${what} has ${formatCount(buffer.byteLength)} bytes, not a whole number of ${type.name} values (${type.bytes} bytes each)`,
+			field,
+		);
+	return new type.ArrayType(buffer);
+}
+
+/**
+ * Vertices an attribute of `used` components at `offset` every `stride` values finds in `length` values.
+ */
+export function vertexCountOf(length, { offset, stride, used }) {
+	return length >= offset + used ? Math.floor((length - offset - used) / stride) + 1 : 0;
+}
+
+/**
+ * Per-axis min and max of the x, y, z values of `count` vertices; float vertices
+ * with a NaN or an infinity are skipped (the GPU does not draw them either).
+ * @returns {{ min: number[], max: number[] }} min > max when no vertex counts
+ */
+export function componentBounds(array, { offset, stride }, count) {
+	const min = [Infinity, Infinity, Infinity];
+	const max = [-Infinity, -Infinity, -Infinity];
+	if (!(array instanceof Float32Array || array instanceof Float64Array)) {
+		// Integers are always finite: one tight loop per axis.
+		for (let k = 0; k < 3; k++) {
+			let lo = Infinity;
+			let hi = -Infinity;
+			const end = offset + k + count * stride;
+			for (let i = offset + k; i < end; i += stride) {
+				const v = array[i];
+				if (v < lo) lo = v;
+				if (v > hi) hi = v;
+			}
+			min[k] = lo;
+			max[k] = hi;
+		}
+		return { min, max };
+	}
+	for (let i = 0, j = offset; i < count; i++, j += stride) {
+		const x = array[j];
+		const y = array[j + 1];
+		const z = array[j + 2];
+		if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) continue;
+		if (x < min[0]) min[0] = x;
+		if (y < min[1]) min[1] = y;
+		if (z < min[2]) min[2] = z;
+		if (x > max[0]) max[0] = x;
+		if (y > max[1]) max[1] = y;
+		if (z > max[2]) max[2] = z;
+	}
+	return { min, max };
+}
+
+/** True when component `k` of some vertex is not 0. */
+export function hasNonZero(array, { offset, stride }, count, k) {
+	const end = offset + k + count * stride;
+	for (let i = offset + k; i < end; i += stride) if (array[i] !== 0) return true;
+	return false;
+}
+
+/** A copy of `array` with component `k` of every vertex set to 0. */
+export function withZeroComponent(array, { offset, stride }, count, k) {
+	const copy = array.slice();
+	const end = offset + k + count * stride;
+	for (let i = offset + k; i < end; i += stride) copy[i] = 0;
+	return copy;
+}
+
+/**
+ * A tight Float32 copy: (v − subtract[k]) · multiply per component.
+ * For what the GPU cannot read as it is: Float64, and 32-bit integers (see types.js).
+ */
+export function floatCopy(array, { offset, stride }, count, itemSize, multiply = 1, subtract) {
+	const out = new Float32Array(count * itemSize);
+	for (let i = 0; i < count; i++) {
+		const from = offset + i * stride;
+		for (let k = 0; k < itemSize; k++)
+			out[i * itemSize + k] = (array[from + k] - (subtract ? subtract[k] : 0)) * multiply;
+	}
+	return out;
+}
+
+/**
+ * Makes attributes over typed arrays; views of one array with one stride share
+ * one InterleavedBuffer, so three.js uploads it once.
+ */
+export class AttributeFactory {
+	constructor() {
+		/** @type {Map<ArrayLike<number>, Map<number, InterleavedBuffer>>} */
+		this.interleaved = new Map();
+	}
+
+	/**
+	 * @param {ArrayLike<number> & ArrayBufferView} array
+	 * @param {{ offset: number, stride: number }} layout  in values
+	 * @param {number} itemSize
+	 * @param {boolean} normalized
+	 */
+	attribute(array, { offset, stride }, itemSize, normalized) {
+		if (offset === 0 && stride === itemSize && array.length % itemSize === 0)
+			return new BufferAttribute(array, itemSize, normalized);
+		let byStride = this.interleaved.get(array);
+		if (!byStride) this.interleaved.set(array, (byStride = new Map()));
+		let buffer = byStride.get(stride);
+		if (!buffer) {
+			buffer = new InterleavedBuffer(paddedTo(array, stride), stride);
+			byStride.set(stride, buffer);
+		}
+		return new InterleavedBufferAttribute(buffer, itemSize, offset, normalized);
+	}
+}
+
+// three.js counts an InterleavedBuffer's vertices as length / stride: a file whose
+// last vertex has no trailing padding gets it, in a copy (rare).
+function paddedTo(array, stride) {
+	if (array.length % stride === 0) return array;
+	const padded = new array.constructor(Math.ceil(array.length / stride) * stride);
+	padded.set(array);
+	return padded;
+}
