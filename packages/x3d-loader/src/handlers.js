@@ -8,3 +8,7 @@ export { shapeHandlers } from './three/handlers/Shape/index.js';
 export { texturingHandlers } from './three/handlers/Texturing/index.js';
 export { renderingHandlers, renderingPropertyHandlers } from './three/handlers/Rendering/index.js';
 export { x3domHandlers } from './three/handlers/X3DOM/index.js';
+export { navigationHandlers } from './three/handlers/Navigation/index.js';
+export { lightingHandlers } from './three/handlers/Lighting/index.js';
+export { environmentHandlers } from './three/handlers/EnvironmentalEffects/index.js';
+export { animationHandlers } from './three/handlers/Time/index.js';

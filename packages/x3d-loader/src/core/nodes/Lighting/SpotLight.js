@@ -1,4 +1,5 @@
-// SpotLight (Lighting component): Light from a point in a cone.
+// SpotLight (Lighting component): Light from a point in a cone. Defaults are
+// X3D 4.0's (beamWidth π/4, cutOffAngle π/2); X3D 3 had π/2 and π/4.
 import { defineNode } from '../../node.js';
 
 export default /* @__PURE__ */ defineNode('SpotLight', {
@@ -12,8 +13,8 @@ export default /* @__PURE__ */ defineNode('SpotLight', {
 		shadows: ['SFBool', false],
 		shadowIntensity: ['SFFloat', 1],
 		attenuation: ['SFVec3f', [1, 0, 0]],
-		beamWidth: ['SFFloat', Math.PI / 2],
-		cutOffAngle: ['SFFloat', Math.PI / 4],
+		beamWidth: ['SFFloat', Math.PI / 4],
+		cutOffAngle: ['SFFloat', Math.PI / 2],
 		direction: ['SFVec3f', [0, 0, -1]],
 		location: ['SFVec3f', [0, 0, 0]],
 		radius: ['SFFloat', 100],

@@ -1,0 +1,169 @@
+// ROUTEs → AnimationClips. X3D animates by events: TimeSensor.fraction_changed →
+// Interpolator.set_fraction, Interpolator.value_changed → Node.field. Each
+// TimeSensor becomes one clip of duration cycleInterval (named by its DEF),
+// holding a track for every field its interpolators reach, on every Object3D
+// built for the field's node. Keys, fractions of the cycle, become times
+// key·cycleInterval. Routes that are not such a chain are reported, by ROUTE.
+import { AnimationClip } from 'three';
+import { bindTarget } from './targets.js';
+import { documentOrder } from './scene-graph.js';
+
+/** set_translation, translation_changed and translation all name the field translation (any case). */
+export const eventField = (name) =>
+	name
+		.toLowerCase()
+		.replace(/^set_/, '')
+		.replace(/_changed$/, '');
+
+const NOT_EXECUTED =
+	/Sensor$|^Script$|^(Boolean|Integer)(Filter|Sequencer|Toggle|Trigger)$|Chaser$|Damper$/;
+
+/** The scene's ROUTEs as animation clips in context.shared.animations. */
+export async function buildAnimations(context) {
+	context.routesHandled = true;
+	const { routes, defs } = context.scene;
+	if (routes.length === 0) return;
+	const drivers = new Map(); // interpolator → TimeSensors that drive it
+	const outputs = []; // interpolator → field routes
+	for (const route of routes) {
+		const from = defs.get(route.fromNode);
+		const to = defs.get(route.toNode);
+		if (!from || !to) {
+			warnRoute(context, route, `no node is DEF'd "${from ? route.toNode : route.fromNode}"`);
+			continue;
+		}
+		const fromField = eventField(route.fromField);
+		const toField = eventField(route.toField);
+		const toInterpolator = Boolean(context.handlerOf(to)?.keyframes);
+		if (
+			from.type === 'TimeSensor' &&
+			fromField === 'fraction' &&
+			toInterpolator &&
+			toField === 'fraction'
+		) {
+			if (!drivers.has(to)) drivers.set(to, new Set());
+			drivers.get(to).add(from);
+		} else if (context.handlerOf(from)?.keyframes && fromField === 'value' && !toInterpolator) {
+			outputs.push({ route, interpolator: from, target: to, field: toField });
+		} else {
+			warnRoute(context, route, unsupportedReason(from, fromField, to, toField, toInterpolator));
+		}
+	}
+	const clips = new Map(); // TimeSensor → { tracks, names }
+	const keyframes = new Map();
+	for (const output of outputs) {
+		const { route, interpolator, target } = output;
+		const sensors = drivers.get(interpolator);
+		if (!sensors) {
+			warnRoute(
+				context,
+				route,
+				`${interpolator.label} is not driven by a TimeSensor's fraction_changed; not animated`,
+			);
+			continue;
+		}
+		const binding = bindRoute(context, output);
+		if (typeof binding === 'string') {
+			warnRoute(context, route, binding);
+			continue;
+		}
+		if (!keyframes.has(interpolator))
+			keyframes.set(interpolator, context.handlerOf(interpolator).keyframes(interpolator, context));
+		const frames = keyframes.get(interpolator);
+		if (!frames) continue;
+		const source = { interpolator, warn: (message) => warnRoute(context, route, message) };
+		for (const sensor of sensors) {
+			if (!clips.has(sensor)) clips.set(sensor, { tracks: [], names: new Set() });
+			const clip = clips.get(sensor);
+			for (const track of await binding.tracks(frames, cycleInterval(sensor, context), source)) {
+				if (clip.names.has(track.name)) {
+					warnRoute(
+						context,
+						route,
+						`${target.label}.${output.field} is already animated by ${sensor.label}; this ROUTE is ignored`,
+					);
+					break;
+				}
+				clip.names.add(track.name);
+				clip.tracks.push(track);
+			}
+		}
+	}
+	const order = documentOrder(context);
+	const sensors = [...clips.keys()].sort((a, b) => (order.get(a) ?? 0) - (order.get(b) ?? 0));
+	for (const sensor of sensors) {
+		const clip = new AnimationClip(
+			sensor.def || 'TimeSensor',
+			cycleInterval(sensor, context),
+			clips.get(sensor).tracks,
+		);
+		clip.userData = timeSensorData(sensor, context);
+		context.shared.animations.push(clip);
+	}
+}
+
+/** The target's declared field and a binding for it, or why there is none. */
+function bindRoute(context, { interpolator, target, field }) {
+	if (!target.known) return `${target.type} is not a known node type`;
+	const declared = target.nodeType.field(field);
+	if (!declared) return `${target.type} has no field ${field}`;
+	const valueType = context.handlerOf(interpolator).valueType;
+	if (declared.type !== valueType)
+		return `${interpolator.type} gives ${valueType}, ${target.type}.${declared.name} is ${declared.type}`;
+	return bindTarget(context, target, declared.name);
+}
+
+function unsupportedReason(from, fromField, to, toField, toInterpolator) {
+	if (!from.known) return `${from.type} is not a known node type`;
+	if (NOT_EXECUTED.test(from.type)) return `${from.type} is not executed by this loader`;
+	if (from.type === 'TimeSensor') {
+		if (fromField !== 'fraction')
+			return `TimeSensor.${fromField} is not turned into an animation (only fraction_changed)`;
+		return `TimeSensor.fraction_changed drives interpolators, not ${to.type}.${toField}`;
+	}
+	if (toInterpolator) return `only a TimeSensor's fraction_changed drives ${to.type} here`;
+	if (to.type === 'TimeSensor')
+		return `TimeSensor.${toField} is not set by events here: the app starts the clip`;
+	return `only TimeSensor → interpolator → field chains become animations`;
+}
+
+function warnRoute(context, route, message) {
+	context.warn(
+		null,
+		`ROUTE ${route.fromNode}.${route.fromField} TO ${route.toNode}.${route.toField}: ${message}`,
+		route.source,
+	);
+}
+
+const cycleIntervals = new WeakMap(); // TimeSensor → seconds, checked once
+
+function cycleInterval(sensor, context) {
+	if (!cycleIntervals.has(sensor)) {
+		let value = sensor.fields.cycleInterval;
+		if (!(value > 0)) {
+			context.warn(sensor, `cycleInterval ${value} must be above 0; 1 s used`, {
+				field: 'cycleInterval',
+			});
+			value = 1;
+		}
+		cycleIntervals.set(sensor, value);
+	}
+	return cycleIntervals.get(sensor);
+}
+
+/** What the app needs to play the clip the X3D way (see playX3DAnimations). */
+function timeSensorData(sensor, context) {
+	const f = sensor.fields;
+	return {
+		type: 'TimeSensor',
+		def: sensor.def,
+		description: f.description,
+		cycleInterval: cycleInterval(sensor, context),
+		loop: f.loop,
+		enabled: f.enabled,
+		startTime: f.startTime,
+		stopTime: f.stopTime,
+		pauseTime: f.pauseTime,
+		resumeTime: f.resumeTime,
+	};
+}
