@@ -55,12 +55,17 @@ function referenceParams(material) {
 	};
 }
 
-/** Lights as the reference takes them: eye-space directions (the camera is unrotated) and colour × intensity. */
+/** Lights as the reference takes them: eye space (the camera is unrotated at the origin), colour × intensity. */
 function referenceLights(scene) {
-	const lights = (scene.lights ?? []).map(({ color, intensity, position, target = [0, 0, 0] }) => {
-		const d = position.map((p, i) => p - target[i]);
-		const length = Math.hypot(...d);
-		return { direction: d.map((c) => c / length), color: scaled(linear(color), intensity) };
+	const unit = (v) => v.map((c) => c / Math.hypot(...v));
+	const lights = (scene.lights ?? []).map((light) => {
+		const { type = 'directional', color, intensity, position, target = [0, 0, 0] } = light;
+		const towardsLight = unit(position.map((p, i) => p - target[i]));
+		const rgb = scaled(linear(color), intensity);
+		if (type === 'directional') return { direction: towardsLight, color: rgb };
+		const { distance = 0, decay = 2, angle = Math.PI / 3, penumbra = 0 } = light;
+		const spot = { coneCos: Math.cos(angle), penumbraCos: Math.cos(angle * (1 - penumbra)) };
+		return { type, position, direction: towardsLight, color: rgb, distance, decay, ...spot };
 	});
 	if (scene.headlight) {
 		const { color = 0xffffff, intensity = 1 } = scene.headlight;
@@ -138,7 +143,14 @@ function expectedImage(splats, lightContext, background) {
 			(s.material.vertexColorSpace === 'srgb'
 				? [...s.vertex.color.slice(0, 3).map(srgbToLinear), ...s.vertex.color.slice(3)]
 				: s.vertex.color);
-		const context = { ...lightContext, vertexColor, normal: s.vertex.normal, texture: s.texture };
+		const viewPosition = [s.center[0], HEIGHT - s.center[1], 0];
+		const context = {
+			...lightContext,
+			vertexColor,
+			viewPosition,
+			normal: s.vertex.normal,
+			texture: s.texture,
+		};
 		for (const { x, y, pointCoord } of splatPixels(s.center, s.size)) {
 			const key = y * WIDTH + x;
 			if (params.shape === 'round' && nearDiscEdge(pointCoord, s.size)) {
@@ -350,6 +362,71 @@ describe('sphere lighting', () => {
 		expectMatch(result);
 		// The left half of each splat faces away from both lights: black, not NaN noise.
 		expect(result.image.at(6, 24).slice(0, 3)).toEqual([0, 0, 0]);
+	});
+});
+
+describe('point and spot lights (three.js falloff)', () => {
+	const material = {
+		lighting: 'sphere',
+		shape: 'round',
+		color: 0xd0d0d0,
+		specular: 0x606060,
+		shininess: 0.4,
+	};
+	const lights = [
+		{ type: 'point', color: 0xffddaa, intensity: 600, position: [40, 40, 20], decay: 2 },
+		{
+			type: 'point',
+			color: 0x88aaff,
+			intensity: 3,
+			position: [140, 10, 10],
+			distance: 60,
+			decay: 1,
+		},
+		{
+			type: 'spot',
+			color: 0xffffff,
+			intensity: 2,
+			position: [80, 24, 40],
+			target: [80, 24, 0],
+			angle: 0.7,
+			penumbra: 0.4,
+			decay: 0,
+		},
+		{
+			type: 'spot',
+			color: 0xff0000,
+			intensity: 1,
+			position: [16, 24, 30],
+			target: [16, 24, 0],
+			angle: 0.3,
+			decay: 0,
+		}, // penumbra 0
+	];
+
+	it('light sphere-lit splats, inside and outside the cones and cut-off distances', async () => {
+		expectMatch(
+			await renderAndCompare(
+				[0, 1, 2, 3, 4].map((i) => splat(slot(i), 31, material)),
+				{ lights },
+			),
+		);
+	});
+
+	it('light normal-lit points', async () => {
+		expectMatch(
+			await renderAndCompare(
+				[0, 1, 2, 3, 4].map((i) =>
+					splat(
+						slot(i),
+						31,
+						{ ...material, lighting: 'normals', shape: 'square' },
+						{ normal: [0.2 * (i - 2), 0.3, 1] },
+					),
+				),
+				{ lights },
+			),
+		);
 	});
 });
 

@@ -101,6 +101,19 @@ describe('each feature brings its own code', () => {
 		expect(program.attributes).not.toContain('normal');
 	});
 
+	it('point and spot lights: their loops only when the scene has them', async () => {
+		const withLights = scene({ lighting: 'sphere' });
+		withLights.lights = [
+			...withLights.lights,
+			{ type: 'point', color: 0xffffff, intensity: 1, position: [0, 0, 5] },
+			{ type: 'spot', color: 0xffffff, intensity: 1, position: [0, 0, 5] },
+		];
+		const [directionalOnly, all] = await compiled(scene({ lighting: 'sphere' }), withLights);
+		expect(directionalOnly.fragment).not.toMatch(/pointLights|spotLights/);
+		expect(all.uniforms).toContain('pointLights[0].position');
+		expect(all.uniforms).toContain('spotLights[0].coneCos');
+	});
+
 	it('normal lighting: the normal attribute and the light loop in the vertex stage', async () => {
 		const [program] = await compiled(scene({ lighting: 'normals' }, { normal: [0, 0, 1] }));
 		expect(program.attributes.sort()).toEqual(['normal', 'position']);

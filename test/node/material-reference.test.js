@@ -4,8 +4,11 @@ import {
 	MAX_DISTANCE,
 	attenuatedSize,
 	blendOverSRGB8,
+	coneFalloff,
+	distanceFalloff,
 	encodeSRGB8,
 	fragmentColor,
+	incidentLight,
 	isPointDrawn,
 	linearToSrgb,
 	pointSize,
@@ -279,6 +282,35 @@ describe('lighting', () => {
 		const zero = fragmentColor(params, [0.1, 0.9], { normal: [0, 0, 0], lights: [light] }).rgba;
 		const facing = fragmentColor(params, [0.1, 0.9], { normal: [0, 0, 1], lights: [light] }).rgba;
 		expect(zero).toEqual(facing);
+	});
+});
+
+describe('point and spot lights', () => {
+	it("fall off as three.js's lights do: 1 / d^decay, faded to 0 at the cut-off distance", () => {
+		expect(distanceFalloff(4, 0, 2)).toBe(1 / 16);
+		expect(distanceFalloff(4, 0, 0)).toBe(1); // decay 0: no falloff, and no pow(0, 0) at d = 0
+		expect(distanceFalloff(0, 0, 0)).toBe(1);
+		expect(distanceFalloff(0.01, 0, 2)).toBe(100); // floored at 0.01 like three
+		expect(distanceFalloff(5, 10, 1)).toBeCloseTo((1 / 5) * (1 - 1 / 16) ** 2, 12);
+		expect(distanceFalloff(12, 10, 1)).toBe(0);
+	});
+
+	it('have a smoothstep cone, a step when the penumbra is 0', () => {
+		expect(coneFalloff(0.5, 0.9, 0.95)).toBe(1);
+		expect(coneFalloff(0.5, 0.9, 0.7)).toBeCloseTo(0.5, 12);
+		expect(coneFalloff(0.5, 0.9, 0.4)).toBe(0);
+		expect(coneFalloff(0.8, 0.8, 0.8)).toBe(1);
+		expect(coneFalloff(0.8, 0.8, 0.79)).toBe(0);
+	});
+
+	it('light a point from their position', () => {
+		const point = { type: 'point', position: [0, 3, 4], color: [1, 1, 1], distance: 0, decay: 2 };
+		const { direction, color } = incidentLight(point, [0, 0, 0]);
+		expect(direction).toEqual([0, 0.6, 0.8]);
+		expect(color).toEqual([1 / 25, 1 / 25, 1 / 25]);
+		const spot = { ...point, type: 'spot', direction: [0, 0, 1], coneCos: 0.9, penumbraCos: 0.95 };
+		expect(incidentLight(spot, [0, 0, 0]).color).toEqual([0, 0, 0]); // 0.8 < coneCos
+		expect(incidentLight(point, [0, 3, 4]).direction).toEqual([0, 0, 1]); // light on the point
 	});
 });
 

@@ -142,7 +142,8 @@ export function sampleSprite(texture, pointCoord) {
  * @param {[number, number]} pointCoord gl_PointCoord
  * @param {object} [context] { vertexColor?: [r,g,b(,a)] (linear), texture? (see sampleSprite),
  *   normal?: eye-space normal (lighting 'normals'), viewDirection?: towards the eye (default +z),
- *   lights?: [{ direction, color }] (color = colour × intensity), ambientLight?: [r,g,b] }
+ *   viewPosition?: the point in eye space (for point and spot lights),
+ *   lights?: see incidentLight (color = colour × intensity), ambientLight?: [r,g,b] }
  * @returns {{ discarded: true } | { discarded: false, rgba: number[] }}
  */
 export function fragmentColor(params, pointCoord, context = {}) {
@@ -184,8 +185,8 @@ function surfaceColor(params, pointCoord, context, lit) {
 }
 
 /**
- * X3D's lighting equation for directional lights: emissive + ambient·diffuse·ambientIntensity
- * + Σ lightColour·(diffuse·max(N·L, 0) + specular·max(N·H, 0)^(shininess·128)).
+ * X3D's lighting equation: emissive + ambient·diffuse·ambientIntensity
+ * + Σ light·(diffuse·max(N·L, 0) + specular·max(N·H, 0)^(shininess·128)).
  * The ambient light stands for Σ ambientIntensity_i·colour_i of X3D's lights.
  */
 export function blinnPhong(params, surface, normal, viewDirection, context) {
@@ -194,13 +195,47 @@ export function blinnPhong(params, surface, normal, viewDirection, context) {
 		(k) => params.emissive[k] + ambient[k] * surface[k] * params.ambientIntensity,
 	);
 	for (const light of context.lights ?? []) {
-		const nDotL = Math.max(dot(normal, light.direction), 0);
-		const specular = specularFactor(params.shininess, normal, light.direction, viewDirection);
+		const { direction, color } = incidentLight(light, context.viewPosition ?? [0, 0, 0]);
+		const nDotL = Math.max(dot(normal, direction), 0);
+		const specular = specularFactor(params.shininess, normal, direction, viewDirection);
 		for (let k = 0; k < 3; k++) {
-			rgb[k] += light.color[k] * (surface[k] * nDotL + params.specular[k] * specular);
+			rgb[k] += color[k] * (surface[k] * nDotL + params.specular[k] * specular);
 		}
 	}
 	return rgb;
+}
+
+/**
+ * The direction towards a light and its colour at the point (eye space), with
+ * three.js's falloff for point and spot lights (the point's centre stands for the
+ * whole splat). Lights: { direction, color } (directional), { type: 'point',
+ * position, color, distance, decay }, or { type: 'spot', position, direction,
+ * color, distance, decay, coneCos, penumbraCos } as three.js's uniforms hold them.
+ */
+export function incidentLight(light, viewPosition) {
+	if (!light.type || light.type === 'directional') return light;
+	const toLight = [0, 1, 2].map((k) => light.position[k] - viewPosition[k]);
+	const distance = Math.hypot(...toLight);
+	const direction = distance > 0 ? toLight.map((c) => c / distance) : [0, 0, 1];
+	let falloff = distanceFalloff(distance, light.distance, light.decay);
+	if (light.type === 'spot') {
+		falloff *= coneFalloff(light.coneCos, light.penumbraCos, dot(direction, light.direction));
+	}
+	return { direction, color: light.color.map((c) => c * falloff) };
+}
+
+/** three.js's getDistanceAttenuation; decay 0 means no falloff. */
+export function distanceFalloff(distance, cutoffDistance, decay) {
+	let falloff = 1 / Math.max(decay > 0 ? Math.pow(distance, decay) : 1, 0.01);
+	if (cutoffDistance > 0) falloff *= clamp01(1 - Math.pow(distance / cutoffDistance, 4)) ** 2;
+	return falloff;
+}
+
+/** three.js's smoothstep spot cone, a step when the penumbra is 0. */
+export function coneFalloff(coneCos, penumbraCos, angleCos) {
+	if (!(penumbraCos > coneCos)) return angleCos >= coneCos ? 1 : 0;
+	const t = clamp01((angleCos - coneCos) / (penumbraCos - coneCos));
+	return t * t * (3 - 2 * t);
 }
 
 /**

@@ -41,18 +41,43 @@ export interface SpriteTexture {
 }
 
 export interface DirectionalLightInput {
+	type?: 'directional';
 	/** Towards the light, eye space, unit length. */
 	direction: Vec3;
 	/** Colour × intensity, linear. */
 	color: Vec3;
 }
 
+/** As three.js's pointLights uniforms hold it (eye space). */
+export interface PointLightInput {
+	type: 'point';
+	position: Vec3;
+	color: Vec3;
+	distance: number;
+	decay: number;
+}
+
+/** As three.js's spotLights uniforms hold it (eye space; direction towards the light). */
+export interface SpotLightInput {
+	type: 'spot';
+	position: Vec3;
+	direction: Vec3;
+	color: Vec3;
+	distance: number;
+	decay: number;
+	coneCos: number;
+	penumbraCos: number;
+}
+
+export type LightInput = DirectionalLightInput | PointLightInput | SpotLightInput;
+
 export interface FragmentContext {
 	vertexColor?: Color3Or4;
 	texture?: SpriteTexture;
 	normal?: Vec3;
 	viewDirection?: Vec3;
-	lights?: DirectionalLightInput[];
+	viewPosition?: Vec3;
+	lights?: LightInput[];
 	ambientLight?: Vec3;
 }
 
@@ -90,6 +115,16 @@ export declare function blinnPhong(
 	viewDirection: Vec3,
 	context: FragmentContext,
 ): number[];
+export declare function incidentLight(
+	light: LightInput,
+	viewPosition: Vec3,
+): { direction: Vec3; color: Vec3 };
+export declare function distanceFalloff(
+	distance: number,
+	cutoffDistance: number,
+	decay: number,
+): number;
+export declare function coneFalloff(coneCos: number, penumbraCos: number, angleCos: number): number;
 export declare function specularFactor(
 	shininess: number,
 	normal: Vec3,

@@ -39,12 +39,7 @@ function buildScene(description) {
 		const { color, intensity } = description.ambientLight;
 		scene.add(new THREE.AmbientLight(color, intensity));
 	}
-	for (const light of description.lights ?? []) {
-		const directional = new THREE.DirectionalLight(light.color, light.intensity);
-		directional.position.fromArray(light.position);
-		directional.target.position.fromArray(light.target ?? [0, 0, 0]);
-		scene.add(directional, directional.target);
-	}
+	for (const light of description.lights ?? []) scene.add(...buildLight(light));
 	if (description.headlight) {
 		// The documented headlight: a DirectionalLight riding on the camera, shining along -z.
 		const { color = 0xffffff, intensity = 1 } = description.headlight;
@@ -59,6 +54,28 @@ function buildScene(description) {
 		return points.material;
 	});
 	return { scene, camera, materials };
+}
+
+/** { type?: 'directional' | 'point' | 'spot', color, intensity, position, target?, distance?, decay?, angle?, penumbra? } */
+function buildLight({
+	type = 'directional',
+	color,
+	intensity,
+	position,
+	target = [0, 0, 0],
+	...spot
+}) {
+	const { distance = 0, decay = 2, angle = Math.PI / 3, penumbra = 0 } = spot;
+	const light =
+		type === 'point'
+			? new THREE.PointLight(color, intensity, distance, decay)
+			: type === 'spot'
+				? new THREE.SpotLight(color, intensity, distance, angle, penumbra, decay)
+				: new THREE.DirectionalLight(color, intensity);
+	light.position.fromArray(position);
+	if (!light.target) return [light];
+	light.target.position.fromArray(target);
+	return [light, light.target];
 }
 
 function buildCamera(spec, aspect) {

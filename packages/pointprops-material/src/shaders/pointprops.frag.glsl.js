@@ -38,9 +38,12 @@ uniform float opacity;
 	flat varying vec3 vSpecularLight;
 #endif
 
+#if defined( USE_SPHERE_LIGHTING ) || defined( USE_SPHERE_DEPTH )
+	flat varying vec3 vViewPosition;
+#endif
+
 #ifdef USE_SPHERE_DEPTH
 	uniform mat4 projectionMatrix;
-	flat varying vec3 vViewCenter;
 	flat varying float vSplatRadius;
 #endif
 
@@ -105,7 +108,7 @@ void main() {
 			normal = normalize( normal );
 		#endif
 		vec3 diffuseLight, specularLight;
-		directionalLighting( normal, vViewDirection, diffuseLight, specularLight );
+		pointLighting( normal, vViewDirection, vViewPosition, diffuseLight, specularLight );
 		vec3 outgoingLight = specularLight + diffuseColor.rgb * diffuseLight;
 	#elif defined( USE_NORMAL_LIGHTING )
 		vec3 outgoingLight = vSpecularLight + diffuseColor.rgb * vDiffuseLight;
@@ -116,7 +119,7 @@ void main() {
 	#ifdef USE_SPHERE_DEPTH
 		// The depth of the sphere's front surface under this fragment. Writing
 		// gl_FragDepth turns off early depth testing for the whole draw.
-		vec4 sphereClip = projectionMatrix * vec4( vViewCenter + vSplatRadius * vec3( disc, discHeight ), 1.0 );
+		vec4 sphereClip = projectionMatrix * vec4( vViewPosition + vSplatRadius * vec3( disc, discHeight ), 1.0 );
 		#if defined( USE_LOGARITHMIC_DEPTH_BUFFER )
 			gl_FragDepth = isOrthographic ? 0.5 * sphereClip.z / sphereClip.w + 0.5 : log2( 1.0 + sphereClip.w ) * logDepthBufFC * 0.5;
 		#elif defined( USE_REVERSED_DEPTH_BUFFER )

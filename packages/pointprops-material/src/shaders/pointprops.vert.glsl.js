@@ -30,9 +30,12 @@ uniform vec2 devicePointSizeRange;
 	flat varying vec3 vSpecularLight;
 #endif
 
+#if defined( USE_SPHERE_LIGHTING ) || defined( USE_SPHERE_DEPTH )
+	flat varying vec3 vViewPosition;
+#endif
+
 #ifdef USE_SPHERE_DEPTH
 	uniform float viewportHeight;
-	flat varying vec3 vViewCenter;
 	flat varying float vSplatRadius;
 #endif
 
@@ -95,16 +98,19 @@ void main() {
 		vViewDirection = viewDirection;
 	#endif
 
+	#if defined( USE_SPHERE_LIGHTING ) || defined( USE_SPHERE_DEPTH )
+		vViewPosition = mvPosition.xyz;
+	#endif
+
 	#ifdef USE_NORMAL_LIGHTING
 		vec3 viewNormal = normalMatrix * normal;
 		float normalLength2 = dot( viewNormal, viewNormal );
 		// A zero normal faces the viewer rather than becoming NaN.
 		viewNormal = normalLength2 > 1e-38 ? viewNormal * inversesqrt( normalLength2 ) : viewDirection;
-		directionalLighting( viewNormal, viewDirection, vDiffuseLight, vSpecularLight );
+		pointLighting( viewNormal, viewDirection, mvPosition.xyz, vDiffuseLight, vSpecularLight );
 	#endif
 
 	#ifdef USE_SPHERE_DEPTH
-		vViewCenter = mvPosition.xyz;
 		// Half the splat's size times one pixel's eye-space height at this depth.
 		vSplatRadius = gl_PointSize * gl_Position.w / ( viewportHeight * projectionMatrix[ 1 ][ 1 ] );
 	#endif

@@ -1,10 +1,12 @@
-// X3D's lighting equation (ISO/IEC 19775-1, 17.2.2.4) for three.js's directional
-// lights, split so that a splat's colour is  specularLight + surface * diffuseLight:
-//   diffuseLight  = ambientLightColor * ambientIntensity + sum_i colour_i * max( N.L_i, 0 )
-//   specularLight = emissive + sum_i colour_i * specular * max( N.H_i, 0 )^( shininess * 128 )
-// three.js puts colour * intensity in directionalLights[ i ].color and the light
-// direction (towards the light, eye space) in .direction. X3D's per-light
-// ambientIntensity has no three.js uniform: ambientLightColor (the scene's
+// X3D's lighting equation (ISO/IEC 19775-1, 17.2.2.4) for three.js's directional,
+// point and spot lights, split so that a splat's colour is
+//   specularLight + surface * diffuseLight, where
+//   diffuseLight  = ambientLightColor * ambientIntensity + sum_i light_i * max( N.L_i, 0 )
+//   specularLight = emissive + sum_i light_i * specular * max( N.H_i, 0 )^( shininess * 128 )
+// light_i is three's colour * intensity, times three's distance and cone falloff for
+// point and spot lights (X3D's own attenuation and beamWidth have no three.js
+// uniforms). Directions are in eye space, towards the light. X3D's per-light
+// ambientIntensity has no uniform either: ambientLightColor (the scene's
 // AmbientLights) stands for the sum of ambientIntensity_i * colour_i.
 export default /* glsl */ `
 uniform vec3 emissive;
@@ -21,6 +23,54 @@ uniform vec3 ambientLightColor;
 	uniform DirectionalLight directionalLights[ NUM_DIR_LIGHTS ];
 #endif
 
+#if NUM_POINT_LIGHTS > 0
+	struct PointLight {
+		vec3 position;
+		vec3 color;
+		float distance;
+		float decay;
+	};
+	uniform PointLight pointLights[ NUM_POINT_LIGHTS ];
+#endif
+
+#if NUM_SPOT_LIGHTS > 0
+	struct SpotLight {
+		vec3 position;
+		vec3 direction;
+		vec3 color;
+		float distance;
+		float decay;
+		float coneCos;
+		float penumbraCos;
+	};
+	uniform SpotLight spotLights[ NUM_SPOT_LIGHTS ];
+#endif
+
+#if NUM_POINT_LIGHTS > 0 || NUM_SPOT_LIGHTS > 0
+	// three.js's getDistanceAttenuation (lights_pars_begin).
+	// Decay 0 is no falloff (pow( 0, 0 ) is undefined).
+	float distanceFalloff( float lightDistance, float cutoffDistance, float decayExponent ) {
+		float falloff = 1.0 / max( decayExponent > 0.0 ? pow( lightDistance, decayExponent ) : 1.0, 0.01 );
+		if ( cutoffDistance > 0.0 ) {
+			float fade = clamp( 1.0 - pow( lightDistance / cutoffDistance, 4.0 ), 0.0, 1.0 );
+			falloff *= fade * fade;
+		}
+		return falloff;
+	}
+
+	// three.js's smoothstep cone; a step for penumbra 0, where smoothstep's edges meet.
+	float coneFalloff( float coneCos, float penumbraCos, float angleCos ) {
+		return penumbraCos > coneCos ? smoothstep( coneCos, penumbraCos, angleCos ) : step( coneCos, angleCos );
+	}
+
+	// Unit vector towards a light at lightPosition; +z when the light sits on the point.
+	vec3 directionTo( vec3 lightPosition, vec3 viewPosition, out float lightDistance ) {
+		vec3 toLight = lightPosition - viewPosition;
+		lightDistance = length( toLight );
+		return lightDistance > 0.0 ? toLight / lightDistance : vec3( 0.0, 0.0, 1.0 );
+	}
+#endif
+
 // max( N.H, 0 )^( shininess * 128 ); pow( 0, 0 ) is undefined in GLSL, so shininess 0
 // gives 1, and L = -V (no half vector) gives 0.
 float specularFactor( vec3 N, vec3 L, vec3 V ) {
@@ -32,17 +82,37 @@ float specularFactor( vec3 N, vec3 L, vec3 V ) {
 	return NdotH > 0.0 ? pow( NdotH, shininess * 128.0 ) : 0.0;
 }
 
-void directionalLighting( vec3 N, vec3 V, out vec3 diffuseLight, out vec3 specularLight ) {
+void addLight( vec3 N, vec3 V, vec3 L, vec3 lightColor, bool hasSpecular, inout vec3 diffuseLight, inout vec3 specularLight ) {
+	diffuseLight += lightColor * max( dot( N, L ), 0.0 );
+	if ( hasSpecular ) specularLight += lightColor * specular * specularFactor( N, L, V );
+}
+
+// N: unit normal; V: unit vector towards the eye; viewPosition: the point, eye space.
+void pointLighting( vec3 N, vec3 V, vec3 viewPosition, out vec3 diffuseLight, out vec3 specularLight ) {
 	diffuseLight = ambientLightColor * ambientIntensity;
 	specularLight = emissive;
 	// X3D's default specularColor is black: skip the pow() then (a uniform, so coherent).
 	bool hasSpecular = any( greaterThan( specular, vec3( 0.0 ) ) );
 	#if NUM_DIR_LIGHTS > 0
 		for ( int i = 0; i < NUM_DIR_LIGHTS; i ++ ) {
-			vec3 L = directionalLights[ i ].direction;
-			vec3 lightColor = directionalLights[ i ].color;
-			diffuseLight += lightColor * max( dot( N, L ), 0.0 );
-			if ( hasSpecular ) specularLight += lightColor * specular * specularFactor( N, L, V );
+			addLight( N, V, directionalLights[ i ].direction, directionalLights[ i ].color, hasSpecular, diffuseLight, specularLight );
+		}
+	#endif
+	#if NUM_POINT_LIGHTS > 0
+		for ( int i = 0; i < NUM_POINT_LIGHTS; i ++ ) {
+			float lightDistance;
+			vec3 L = directionTo( pointLights[ i ].position, viewPosition, lightDistance );
+			vec3 lightColor = pointLights[ i ].color * distanceFalloff( lightDistance, pointLights[ i ].distance, pointLights[ i ].decay );
+			addLight( N, V, L, lightColor, hasSpecular, diffuseLight, specularLight );
+		}
+	#endif
+	#if NUM_SPOT_LIGHTS > 0
+		for ( int i = 0; i < NUM_SPOT_LIGHTS; i ++ ) {
+			float lightDistance;
+			vec3 L = directionTo( spotLights[ i ].position, viewPosition, lightDistance );
+			float cone = coneFalloff( spotLights[ i ].coneCos, spotLights[ i ].penumbraCos, dot( L, spotLights[ i ].direction ) );
+			vec3 lightColor = spotLights[ i ].color * cone * distanceFalloff( lightDistance, spotLights[ i ].distance, spotLights[ i ].decay );
+			addLight( N, V, L, lightColor, hasSpecular, diffuseLight, specularLight );
 		}
 	#endif
 }
