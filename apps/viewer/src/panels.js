@@ -1,0 +1,75 @@
+// The page around the canvas: an info line (what is shown, result.stats), a
+// collapsible list of the loading warnings, and errors, which never leave the
+// page blank: the last scene stays and the message says what went wrong.
+import { formatDiagnostic } from '@pointprops/x3d-loader';
+import { displayURL } from './loading.js';
+
+export class StatusPanels {
+	constructor() {
+		this.info = document.getElementById('info');
+		this.warnings = document.getElementById('warnings');
+		this.error = document.getElementById('error');
+	}
+
+	loading(name) {
+		this.info.textContent = `Loading ${name}…`;
+		this.error.hidden = true;
+	}
+
+	/** @param {{ result: import('@pointprops/x3d-loader').X3DResult, name: string }} loaded */
+	showResult({ result, name }) {
+		const { points, triangles, lines, drawCalls, gpuBytes } = result.stats;
+		const counts = [
+			`${count(points)} points`,
+			`${count(triangles)} triangles`,
+			lines ? `${count(lines)} lines` : '',
+			`${count(drawCalls)} draw calls`,
+			`${bytes(gpuBytes)} on the GPU`,
+		].filter(Boolean);
+		const title = result.scene.name
+			? `${result.scene.name} (${displayURL(name)})`
+			: displayURL(name);
+		this.info.textContent = `${title}: ${counts.join(' · ')}`;
+		this.#showWarnings(result.warnings);
+	}
+
+	showError(name, error) {
+		const message = error?.diagnostic
+			? formatDiagnostic(located(error.diagnostic))
+			: String(error?.message ?? error);
+		this.error.querySelector('.message').textContent =
+			`${name ? `${displayURL(name)}: ` : ''}${message}`;
+		this.error.hidden = false;
+		this.info.textContent = `Could not load ${displayURL(name)}`;
+	}
+
+	#showWarnings(diagnostics) {
+		const list = this.warnings.querySelector('ol');
+		list.replaceChildren();
+		for (const diagnostic of diagnostics) {
+			const text = formatDiagnostic(located(diagnostic));
+			(diagnostic.severity === 'error' ? console.error : console.warn)(text);
+			const item = document.createElement('li');
+			item.className = diagnostic.severity;
+			item.textContent = text;
+			list.append(item);
+		}
+		const errors = diagnostics.filter((d) => d.severity === 'error').length;
+		this.warnings.querySelector('summary').textContent =
+			`${diagnostics.length} loading warning${diagnostics.length === 1 ? '' : 's'}` +
+			(errors ? ` (${errors} error${errors === 1 ? '' : 's'})` : '');
+		this.warnings.hidden = diagnostics.length === 0;
+	}
+}
+
+function located(diagnostic) {
+	return { ...diagnostic, url: displayURL(diagnostic.url ?? '') };
+}
+
+function bytes(n) {
+	return n < 2 ** 20 ? `${(n / 2 ** 10).toFixed(1)} KB` : `${(n / 2 ** 20).toFixed(1)} MB`;
+}
+
+function count(n) {
+	return n.toLocaleString('en-US');
+}

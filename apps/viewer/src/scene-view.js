@@ -1,0 +1,232 @@
+// The rendered view: renderer, one camera the user drives (OrbitControls), the
+// loaded X3D scene, its animations, the bound Viewpoint, the headlight and the
+// stats.js panels. The X3D Viewpoints stay in the scene graph (animations move
+// them); the view camera copies the bound one whenever it moves.
+import {
+	AnimationMixer,
+	Box3,
+	Color,
+	DirectionalLight,
+	Matrix4,
+	PerspectiveCamera,
+	Quaternion,
+	Scene,
+	Sphere,
+	Timer,
+	Vector3,
+	WebGLRenderer,
+} from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import Stats from 'stats.js';
+import { viewpointFov } from './viewpoints.js';
+
+const X3D_BLACK = new Color(0x000000); // X3D's background without a Background node
+
+const _position = new Vector3();
+const _quaternion = new Quaternion();
+const _scale = new Vector3();
+const _forward = new Vector3();
+const _toCenter = new Vector3();
+const _box = new Box3();
+
+export class SceneView {
+	/** @param {HTMLElement} container  the canvas fills it */
+	constructor(container) {
+		this.container = container;
+		this.renderer = new WebGLRenderer({ antialias: true });
+		this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+		container.append(this.renderer.domElement);
+
+		this.scene = new Scene();
+		this.camera = new PerspectiveCamera(45, 1, 0.1, 1000);
+		this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+		this.controls.enableDamping = true;
+		/** Bounding sphere of what is drawn: near/far planes and framing. */
+		this.bounds = new Sphere(new Vector3(), 1);
+
+		/** @type {import('@pointprops/x3d-loader').X3DResult | null} */
+		this.result = null;
+		/** @type {import('three').Camera | null} the bound X3D Viewpoint, or null when framing all */
+		this.viewpoint = null;
+		this.headlight = null;
+		this.mixer = null;
+		this.playing = true;
+		this.timer = new Timer();
+		this.lastViewpointMatrix = new Matrix4();
+
+		this.stats = [0, 1].map((panel) => {
+			const stats = new Stats();
+			stats.showPanel(panel); // FPS, MS
+			stats.dom.style.cssText = 'position:relative;cursor:pointer;opacity:0.9';
+			return stats;
+		});
+		const statsBox = document.createElement('div');
+		statsBox.className = 'stats';
+		statsBox.append(...this.stats.map((stats) => stats.dom));
+		container.append(statsBox);
+
+		new ResizeObserver(() => this.resize()).observe(container);
+		this.resize();
+		this.renderer.setAnimationLoop((time) => this.frame(time));
+	}
+
+	/** Shows a loaded scene in place of the previous one, which is disposed of. */
+	show(result) {
+		this.clear();
+		this.result = result;
+		this.scene = result.scene;
+		this.scene.add(this.camera);
+		this.headlight = result.attachHeadlight(this.camera) ?? switchedOffHeadlight(this.camera);
+		this.scene.background ??= X3D_BLACK.clone();
+
+		_box.setFromObject(this.scene, false);
+		if (_box.isEmpty()) this.bounds.set(new Vector3(), 1);
+		else _box.getBoundingSphere(this.bounds);
+		this.bounds.radius = Math.max(this.bounds.radius, 1e-6);
+
+		this.mixer = result.animations.length ? new AnimationMixer(this.scene) : null;
+		for (const clip of result.animations) this.mixer.clipAction(clip).play();
+		this.bindViewpoint(result.cameras.length ? 0 : -1);
+	}
+
+	/** Makes Viewpoint `index` of result.cameras the view; -1 frames the whole scene. */
+	bindViewpoint(index) {
+		const viewpoint = this.result?.cameras[index] ?? null;
+		this.viewpoint = viewpoint;
+		if (viewpoint) {
+			viewpoint.updateWorldMatrix(true, false);
+			this.lastViewpointMatrix.copy(viewpoint.matrixWorld);
+			this.#moveTo(viewpoint);
+		} else {
+			this.#frameAll();
+		}
+	}
+
+	setPlaying(playing) {
+		this.playing = playing;
+	}
+
+	setPixelRatio(ratio) {
+		this.renderer.setPixelRatio(ratio);
+		this.resize();
+	}
+
+	resize() {
+		const width = Math.max(1, this.container.clientWidth);
+		const height = Math.max(1, this.container.clientHeight);
+		this.renderer.setSize(width, height);
+		this.camera.aspect = width / height;
+		this.#updateFov();
+		this.camera.updateProjectionMatrix();
+	}
+
+	/** Renders now (the animation loop also does, every frame). */
+	render() {
+		this.#fitClippingPlanes();
+		this.renderer.render(this.scene, this.camera);
+	}
+
+	frame(time) {
+		for (const stats of this.stats) stats.begin();
+		this.timer.update(time);
+		if (this.mixer && this.playing) this.mixer.update(this.timer.getDelta());
+		this.#followViewpoint();
+		this.controls.update(this.timer.getDelta());
+		this.render();
+		for (const stats of this.stats) stats.end();
+	}
+
+	/** Releases the GPU resources of the shown scene. */
+	clear() {
+		this.mixer?.stopAllAction();
+		this.mixer = null;
+		this.scene.traverse((object) => {
+			object.geometry?.dispose();
+			for (const material of [object.material ?? []].flat()) {
+				for (const value of [
+					...Object.values(material),
+					...Object.values(material.uniforms ?? {}).map((uniform) => uniform.value),
+				])
+					if (value?.isTexture) value.dispose();
+				material.dispose();
+			}
+		});
+		this.camera.removeFromParent();
+		if (this.headlight) {
+			this.camera.remove(this.headlight, this.headlight.target);
+			this.headlight.dispose();
+		}
+		this.headlight = null;
+		this.viewpoint = null;
+		this.result = null;
+		this.scene = new Scene();
+	}
+
+	// An animated Viewpoint (the thesis's camera flight) carries the view with it.
+	#followViewpoint() {
+		const viewpoint = this.viewpoint;
+		if (!viewpoint) return;
+		viewpoint.updateWorldMatrix(true, false);
+		if (viewpoint.matrixWorld.equals(this.lastViewpointMatrix)) return;
+		this.lastViewpointMatrix.copy(viewpoint.matrixWorld);
+		this.#moveTo(viewpoint);
+	}
+
+	#moveTo(viewpoint) {
+		viewpoint.matrixWorld.decompose(_position, _quaternion, _scale);
+		this.camera.position.copy(_position);
+		this.camera.quaternion.copy(_quaternion);
+		this.#updateFov();
+		this.camera.updateProjectionMatrix();
+		// Orbit about the point of the view line nearest the scene's centre.
+		_forward.set(0, 0, -1).applyQuaternion(_quaternion);
+		const along = _forward.dot(_toCenter.subVectors(this.bounds.center, _position));
+		const distance = along > 0 ? along : this.bounds.radius;
+		this.controls.target.copy(_position).addScaledVector(_forward, distance);
+		this.controls.update();
+	}
+
+	// X3D's default view: along −Z, the whole scene in sight.
+	#frameAll() {
+		this.camera.fov = 45;
+		this.camera.updateProjectionMatrix();
+		const halfFov = (Math.min(this.camera.fov, this.#horizontalFov()) * Math.PI) / 360;
+		const distance = this.bounds.radius / Math.sin(halfFov);
+		this.controls.target.copy(this.bounds.center);
+		this.camera.position.copy(this.bounds.center).add(new Vector3(0, 0, distance));
+		this.camera.quaternion.identity();
+		this.controls.update();
+	}
+
+	#horizontalFov() {
+		const tan = Math.tan((this.camera.fov * Math.PI) / 360) * this.camera.aspect;
+		return (Math.atan(tan) * 360) / Math.PI;
+	}
+
+	#updateFov() {
+		if (this.viewpoint) this.camera.fov = viewpointFov(this.viewpoint, this.camera.aspect);
+	}
+
+	// Near and far planes that hold the scene's bounds, wherever the user has flown.
+	#fitClippingPlanes() {
+		const { center, radius } = this.bounds;
+		const distance = this.camera.position.distanceTo(center);
+		const far = (distance + radius) * 1.01;
+		const near = Math.max(distance - radius, far * 1e-4) * 0.99;
+		if (near === this.camera.near && far === this.camera.far) return;
+		this.camera.near = near;
+		this.camera.far = far;
+		this.camera.updateProjectionMatrix();
+	}
+}
+
+// The headlight a NavigationInfo switched off, for the GUI to switch on: X3D's
+// intensity 1 along the view (π in three.js's units, as the loader's own).
+function switchedOffHeadlight(camera) {
+	const light = new DirectionalLight(0xffffff, Math.PI);
+	light.name = 'X3D headlight';
+	light.visible = false;
+	light.target.position.set(0, 0, -1);
+	camera.add(light, light.target);
+	return light;
+}
