@@ -26,6 +26,8 @@ export { X3DLoaderBase } from './X3DLoader.js';
 export { BuildContext } from './three/BuildContext.js';
 export { computeStats } from './three/stats.js';
 export { colorFromX3D, linearColors, srgbToLinear } from './three/color.js';
+export { applyViewpointAspect } from './three/handlers/Navigation/Viewpoint.js';
+export { playX3DAnimations } from './three/animation/play.js';
 export * from './handlers.js';
 export {
 	parseX3D,
