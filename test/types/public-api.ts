@@ -1,9 +1,4 @@
 // Compiled by `pnpm typecheck` (tsc): the packages' declarations must resolve and type-check.
-import { REVISION as loaderRevision } from '@pointprops/x3d-loader';
-import { REVISION as materialRevision } from '@pointprops/pointprops-material';
-
-const revisions: string[] = [loaderRevision, materialRevision];
-export default revisions;
 
 // @pointprops/pointprops-material: the constructor, properties, fromX3D contract and the reference.
 import { DataTexture, Points, BufferGeometry } from 'three';

@@ -1,1 +1,185 @@
-export declare const REVISION: string;
+import {
+	AnimationClip,
+	BufferGeometry,
+	Camera,
+	Color,
+	DirectionalLight,
+	Group,
+	Light,
+	Loader,
+	LoadingManager,
+	Matrix4,
+	Object3D,
+	Scene,
+	Texture,
+} from 'three';
+import type { Diagnostic, Diagnostics, NodeType, X3DDocument, X3DNode, X3DScene } from './core.js';
+
+export * from './core.js';
+
+/** What a geometry handler gives the Shape: one drawable part of a geometry node. */
+export interface GeometryPart {
+	geometry: BufferGeometry;
+	/** Lines are drawn as LineSegments. */
+	primitive: 'points' | 'lines' | 'triangles';
+	vertexColors?: boolean;
+	vertexAlpha?: boolean;
+	/** Encoding of the colour attribute: 'srgb' when file bytes are uploaded as they are. */
+	colorSpace?: 'linear' | 'srgb';
+	/** The geometry has a normal attribute meant for lighting. */
+	normals?: boolean;
+	/** Back faces may be culled (default true). */
+	solid?: boolean;
+	/** False when the node asks for no lighting (BinaryGeometry lit="false"). */
+	lit?: boolean;
+	/** Local matrix of the drawn object (BinaryGeometry's dequantisation, CoordinateDouble's offset). */
+	matrix?: Matrix4;
+}
+
+/** How one X3D node type becomes three.js objects. */
+export interface NodeHandler {
+	type: NodeType;
+	/** Child nodes (groups, Shape, lights, viewpoints): an Object3D. */
+	build?(node: X3DNode, context: BuildContext): Promise<Object3D | null>;
+	/** Geometry nodes: one or more parts. */
+	geometry?(node: X3DNode, context: BuildContext): Promise<GeometryPart | GeometryPart[] | null>;
+	/** Texture nodes. */
+	texture?(node: X3DNode, context: BuildContext): Promise<Texture | null>;
+	/** A scene-wide pass after the tree is built (ROUTEs → AnimationClips). */
+	afterBuild?(context: BuildContext): Promise<void> | void;
+}
+
+export interface SharedBuildState {
+	cameras: Camera[];
+	lights: Light[];
+	animations: AnimationClip[];
+	backgrounds: X3DBackground[];
+	navigationInfos: X3DNavigationInfo[];
+	worldInfo: { title: string; info: string[] } | null;
+	[key: string]: unknown;
+}
+
+/** The state of one build; handlers ask it for child objects, geometry, textures and files. */
+export class BuildContext {
+	loader: X3DLoaderBase;
+	manager: LoadingManager;
+	options: X3DLoaderOptions;
+	diagnostics: Diagnostics;
+	scene: X3DScene;
+	baseURL: string;
+	shared: SharedBuildState;
+	handlerOf(node: X3DNode): NodeHandler | undefined;
+	warn(node: X3DNode | null, message: string, where?: Partial<Diagnostic>): Diagnostic;
+	error(node: X3DNode | null, message: string, where?: Partial<Diagnostic>): Diagnostic;
+	/** The Object3D of a child node: built once, cloned (sharing geometry and materials) for USEs. */
+	object(node: X3DNode): Promise<Object3D | null>;
+	addChildren<T extends Object3D>(parent: T, nodes: X3DNode[]): Promise<T>;
+	geometry(node: X3DNode): Promise<GeometryPart[] | null>;
+	texture(node: X3DNode): Promise<Texture | null>;
+	memo<T>(key: unknown, make: () => T): T;
+	resolveURL(url: string): string;
+	loadFile(
+		urls: string[],
+		node: X3DNode,
+		options?: { responseType?: 'arraybuffer' | 'text'; field?: string; quiet?: boolean },
+	): Promise<{ data: ArrayBuffer | string; url: string } | null>;
+	loadTexture(urls: string[], node: X3DNode): Promise<Texture | null>;
+	instancesOf(node: X3DNode): Object3D[];
+}
+
+export interface X3DLoaderOptions {
+	/** Warnings become errors. */
+	strict: boolean;
+	/** Read every <x3d> element of a page, not only the first. */
+	allScenes: boolean;
+	/** Lighting of points: 'unlit' (X3D's rule for points without normals), 'sphere' (lit splats) or 'normals'. */
+	pointLighting?: 'unlit' | 'sphere' | 'normals';
+	/** Keep CPU copies of binary buffers after upload (for raycasting). */
+	keepBinaryData: boolean;
+	/** Called for every warning as it happens. */
+	onWarning?: (diagnostic: Diagnostic) => void;
+	[option: string]: unknown;
+}
+
+export interface X3DBackground {
+	color?: Color;
+	[key: string]: unknown;
+}
+
+export interface X3DNavigationInfo {
+	headlight: boolean;
+	type?: string[];
+	speed?: number;
+	[key: string]: unknown;
+}
+
+export interface X3DStats {
+	shapes: number;
+	points: number;
+	triangles: number;
+	lines: number;
+	drawCalls: number;
+	geometries: number;
+	textures: number;
+	/** Bytes of the vertex buffers, indices and textures the scene uploads. */
+	gpuBytes: number;
+}
+
+export interface X3DResult {
+	scene: Scene;
+	/** Viewpoints in file order: the first bound one first. */
+	cameras: Camera[];
+	/** One clip per TimeSensor with routed interpolators. */
+	animations: AnimationClip[];
+	lights: Light[];
+	background: X3DBackground | null;
+	navigationInfo: X3DNavigationInfo | null;
+	/** Every node or field ignored or repaired, with file, line, column and node path. */
+	warnings: Diagnostic[];
+	metadata: Record<string, unknown>;
+	stats: X3DStats;
+	/** Adds X3D's headlight to a camera (when NavigationInfo.headlight is on, the default); returns it or null. */
+	attachHeadlight(camera: Camera): DirectionalLight | null;
+}
+
+/** The loader without node handlers: register the components a scene needs. */
+export class X3DLoaderBase extends Loader<X3DResult> {
+	constructor(manager?: LoadingManager);
+	handlers: Map<string, NodeHandler>;
+	options: X3DLoaderOptions;
+	register(...handlers: Array<NodeHandler | NodeHandler[]>): this;
+	unregister(typeName: string): this;
+	handlerOf(typeName: string): NodeHandler | undefined;
+	setOptions(options: Partial<X3DLoaderOptions>): this;
+	setTextureLoader(loader: { loadAsync(url: string): Promise<Texture | ImageBitmap> }): this;
+	load(
+		url: string,
+		onLoad: (result: X3DResult) => void,
+		onProgress?: (event: ProgressEvent) => void,
+		onError?: (error: unknown) => void,
+	): void;
+	loadAsync(url: string, onProgress?: (event: ProgressEvent) => void): Promise<X3DResult>;
+	/** Parses X3D text or bytes (UTF-8, optionally gzipped); external resources load asynchronously. */
+	parse(data: string | ArrayBuffer | Uint8Array, path?: string, url?: string): Promise<X3DResult>;
+	parseDocument(text: string, url: string, diagnostics: Diagnostics): X3DDocument;
+	buildScene(context: BuildContext): Promise<Group>;
+}
+
+/** The loader with every supported node type registered. */
+export class X3DLoader extends X3DLoaderBase {}
+
+export const allHandlers: NodeHandler[];
+export const coreHandlers: NodeHandler[];
+export const groupingHandlers: NodeHandler[];
+export const networkingHandlers: NodeHandler[];
+export const navigationGroupHandlers: NodeHandler[];
+export const shapeHandlers: NodeHandler[];
+export const texturingHandlers: NodeHandler[];
+export const renderingHandlers: NodeHandler[];
+export const renderingPropertyHandlers: NodeHandler[];
+
+export function computeStats(root: Object3D): X3DStats;
+/** An X3D sRGB colour as a three.js Color in the linear working space. */
+export function colorFromX3D(rgb: ArrayLike<number>): Color;
+export function linearColors(colors: ArrayLike<number>, components: 3 | 4): Float32Array;
+export function srgbToLinear(c: number): number;

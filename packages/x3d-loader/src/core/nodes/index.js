@@ -25,7 +25,7 @@ import { lightingNodes } from './Lighting/index.js';
 import { environmentalEffectsNodes } from './EnvironmentalEffects/index.js';
 import { timeNodes } from './Time/index.js';
 import { interpolationNodes } from './Interpolation/index.js';
-import { x3DOMNodes } from './X3DOM/index.js';
+import { x3domNodes } from './X3DOM/index.js';
 
 export const allNodeTypes = [
 	...coreNodes,
@@ -40,5 +40,5 @@ export const allNodeTypes = [
 	...environmentalEffectsNodes,
 	...timeNodes,
 	...interpolationNodes,
-	...x3DOMNodes,
+	...x3domNodes,
 ];

@@ -2,4 +2,4 @@
 import BinaryGeometry from './BinaryGeometry.js';
 
 export { BinaryGeometry };
-export const x3DOMNodes = [BinaryGeometry];
+export const x3domNodes = [BinaryGeometry];
