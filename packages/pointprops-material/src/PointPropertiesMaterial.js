@@ -9,8 +9,9 @@ import {
 } from 'three';
 import vertexShader from './shaders/pointprops.vert.glsl.js';
 import fragmentShader from './shaders/pointprops.frag.glsl.js';
+import { MIN_DENOMINATOR } from './shaders/pointprops_common.glsl.js';
 import {
-	COLOR_MODE_DEFINES,
+	COLOR_MODES,
 	DEPTH_MODES,
 	LIGHTING_MODES,
 	SHAPES,
@@ -22,18 +23,15 @@ import {
 import { devicePointSizeRange } from './device-range.js';
 import { x3dMaterialParameters } from './x3d.js';
 
-const COLOR_MODES = Object.keys(COLOR_MODE_DEFINES);
-const MIN_DENOMINATOR = 1e-30; // as in the shader and reference.js
-
-/** Number-valued properties and the uniforms they proxy. */
-const NUMBER_UNIFORMS = {
-	pointSizeScaleFactor: 'pointSizeScaleFactor',
-	pointSizeMinValue: 'pointSizeMinValue',
-	pointSizeMaxValue: 'pointSizeMaxValue',
-	shininess: 'shininess',
-	ambientIntensity: 'ambientIntensity',
-	opacity: 'opacity',
-};
+/** Number-valued properties, each proxying the uniform of its name. */
+const NUMBER_UNIFORMS = [
+	'pointSizeScaleFactor',
+	'pointSizeMinValue',
+	'pointSizeMaxValue',
+	'shininess',
+	'ambientIntensity',
+	'opacity',
+];
 
 /** Colour properties (three.js names) and their uniforms, in the linear working space. */
 const COLOR_UNIFORMS = { color: 'diffuse', emissive: 'emissive', specular: 'specular' };
@@ -251,8 +249,8 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 	}
 }
 
-for (const [property, uniform] of Object.entries(NUMBER_UNIFORMS)) {
-	Object.defineProperty(PointPropertiesMaterial.prototype, property, {
+for (const uniform of NUMBER_UNIFORMS) {
+	Object.defineProperty(PointPropertiesMaterial.prototype, uniform, {
 		get() {
 			return this.uniforms[uniform].value;
 		},

@@ -14,6 +14,7 @@ export const COLOR_MODE_DEFINES = Object.freeze({
 	TEXTURE_AND_POINT_COLOR: 2,
 });
 const ADDITIVE_TEXTURE_AND_POINT_COLOR = 3;
+export const COLOR_MODES = Object.freeze(Object.keys(COLOR_MODE_DEFINES));
 
 /**
  * @param {{ hasMap: boolean, colorMode: string, additiveColorMode: boolean, shape: string,

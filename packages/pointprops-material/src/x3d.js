@@ -2,6 +2,7 @@
 // Accepts the legacy inputs real files carry: the draft's pointSizeAttenuation,
 // lower-case HTML attribute names, and values still as attribute strings.
 import { Color, SRGBColorSpace } from 'three';
+import { COLOR_MODES } from './features.js';
 
 /** PointProperties' fields and X3D defaults (X3D 4.0, 12.4.7; the draft's colorMode). */
 export const X3D_POINT_PROPERTIES = Object.freeze({
@@ -30,8 +31,6 @@ export const X3D_UNLIT_MATERIAL = Object.freeze({
 
 /** X3DOM and the thesis alpha-test textured points at 0.5 instead of sorting them. */
 const SPRITE_ALPHA_TEST = 0.5;
-
-const COLOR_MODES = ['POINT_COLOR', 'TEXTURE_COLOR', 'TEXTURE_AND_POINT_COLOR'];
 
 /** Builds constructor parameters for PointPropertiesMaterial.fromX3D (see README.md). */
 export function x3dMaterialParameters(pointProperties, material, texture, options = {}) {
@@ -116,22 +115,20 @@ function toNumbers(value) {
 }
 
 function readNumber(fields, name, defaults) {
-	if (!fields.has(name.toLowerCase())) return defaults[name];
-	const [value] = toNumbers(fields.get(name.toLowerCase()));
+	const raw = fields.get(name.toLowerCase());
+	if (raw === undefined) return defaults[name];
+	const [value] = toNumbers(raw);
 	if (Number.isFinite(value)) return value;
-	warn(
-		`${name} ${JSON.stringify(fields.get(name.toLowerCase()))} is not a number; using ${defaults[name]}`,
-	);
+	warn(`${name} ${JSON.stringify(raw)} is not a number; using ${defaults[name]}`);
 	return defaults[name];
 }
 
 function readVector(fields, name, defaults) {
-	if (!fields.has(name.toLowerCase())) return defaults[name];
-	const values = toNumbers(fields.get(name.toLowerCase()));
+	const raw = fields.get(name.toLowerCase());
+	if (raw === undefined) return defaults[name];
+	const values = toNumbers(raw);
 	if (values.length === 3 && values.every(Number.isFinite)) return values;
-	warn(
-		`${name} ${JSON.stringify(fields.get(name.toLowerCase()))} is not 3 numbers; using ${defaults[name].join(' ')}`,
-	);
+	warn(`${name} ${JSON.stringify(raw)} is not 3 numbers; using ${defaults[name].join(' ')}`);
 	return defaults[name];
 }
 

@@ -1,11 +1,8 @@
 // Fragment stage: round splats, the sprite texture and colour mode, sphere
 // lighting, sphere depth. Each is compiled in only when its define is set.
-import common from './pointprops_common.glsl.js';
 import lighting from './pointprops_lighting.glsl.js';
 
 export default /* glsl */ `
-${common}
-
 #if defined( USE_SPHERE_LIGHTING ) || defined( USE_NORMAL_LIGHTING )
 	#define POINT_LIT
 #endif
