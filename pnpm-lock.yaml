@@ -106,9 +106,18 @@ importers:
         specifier: 'catalog:'
         version: 5.12.1
     devDependencies:
+      '@pointprops/test':
+        specifier: workspace:^
+        version: link:../../test
       three:
         specifier: 'catalog:'
         version: 0.187.0
+      x3dom:
+        specifier: ^1.8.3
+        version: 1.8.3
+      x_ite:
+        specifier: ^15.0.1
+        version: 15.0.1
 
   test:
     dependencies:
@@ -1579,6 +1588,12 @@ packages:
       utf-8-validate:
         optional: true
 
+  x3dom@1.8.3:
+    resolution: {integrity: sha512-sqd4bIyKEKcGG+D9fa7lB5oiOeN57a1FzX0HBZvrOGwVmFTYjNmT3zqEobzqo/YaDYc7FWi2Dvt6RBVPMXyuXA==}
+
+  x_ite@15.0.1:
+    resolution: {integrity: sha512-GZpiUoiFMnHg8y5E96k5Y7p7tGG1AzgqfVVI9eV4f1Zdl2Z7GiuZH6lt0Zqspd4l2R960HfqH+xxgv5hMPfXcg==}
+
   xml-naming@0.3.1:
     resolution: {integrity: sha512-EJ9yNAfjrIz2z7chbVlj4CD3HkPxXNPD6U6LzhKEfIFlRmEHtl7CN6C0qdPGL4hplTuj2wePPgIZN8aklE/2Og==}
     engines: {node: '>=16.0.0'}
@@ -2924,6 +2939,10 @@ snapshots:
   wrappy@1.0.2: {}
 
   ws@8.23.2: {}
+
+  x3dom@1.8.3: {}
+
+  x_ite@15.0.1: {}
 
   xml-naming@0.3.1: {}
 

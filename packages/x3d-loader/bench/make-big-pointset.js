@@ -4,7 +4,7 @@
 /** @returns {string} the X3D text */
 export function bigPointSetX3D(points = 1_000_000) {
 	let seed = 12345;
-	const random = () => ((seed = (seed * 1103515245 + 12345) >>> 0) / 4294967296);
+	const random = () => (seed = (seed * 1103515245 + 12345) >>> 0) / 4294967296;
 	const coords = new Array(points);
 	const colors = new Array(points);
 	for (let i = 0; i < points; i++) {

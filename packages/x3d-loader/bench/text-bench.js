@@ -5,7 +5,12 @@ import { parseArgs } from 'node:util';
 import { X3DLoader } from '../src/index.js';
 import { bigPointSetX3D } from './make-big-pointset.js';
 
-const { values } = parseArgs({ options: { points: { type: 'string', default: '1000000' }, runs: { type: 'string', default: '5' } } });
+const { values } = parseArgs({
+	options: {
+		points: { type: 'string', default: '1000000' },
+		runs: { type: 'string', default: '5' },
+	},
+});
 const points = Number(values.points);
 const runs = Number(values.runs);
 
@@ -23,10 +28,16 @@ for (let run = 0; run < runs; run++) {
 	times.push(performance.now() - start);
 }
 const peakRss = process.resourceUsage().maxRSS * 1024;
-times.sort((a, b) => a - b);
-const median = times[Math.floor(times.length / 2)];
-console.log(`end to end (bytes → scene), ${runs} runs: median ${median.toFixed(0)} ms = ${(megabytes / (median / 1000)).toFixed(0)} MB/s (best ${(megabytes / (times[0] / 1000)).toFixed(0)} MB/s)`);
-console.log(`points drawn: ${result.stats.points.toLocaleString()}, GPU bytes ${result.stats.gpuBytes.toLocaleString()}`);
+// The first run includes compiling the code (a cold load); the median of the others is the warm speed.
+const warm = times.slice(1).sort((a, b) => a - b);
+const median = warm[Math.floor(warm.length / 2)];
+const rate = (ms) => (megabytes / (ms / 1000)).toFixed(0);
+console.log(
+	`end to end (bytes → scene): warm median ${median.toFixed(0)} ms = ${rate(median)} MB/s, cold (first run) ${times[0].toFixed(0)} ms = ${rate(times[0])} MB/s`,
+);
+console.log(
+	`points drawn: ${result.stats.points.toLocaleString()}, GPU bytes ${result.stats.gpuBytes.toLocaleString()}`,
+);
 
 // Stages, measured on their own.
 const decodeStart = performance.now();
@@ -34,9 +45,15 @@ const decoded = new TextDecoder().decode(bytes);
 const decodeMs = performance.now() - decodeStart;
 const loader = new X3DLoader();
 const parseStart = performance.now();
-loader.parseDocument(decoded, 'bench.x3d', new (await import('../src/core/diagnostics.js')).Diagnostics());
+loader.parseDocument(
+	decoded,
+	'bench.x3d',
+	new (await import('../src/core/diagnostics.js')).Diagnostics(),
+);
 const parseMs = performance.now() - parseStart;
-console.log(`stages: UTF-8 decode ${decodeMs.toFixed(0)} ms, parse to node tree ${parseMs.toFixed(0)} ms, build ${(median - decodeMs - parseMs).toFixed(0)} ms`);
+console.log(
+	`stages: UTF-8 decode ${decodeMs.toFixed(0)} ms, parse to node tree ${parseMs.toFixed(0)} ms, build ${(median - decodeMs - parseMs).toFixed(0)} ms`,
+);
 
 const finalArrays = result.stats.gpuBytes;
 console.log(
