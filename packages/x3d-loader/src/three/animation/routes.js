@@ -46,7 +46,7 @@ export async function buildAnimations(context) {
 		} else if (context.handlerOf(from)?.keyframes && fromField === 'value' && !toInterpolator) {
 			outputs.push({ route, interpolator: from, target: to, field: toField });
 		} else {
-			warnRoute(context, route, unsupportedReason(from, fromField, to, toField, toInterpolator));
+			warnRoute(context, route, unsupportedReason(route, from, to, toInterpolator));
 		}
 	}
 	const clips = new Map(); // TimeSensor → { tracks, names }
@@ -113,17 +113,17 @@ function bindRoute(context, { interpolator, target, field }) {
 	return bindTarget(context, target, declared.name);
 }
 
-function unsupportedReason(from, fromField, to, toField, toInterpolator) {
-	if (!from.known) return `${from.type} is not a known node type`;
-	if (NOT_EXECUTED.test(from.type)) return `${from.type} is not executed by this loader`;
+function unsupportedReason(route, from, to, toInterpolator) {
 	if (from.type === 'TimeSensor') {
-		if (fromField !== 'fraction')
-			return `TimeSensor.${fromField} is not turned into an animation (only fraction_changed)`;
-		return `TimeSensor.fraction_changed drives interpolators, not ${to.type}.${toField}`;
+		if (eventField(route.fromField) !== 'fraction')
+			return `TimeSensor.${route.fromField} is not turned into an animation (only fraction_changed)`;
+		return `TimeSensor.fraction_changed drives interpolators, not ${to.type}.${route.toField}`;
 	}
+	if (NOT_EXECUTED.test(from.type)) return `${from.type} is not executed by this loader`;
+	if (!from.known) return `${from.type} is not a known node type`;
 	if (toInterpolator) return `only a TimeSensor's fraction_changed drives ${to.type} here`;
 	if (to.type === 'TimeSensor')
-		return `TimeSensor.${toField} is not set by events here: the app starts the clip`;
+		return `TimeSensor.${route.toField} is not set by events here: the app starts the clip`;
 	return `only TimeSensor → interpolator → field chains become animations`;
 }
 

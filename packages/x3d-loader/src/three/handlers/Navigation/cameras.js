@@ -58,8 +58,8 @@ export function finishCameras(context) {
  * visibilityLimit when set, else twice the distance from the camera to the far
  * side of the scene's bounding sphere (room for a camera that flies through it);
  * three.js's 2000 for an empty scene. near: avatarSize[0] / 2 (X3D's collision
- * radius, 0.125 by default), kept within far·[10⁻⁶, 10⁻³] so the depth buffer
- * keeps its precision on large scenes and tiny scenes are not clipped away.
+ * radius, 0.125 by default), kept within far·[10⁻⁶, 10⁻²] so the depth buffer
+ * keeps its precision on large scenes and small scenes are not clipped away.
  */
 function setClipping(camera, node, context) {
 	const navigation = navigationInfoOf(node, context);
@@ -74,7 +74,7 @@ function setClipping(camera, node, context) {
 	}
 	if (autoNear) {
 		const avatar = navigation.avatarSize?.[0] > 0 ? navigation.avatarSize[0] : DEFAULT_AVATAR_SIZE;
-		near = Math.min(Math.max(avatar / 2, far * 1e-6), far * 1e-3);
+		near = Math.min(Math.max(avatar / 2, far * 1e-6), far * 1e-2);
 	}
 	if (!(far > near)) {
 		context.warn(
