@@ -1,6 +1,11 @@
 // The text path: a 1 M point PointSet .x3d (≈45 MB) from bytes to a drawable
 // three.js scene, in Node. Prints MB/s, the time per stage and peak memory.
 //   node packages/x3d-loader/bench/text-bench.js [--points 1000000] [--runs 5]
+import { spawnSync } from 'node:child_process';
+import { mkdtemp, rm, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 import { X3DLoader } from '../src/index.js';
 import { bigPointSetX3D } from './make-big-pointset.js';
@@ -21,13 +26,11 @@ console.log(`file: ${points.toLocaleString()} points, ${megabytes.toFixed(1)} MB
 
 const times = [];
 let result;
-const rssBefore = process.memoryUsage().rss;
 for (let run = 0; run < runs; run++) {
 	const start = performance.now();
 	result = await new X3DLoader().parse(bytes.buffer);
 	times.push(performance.now() - start);
 }
-const peakRss = process.resourceUsage().maxRSS * 1024;
 // The first run includes compiling the code (a cold load); the median of the others is the warm speed.
 const warm = times.slice(1).sort((a, b) => a - b);
 const median = warm[Math.floor(warm.length / 2)];
@@ -55,8 +58,13 @@ console.log(
 	`stages: UTF-8 decode ${decodeMs.toFixed(0)} ms, parse to node tree ${parseMs.toFixed(0)} ms, build ${(median - decodeMs - parseMs).toFixed(0)} ms`,
 );
 
-const finalArrays = result.stats.gpuBytes;
-console.log(
-	`memory: peak RSS ${(peakRss / 1e6).toFixed(0)} MB (before loading ${(rssBefore / 1e6).toFixed(0)} MB, with the text and its bytes held); ` +
-		`budget 2 × file + final arrays = ${((2 * bytes.byteLength + finalArrays) / 1e6).toFixed(0)} MB over the baseline`,
+// Peak memory, in a fresh process that holds only the file's bytes before parsing.
+const file = join(await mkdtemp(join(tmpdir(), 'x3d-mem-')), 'big.x3d');
+await writeFile(file, bytes);
+const child = spawnSync(
+	process.execPath,
+	['--expose-gc', fileURLToPath(new URL('./text-memory.js', import.meta.url)), file],
+	{ encoding: 'utf8' },
 );
+process.stdout.write(child.stdout + child.stderr);
+await rm(dirname(file), { recursive: true, force: true });

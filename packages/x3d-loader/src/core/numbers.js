@@ -30,8 +30,9 @@ const CLOSE_BRACKET = 93;
  * @returns {Float32Array | Float64Array | Int32Array}
  */
 export function scanNumbers(text, start, end, ArrayType, onBadToken) {
-	// A guess of one number per 8 characters; the array doubles when it is short.
-	let capacity = Math.max(16, ((end - start) >> 3) + 16);
+	// Capacity from the density of numbers in a sample of the text, so that big
+	// arrays are allocated once at about their size (growth and trimming copy).
+	let capacity = estimateCount(text, start, end);
 	let out = new ArrayType(capacity);
 	let count = 0;
 	let badTokens = 0;
@@ -84,11 +85,12 @@ export function scanNumbers(text, start, end, ArrayType, onBadToken) {
 			value = Number(token);
 			if (Number.isNaN(value)) {
 				value = parseSpecial(token);
-				if (Number.isNaN(value) && !/^[+-]?nan$/i.test(token) && badTokens++ === 0) firstBad = tokenStart;
+				if (Number.isNaN(value) && !/^[+-]?nan$/i.test(token) && badTokens++ === 0)
+					firstBad = tokenStart;
 			}
 		}
 		if (count === capacity) {
-			capacity *= 2;
+			capacity = Math.ceil(capacity * 1.5) + 16;
 			const grown = new ArrayType(capacity);
 			grown.set(out);
 			out = grown;
@@ -97,12 +99,31 @@ export function scanNumbers(text, start, end, ArrayType, onBadToken) {
 	}
 	if (badTokens > 0 && onBadToken) {
 		let tokenEnd = firstBad;
-		while (tokenEnd < end && text.charCodeAt(tokenEnd) > 32 && text.charCodeAt(tokenEnd) !== COMMA) tokenEnd++;
+		while (tokenEnd < end && text.charCodeAt(tokenEnd) > 32 && text.charCodeAt(tokenEnd) !== COMMA)
+			tokenEnd++;
 		onBadToken(text.slice(firstBad, tokenEnd), firstBad, badTokens);
 	}
-	// Trim: a copy only when the slack is worth giving back.
+	// Trim: a copy only when the slack is worth giving back (over 1/8, or small arrays).
 	if (count === capacity) return out;
-	return capacity - count > 64 ? out.slice(0, count) : out.subarray(0, count);
+	const slack = capacity - count;
+	return slack > 64 && slack * 8 > capacity ? out.slice(0, count) : out.subarray(0, count);
+}
+
+const SAMPLE = 4096;
+
+/** Numbers in `text[start, end)`, estimated from the first SAMPLE characters (+3%). */
+function estimateCount(text, start, end) {
+	const length = end - start;
+	if (length <= SAMPLE) return (length >> 1) + 1;
+	let tokens = 0;
+	let inToken = false;
+	for (let i = start; i < start + SAMPLE; i++) {
+		const c = text.charCodeAt(i);
+		const separator = c <= 32 || c === COMMA || c === 91 || c === CLOSE_BRACKET;
+		if (!separator && !inToken) tokens++;
+		inToken = !separator;
+	}
+	return Math.ceil((tokens / SAMPLE) * length * 1.03) + 16;
 }
 
 function parseSpecial(token) {
