@@ -139,10 +139,14 @@ describe('X3DLoader', () => {
 		const [plain, colored] = pointsIn(result.scene);
 		const linearHalf = Math.pow((0.5 + 0.055) / 1.055, 2.4);
 		expect(plain.material.color.r).toBeCloseTo(linearHalf, 6);
-		const colors = colored.geometry.getAttribute('color').array;
-		expect(colors[0]).toBeCloseTo(linearHalf, 6);
-		expect(colors[2]).toBeCloseTo(1, 6);
-		expect(colors[3]).toBeCloseTo(Math.pow((0.2 + 0.055) / 1.055, 2.4), 6);
+		// Per-point colours are uploaded as written (no CPU pass over big clouds) and decoded in the shader.
+		expect(Array.from(colored.geometry.getAttribute('color').array)).toEqual(
+			[0.5, 0, 1, 0.2, 0.2, 0.2].map(Math.fround),
+		);
+		expect(colored.material.customProgramCacheKey()).toMatch(/srgb/);
+		const shader = { vertexShader: '#include <common>\n#include <color_vertex>' };
+		colored.material.onBeforeCompile(shader);
+		expect(shader.vertexShader).toMatch(/vColor\.rgb = x3dSRGBToLinear\( vColor\.rgb \)/);
 	});
 
 	it('keeps CoordinateDouble precise: offset in the object matrix, small float32 positions', async () => {
