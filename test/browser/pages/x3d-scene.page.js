@@ -1,0 +1,39 @@
+// Loads X3D text with the X3DLoader and renders it from its first Viewpoint,
+// still or at times of its animations (an AnimationMixer driven to each time).
+import { AnimationMixer } from 'three';
+import { X3DLoader } from '@pointprops/x3d-loader';
+import { applyViewpointAspect } from '../../../packages/x3d-loader/src/three/handlers/Navigation/Viewpoint.js';
+import { playX3DAnimations } from '../../../packages/x3d-loader/src/three/animation/play.js';
+import { expose, getRenderer, readPixels } from '../../harness/page.js';
+
+async function load(text, size) {
+	const result = await new X3DLoader().parse(text, '', 'scene.x3d');
+	const renderer = getRenderer({ width: size, height: size });
+	renderer.setClearColor(0x000000, 1);
+	const camera = result.cameras[0];
+	applyViewpointAspect(camera, 1);
+	return { result, renderer, camera };
+}
+
+expose({
+	/** One frame; returns the pixels and the load's warnings. */
+	async renderStill(text, { size = 64 } = {}) {
+		const { result, renderer, camera } = await load(text, size);
+		renderer.render(result.scene, camera);
+		return { image: readPixels(renderer), warnings: result.warnings.map(String) };
+	},
+
+	/** A frame at each of `times` (seconds, increasing) of the scene's animations, all playing. */
+	async renderAnimated(text, times, { size = 64 } = {}) {
+		const { result, renderer, camera } = await load(text, size);
+		const mixer = new AnimationMixer(result.scene);
+		playX3DAnimations(mixer, result);
+		const images = [];
+		for (const time of times) {
+			mixer.update(time - mixer.time);
+			renderer.render(result.scene, camera);
+			images.push(readPixels(renderer));
+		}
+		return { images, warnings: result.warnings.map(String), clips: result.animations.length };
+	},
+});
