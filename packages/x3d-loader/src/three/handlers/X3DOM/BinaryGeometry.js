@@ -58,8 +58,8 @@ function readLayout(node, context) {
 		return null;
 	}
 	const spherical = f.normalAsSphericalCoordinates;
-	// X3DOM's _numPosComponents: 4 with spherical normals (packed in w), and 4 when the
-	// interleaved offset, or the stride alone, is a multiple of 8. It decides the centre of unsigned types.
+	// X3DOM's _numPosComponents: 4 with spherical normals, and 4 when the interleaved
+	// offset, or the stride alone, is a multiple of 8. It decides the centre of unsigned types.
 	let positionComponents = spherical ? 4 : 3;
 	if (
 		coordURL.interleaved
@@ -67,7 +67,10 @@ function readLayout(node, context) {
 			: coordURL.stride > 0 && coordURL.stride % 8 === 0
 	)
 		positionComponents = 4;
-	const normalsInW = spherical && positionComponents === 4;
+	// Spherical normals: (θ, φ) in a normal buffer of two components when the node names
+	// one, else packed in position.w. (X3DOM's shader always takes w, since its
+	// position then has 4 components; an explicit normal buffer is honoured here.)
+	const normalsInW = spherical && !parseBinaryURL(f.normal);
 	const components = {
 		coord: normalsInW ? 4 : 3,
 		normal: spherical ? 2 : 3,
@@ -81,8 +84,6 @@ function readLayout(node, context) {
 		);
 	const streams = {};
 	for (const { field, typeField } of STREAMS) {
-		// With normals in position.w X3DOM reads no normal buffer.
-		if (field === 'normal' && normalsInW) continue;
 		const url = field === 'coord' ? coordURL : parseBinaryURL(f[field]);
 		if (!url) continue;
 		// X3DOM: the attributes of one interleaved buffer all have the coord's type.
@@ -377,10 +378,13 @@ function positionAttribute(coord, { center, scale }, node, options, factory, nee
 	const box = new Box3();
 	if (!type.float && (options.binaryBounds ?? 'declared') === 'declared') {
 		// X3DOM's own bounding volume, position ± size/2 (X3DBinaryContainerGeometryNode.getVolume),
-		// within what the type can represent: no pass over the data, so 10⁷ points load in a few ms.
+		// grown by one quantisation step (a writer's rounding puts points up to half
+		// a step outside it) and kept within what the type can represent. No pass
+		// over the data: 10⁷ points load in a few milliseconds.
+		const step = 1 / type.precisionMax;
 		for (let k = 0; k < 3; k++) {
-			const lo = size[k] > 0 ? (position[k] - size[k] / 2 - center[k]) / scale[k] : 0;
-			const hi = size[k] > 0 ? (position[k] + size[k] / 2 - center[k]) / scale[k] : 0;
+			const lo = size[k] > 0 ? (position[k] - size[k] / 2 - center[k]) / scale[k] - step : 0;
+			const hi = size[k] > 0 ? (position[k] + size[k] / 2 - center[k]) / scale[k] + step : 0;
 			box.min.setComponent(k, Math.max(grid.min, lo));
 			box.max.setComponent(k, Math.min(grid.max, hi));
 		}

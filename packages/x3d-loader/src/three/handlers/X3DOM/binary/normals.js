@@ -23,13 +23,11 @@ import { BufferAttribute } from 'three';
 export function quantizedSpaceNormals(source, scale, count) {
 	const { kind, array, type } = source;
 	const { offset, stride } = source.layout;
-	// Angles packed in one 16-bit w are bytes; bytes give Int8 normals, finer input Int16, floats stay floats.
-	const OutArray =
-		kind === 'vector' && type.float
-			? Float32Array
-			: kind === 'packed' || type.bytes === 1
-				? Int8Array
-				: Int16Array;
+	// Rewritten normals need more precision than they had: after the inverse
+	// transpose an error on a short axis grows by the ratio of the scale's axes.
+	// Int16 up to a ratio of 256 (errors below 1/128), else, and for float input, Float32.
+	const ratio = Math.max(...scale) / Math.min(...scale);
+	const OutArray = (kind === 'vector' && type.float) || ratio > 256 ? Float32Array : Int16Array;
 	const out = new OutArray(count * 3);
 	const write = encoder(out, scale);
 	const n = [0, 0, 0];
@@ -64,7 +62,7 @@ export function quantizedSpaceNormals(source, scale, count) {
 
 /** Writes scale ⊙ n, made unit length, into `out` at `at` (as normalized integers for integer arrays). */
 function encoder(out, scale) {
-	const range = out instanceof Int8Array ? 127 : out instanceof Int16Array ? 32767 : 0;
+	const range = out instanceof Int16Array ? 32767 : 0;
 	return (at, n) => {
 		const x = scale[0] * n[0];
 		const y = scale[1] * n[1];
