@@ -213,17 +213,19 @@ describe('parseX3D: X3D in HTML pages', () => {
 		).toThrow(/none\.html: the page holds no <x3d> element/);
 	});
 
-	it('forgives a stray closing tag in a page with a warning', () => {
+	it('repairs the markup of pages as HTML parsers do: stray end tags dropped, open elements closed', () => {
 		const doc = parseX3D(
-			'<html><body><x3d><scene><shape><box></box></shape></Texture></scene></x3d></body></html>',
-			{
-				registry,
-				url: 'stray.html',
-			},
+			'<html><body><x3d><scene>\n<shape><appearance><material></material></Texture></appearance><box></box></shape>\n<transform><shape><sphere></sphere></transform><group></group></scene></x3d></body></html>',
+			{ registry, url: 'stray.html' },
 		);
-		expect(children(doc)[0].fields.geometry.type).toBe('Box');
-		expect(doc.diagnostics.list[0].message).toMatch(
-			/malformed XML.*HTML page: read as far as possible/,
-		);
+		const [shape, transform, group] = children(doc);
+		expect(shape.fields.geometry.type).toBe('Box');
+		expect(shape.fields.appearance.fields.material.type).toBe('Material');
+		expect(transform.nodes('children')[0].fields.geometry.type).toBe('Sphere');
+		expect(group.type).toBe('Group');
+		expect(doc.diagnostics.list.map(String)).toEqual([
+			'stray.html:2:41: HTML markup repaired: stray </Texture> ignored (no <Texture> is open)',
+			'stray.html:3:36: HTML markup repaired: </transform> also closes <shape>',
+		]);
 	});
 });

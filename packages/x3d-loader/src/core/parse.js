@@ -62,6 +62,12 @@ export function parseX3D(text, options = {}) {
 	if (source.isPage && source.regions.length === 0) {
 		throw new X3DLoadError({ severity: 'error', url, message: 'the page holds no <x3d> element' });
 	}
+	for (const repair of source.repairs) {
+		diagnostics.warn(null, `HTML markup repaired: ${repair.message}`, {
+			url,
+			...source.position(repair.offset),
+		});
+	}
 	checkWellFormed(source, diagnostics);
 	const parsed = new XMLParser(PARSER_OPTIONS).parse(source.compact);
 	const reader = new TreeReader(source, registry, diagnostics);

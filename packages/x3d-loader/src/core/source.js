@@ -51,6 +51,8 @@ export class SourceText {
 		this.tagOffsets = [];
 		/** Lifted attribute values: [start, end) in `text`, and whether it holds entities. */
 		this.spans = [];
+		/** Repairs made to a page's markup: { offset, message }. */
+		this.repairs = [];
 		/** Pairs (compact offset, original offset) at each tag, for mapping parser errors back. */
 		this.compactMarks = [];
 		this.lineStarts = null;
@@ -122,6 +124,8 @@ export class SourceText {
 
 	#compact(start, end, pieces) {
 		const text = this.text;
+		/** Names of the elements open at this point (pages only: they are made well-formed). */
+		const open = [];
 		let i = start;
 		let copied = start;
 		const emit = (piece) => {
@@ -158,8 +162,14 @@ export class SourceText {
 			}
 			if (text.charCodeAt(lt + 1) === 47 /* / */) {
 				const close = text.indexOf('>', lt + 2);
-				i = close < 0 ? end : close + 1;
-				continue; // end tags are copied verbatim
+				const tagEnd = close < 0 ? end : close + 1;
+				if (this.isPage) {
+					flushTo(lt);
+					emit(this.#pageEndTag(text.slice(lt + 2, tagEnd - 1).trim(), lt, open));
+					copied = tagEnd;
+				} // XML: end tags are copied verbatim; the validator judges them
+				i = tagEnd;
+				continue;
 			}
 			if (!isNameStart(text.charCodeAt(lt + 1))) {
 				// A bare '<' in text: HTML tolerates it, XML does not; escape it for the parser.
@@ -172,6 +182,7 @@ export class SourceText {
 			this.compactMarks.push(this.compactLength, lt);
 			const tag = this.#startTag(lt, end);
 			emit(tag.markup);
+			if (!tag.selfClosing) open.push(tag.name);
 			this.compactMarks.push(this.compactLength, tag.end); // the rewritten tag is longer: re-anchor after it
 			i = copied = tag.end;
 			if (this.isPage && RAW_TEXT.has(tag.lowerName) && !tag.selfClosing) {
@@ -189,6 +200,38 @@ export class SourceText {
 			}
 		}
 		flushTo(end);
+		// A page may leave elements open at the end of its <x3d>: close them, as HTML does.
+		if (this.isPage) emit(this.#pageEndTag(null, end, open));
+	}
+
+	/**
+	 * An end tag in a page, made well-formed the way HTML parsers do: a stray end
+	 * tag (no such element open) is dropped, and one that closes an outer element
+	 * first closes the elements still open inside it. `name` null closes all.
+	 */
+	#pageEndTag(name, offset, open) {
+		const lower = name?.toLowerCase();
+		let depth = open.length - 1;
+		if (name !== null) while (depth >= 0 && open[depth].toLowerCase() !== lower) depth--;
+		else depth = 0;
+		if (depth < 0) {
+			this.repairs.push({ offset, message: `stray </${name}> ignored (no <${name}> is open)` });
+			return '';
+		}
+		const closing = open.splice(depth);
+		if (name !== null && closing.length > 1) {
+			this.repairs.push({
+				offset,
+				message: `</${name}> also closes ${closing
+					.slice(1)
+					.map((n) => `<${n}>`)
+					.join(', ')}`,
+			});
+		}
+		return closing
+			.reverse()
+			.map((n) => `</${n}>`)
+			.join('');
 	}
 
 	#startTag(lt, end) {
@@ -257,7 +300,7 @@ export class SourceText {
 		const lowerName = name.toLowerCase();
 		if (!selfClosing && this.isPage && HTML_VOID.has(lowerName)) selfClosing = true;
 		markup += selfClosing ? '/>' : '>';
-		return { markup, end: i, lowerName, selfClosing };
+		return { markup, end: i, name, lowerName, selfClosing };
 	}
 }
 

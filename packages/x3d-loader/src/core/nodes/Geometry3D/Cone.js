@@ -1,4 +1,4 @@
-// Cone (Geometry3D component): A cone along y, centred at the origin.
+// Cone (Geometry3D component): A cone along y, centred at the origin (subdivision is X3DOM's).
 import { defineNode } from '../../node.js';
 
 export default /* @__PURE__ */ defineNode('Cone', {
@@ -10,5 +10,6 @@ export default /* @__PURE__ */ defineNode('Cone', {
 		height: ['SFFloat', 2],
 		side: ['SFBool', true],
 		solid: ['SFBool', true],
+		subdivision: ['SFFloat', 32], // X3DOM: segments around the axis
 	},
 });
