@@ -5,6 +5,7 @@
 // asserts nothing (absolute times on a software rasterizer mean little, ratios do).
 //
 //   node packages/pointprops-material/bench/material-bench.js [--points 200000] [--frames 20] [--size 4] [--width 256] [--height 256]
+//     [--only 'round,sphere depth']  (a comma-separated subset; the two baselines always run)
 import { parseArgs } from 'node:util';
 // The workspace's browser harness (test/harness); this script is not published.
 import { openHarness } from '../../../test/harness/index.js';
@@ -16,11 +17,19 @@ const { values } = parseArgs({
 		size: { type: 'string', default: '4' },
 		width: { type: 'string', default: '256' },
 		height: { type: 'string', default: '256' },
+		only: { type: 'string' },
 	},
 });
+const { only, ...numbers } = values;
 const settings = Object.fromEntries(
-	Object.entries(values).map(([key, value]) => [key, Number(value)]),
+	Object.entries(numbers).map(([key, value]) => [key, Number(value)]),
 );
+// The two baselines every other line is compared with always run.
+settings.only = only && [
+	'three PointsMaterial',
+	'all features off',
+	...only.split(',').map((name) => name.trim()),
+];
 
 const median = (values) => {
 	const sorted = [...values].sort((a, b) => a - b);
@@ -48,24 +57,26 @@ try {
 	console.log(
 		`${'configuration'.padEnd(44)}${'median ms'.padStart(10)}${'× Points'.padStart(10)}${'vs off'.padStart(16)}`,
 	);
+	const signed = (ms) => `${ms >= 0 ? '+' : ''}${ms.toFixed(1)} ms`;
 	for (const [name, ms] of medians) {
-		const extra =
-			name === 'three PointsMaterial' || name === 'all features off'
-				? ''
-				: `${ms - off >= 0 ? '+' : ''}${(ms - off).toFixed(1)} ms`;
+		const isBaseline = name === 'three PointsMaterial' || name === 'all features off';
+		const extra = isBaseline ? '' : signed(ms - off);
 		console.log(
 			`${name.padEnd(44)}${ms.toFixed(1).padStart(10)}${(ms / baseline).toFixed(2).padStart(10)}${extra.padStart(16)}`,
 		);
 	}
-	const perLight =
-		(medians.get('sphere lighting, 4 lights') - medians.get('sphere lighting, 1 light')) / 3;
 	console.log('');
 	console.log(
 		`all features off / PointsMaterial: ${(off / baseline).toFixed(3)}× (target ≤ 1.05×)`,
 	);
-	console.log(
-		`per extra directional light (sphere lighting, 1 → 4 lights): ${perLight >= 0 ? '+' : ''}${perLight.toFixed(2)} ms`,
+	const [one, four] = ['sphere lighting, 1 light', 'sphere lighting, 4 lights'].map((name) =>
+		medians.get(name),
 	);
+	if (one !== undefined && four !== undefined) {
+		console.log(
+			`per extra directional light (sphere lighting, 1 → 4): ${signed((four - one) / 3)}`,
+		);
+	}
 	if (harness.errors.length) console.log(`page errors:\n${harness.errors.join('\n')}`);
 } finally {
 	await harness.close();

@@ -87,14 +87,15 @@ function buildScene(geometry, { material, lights = 0 }) {
 	return scene;
 }
 
-function run({ points, frames, size, width, height }) {
+function run({ points, frames, size, width, height, only }) {
 	const renderer = getRenderer({ width, height });
 	renderer.setClearColor(0x000000, 1);
 	const gl = renderer.getContext();
 	const pixel = new Uint8Array(4);
 	const geometry = cloudGeometry(points);
 	const camera = new THREE.PerspectiveCamera(60, width / height, 0.01, 100);
-	const setups = configurations(size).map((setup) => ({
+	const chosen = configurations(size).filter(({ name }) => !only || only.includes(name));
+	const setups = chosen.map((setup) => ({
 		...setup,
 		scene: buildScene(geometry, setup),
 		times: [],
