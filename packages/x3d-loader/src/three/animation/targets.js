@@ -160,15 +160,17 @@ const pointPropertiesChannel = (property, Track) => (context, node) => {
 	return channels;
 };
 
-const MATERIAL_FIELDS = [
+const materialTargets = (...fields) =>
+	Object.fromEntries(fields.map((field) => [field, materialChannels(field)]));
+const phongMaterial = materialTargets(
 	'diffuseColor',
 	'emissiveColor',
 	'specularColor',
 	'transparency',
 	'shininess',
-];
+);
 
-/** node type → field → channel maker (or async track maker for lists). */
+/** node type → field → channel maker. */
 const TARGETS = {
 	Transform: {
 		translation: objectChannel('position', VectorKeyframeTrack),
@@ -199,18 +201,15 @@ const TARGETS = {
 			values.map((value) => Math.min(Math.PI / 2, Math.max(0, value))),
 		),
 	},
-	Material: Object.fromEntries(MATERIAL_FIELDS.map((field) => [field, materialChannels(field)])),
-	TwoSidedMaterial: Object.fromEntries(
-		MATERIAL_FIELDS.map((field) => [field, materialChannels(field)]),
-	),
-	UnlitMaterial: Object.fromEntries(
-		['emissiveColor', 'transparency'].map((field) => [field, materialChannels(field)]),
-	),
-	PhysicalMaterial: Object.fromEntries(
-		['baseColor', 'emissiveColor', 'transparency', 'metallic', 'roughness'].map((field) => [
-			field,
-			materialChannels(field),
-		]),
+	Material: phongMaterial,
+	TwoSidedMaterial: phongMaterial,
+	UnlitMaterial: materialTargets('emissiveColor', 'transparency'),
+	PhysicalMaterial: materialTargets(
+		'baseColor',
+		'emissiveColor',
+		'transparency',
+		'metallic',
+		'roughness',
 	),
 	PointProperties: {
 		pointSizeScaleFactor: pointPropertiesChannel('pointSizeScaleFactor', NumberKeyframeTrack),
