@@ -5,7 +5,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openHarness, Pixels } from '@pointprops/test/harness';
 import { notBackground } from '../harness/pixels.js';
-import { pointSize, splatPixels } from '@pointprops/pointprops-material/reference';
+import { isPointDrawn, pointSize, splatPixels } from '@pointprops/pointprops-material/reference';
 
 let harness;
 beforeAll(async () => {
@@ -218,18 +218,29 @@ describe('points that are not drawn', () => {
 		shape: 'round',
 		lighting: 'sphere',
 	};
-	const scene = (positions) => ({
-		width: 64,
-		height: 64,
-		camera,
-		headlight: {},
-		clouds: [{ positions, material }],
-	});
-	const front = [-1, 0, -10, 1, 0.5, -8];
+	const huge = { pointSizeScaleFactor: 500, pointSizeMaxValue: 500 };
+	const scene = (...clouds) => ({ width: 64, height: 64, camera, headlight: {}, clouds });
+	const front = { positions: [-1, 0, -10, 1, 0.5, -8], material };
+	const clip = (projection, [x, y, z]) =>
+		[0, 1, 2, 3].map(
+			(row) =>
+				projection[row] * x +
+				projection[4 + row] * y +
+				projection[8 + row] * z +
+				projection[12 + row],
+		);
 
 	it('behind the camera: nothing, however large', async () => {
+		const behind = [
+			[0, 0, 10],
+			[0.2, 0.1, 0.5],
+			[0, 0, 1e-3],
+		];
 		const alone = await render(scene(front));
-		const withBehind = await render(scene([...front, 0, 0, 10, 0.2, 0.1, 0.5, 0, 0, 1e-3]));
+		const withBehind = await render(scene(front, { positions: behind.flat(), material: huge }));
+		// The camera sits at the origin, unrotated: eye space is world space.
+		for (const position of behind)
+			expect(isPointDrawn(clip(alone.projectionMatrix, position))).toBe(false);
 		expect(alone.image.count(lit)).toBeGreaterThan(50);
 		expect(withBehind.image.data).toEqual(alone.image.data);
 	});
@@ -240,11 +251,23 @@ describe('points that are not drawn', () => {
 			[0, 'Infinity', -10],
 			['-Infinity', 'NaN', 'Infinity'],
 			[1e39, 0, -10], // finite in JS, Infinity in Float32
-		].flat();
+		];
 		const alone = await render(scene(front));
+		const interleaved = [
+			...bad[0],
+			...bad[1],
+			...front.positions.slice(0, 3),
+			...bad[2],
+			...bad[3],
+			...front.positions.slice(3),
+		];
 		const mixed = await render(
-			scene([...bad.slice(0, 6), ...front.slice(0, 3), ...bad.slice(6), ...front.slice(3)]),
+			scene({ positions: interleaved, material }, { positions: bad.flat(), material: huge }),
 		);
+		for (const position of bad) {
+			const float32 = Float32Array.from(position.map(Number));
+			expect(isPointDrawn(clip(alone.projectionMatrix, float32))).toBe(false);
+		}
 		expect(mixed.image.data).toEqual(alone.image.data);
 		expect(harness.errors).toEqual([]);
 	});
