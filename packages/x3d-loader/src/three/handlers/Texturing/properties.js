@@ -17,12 +17,15 @@ const WRAP = {
 	CLAMP_TO_BOUNDARY: ClampToEdgeWrapping,
 	MIRRORED_REPEAT: MirroredRepeatWrapping,
 };
+// X3DOM also takes NEAREST and LINEAR.
 const MAG = {
 	AVG_PIXEL: LinearFilter,
 	NEAREST_PIXEL: NearestFilter,
 	NICEST: LinearFilter,
 	FASTEST: LinearFilter,
 	DEFAULT: LinearFilter,
+	NEAREST: NearestFilter,
+	LINEAR: LinearFilter,
 };
 const MIN = {
 	AVG_PIXEL: LinearFilter,
@@ -32,6 +35,8 @@ const MIN = {
 	NICEST: LinearMipmapLinearFilter,
 	FASTEST: LinearMipmapLinearFilter,
 	DEFAULT: LinearMipmapLinearFilter,
+	NEAREST: NearestFilter,
+	LINEAR: LinearFilter,
 };
 
 /** X3D textures are sRGB images; repeatS/repeatT or TextureProperties decide wrapping and filters. */
