@@ -1,9 +1,9 @@
 // The control panel: what to open, how to look at it, and the per-scene
 // folders (points, lights), rebuilt for every scene shown.
 import GUI from 'lil-gui';
+import { Color } from 'three';
 import { addLightControls } from './light-controls.js';
 import { addPointControls, pointMaterials } from './point-controls.js';
-import { viewpointLabel } from './viewpoints.js';
 
 export class ViewerGUI {
 	/**
@@ -48,7 +48,10 @@ export class ViewerGUI {
 				: '#000000',
 		};
 		const viewpoints = { 'fit all': -1 };
-		cameras.forEach((camera, i) => (viewpoints[`${i + 1}: ${viewpointLabel(camera, i)}`] = i));
+		cameras.forEach((camera, i) => {
+			const description = camera.userData.x3d?.description || camera.name || 'Viewpoint';
+			viewpoints[`${i + 1}: ${description}`] = i;
+		});
 
 		const folder = this.gui.addFolder('View');
 		folder.add(params, 'viewpoint', viewpoints).onChange((index) => view.bindViewpoint(index));
@@ -65,10 +68,10 @@ export class ViewerGUI {
 			.add(params, 'pixelRatio', 0.25, Math.max(2, window.devicePixelRatio * 2), 0.25)
 			.name('pixel ratio')
 			.onChange((ratio) => view.setPixelRatio(ratio));
+		// A colour replaces a Background's sky gradient or images too.
 		folder
 			.addColor(params, 'background')
-			.onChange((color) => view.scene.background.set(color))
-			.disable(!view.scene.background?.isColor);
+			.onChange((color) => (view.scene.background = new Color(color)));
 		return folder;
 	}
 }

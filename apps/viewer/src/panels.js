@@ -34,13 +34,13 @@ export class StatusPanels {
 	}
 
 	showError(name, error) {
+		// A loader error names its file (and line) itself.
 		const message = error?.diagnostic
 			? formatDiagnostic(located(error.diagnostic))
-			: String(error?.message ?? error);
-		this.error.querySelector('.message').textContent =
-			`${name ? `${displayURL(name)}: ` : ''}${message}`;
+			: `${name ? `${displayURL(name)}: ` : ''}${error?.message ?? error}`;
+		this.error.querySelector('.message').textContent = message;
 		this.error.hidden = false;
-		this.info.textContent = `Could not load ${displayURL(name)}`;
+		this.info.textContent = name ? `Could not load ${displayURL(name)}` : this.info.textContent;
 	}
 
 	#showWarnings(diagnostics) {

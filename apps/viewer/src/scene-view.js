@@ -18,7 +18,7 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import Stats from 'stats.js';
-import { viewpointFov } from './viewpoints.js';
+import { applyViewpointAspect, playX3DAnimations } from '@pointprops/x3d-loader';
 
 const X3D_BLACK = new Color(0x000000); // X3D's background without a Background node
 
@@ -38,7 +38,7 @@ export class SceneView {
 		container.append(this.renderer.domElement);
 
 		this.scene = new Scene();
-		this.camera = new PerspectiveCamera(45, 1, 0.1, 1000);
+		this.camera = defaultViewpointCamera();
 		this.controls = new OrbitControls(this.camera, this.renderer.domElement);
 		this.controls.enableDamping = true;
 		/** Bounding sphere of what is drawn: near/far planes and framing. */
@@ -75,17 +75,19 @@ export class SceneView {
 		this.clear();
 		this.result = result;
 		this.scene = result.scene;
+		const background = result.background;
+		this.scene.background = background?.texture ?? background?.color.clone() ?? X3D_BLACK.clone();
 		this.scene.add(this.camera);
 		this.headlight = result.attachHeadlight(this.camera) ?? switchedOffHeadlight(this.camera);
-		this.scene.background ??= X3D_BLACK.clone();
 
 		_box.setFromObject(this.scene, false);
 		if (_box.isEmpty()) this.bounds.set(new Vector3(), 1);
 		else _box.getBoundingSphere(this.bounds);
 		this.bounds.radius = Math.max(this.bounds.radius, 1e-6);
 
-		this.mixer = result.animations.length ? new AnimationMixer(this.scene) : null;
-		for (const clip of result.animations) this.mixer.clipAction(clip).play();
+		this.mixer = new AnimationMixer(this.scene);
+		// X3D starts enabled TimeSensors; the play button pauses and resumes them all.
+		this.actions = playX3DAnimations(this.mixer, result, { play: 'enabled' });
 		this.bindViewpoint(result.cameras.length ? 0 : -1);
 	}
 
@@ -93,6 +95,9 @@ export class SceneView {
 	bindViewpoint(index) {
 		const viewpoint = this.result?.cameras[index] ?? null;
 		this.viewpoint = viewpoint;
+		// A copy of the Viewpoint's camera (perspective or orthographic, X3D fieldOfView and
+		// all) that OrbitControls may move without moving the Viewpoint.
+		this.#useCamera(viewpoint ? viewpoint.clone(false) : defaultViewpointCamera());
 		if (viewpoint) {
 			viewpoint.updateWorldMatrix(true, false);
 			this.lastViewpointMatrix.copy(viewpoint.matrixWorld);
@@ -100,6 +105,11 @@ export class SceneView {
 		} else {
 			this.#frameAll();
 		}
+	}
+
+	/** Plays the animations from their start. */
+	restartAnimations() {
+		for (const action of this.actions) action.reset().play();
 	}
 
 	setPlaying(playing) {
@@ -115,9 +125,7 @@ export class SceneView {
 		const width = Math.max(1, this.container.clientWidth);
 		const height = Math.max(1, this.container.clientHeight);
 		this.renderer.setSize(width, height);
-		this.camera.aspect = width / height;
-		this.#updateFov();
-		this.camera.updateProjectionMatrix();
+		applyViewpointAspect(this.camera, width / height);
 	}
 
 	/** Renders now (the animation loop also does, every frame). */
@@ -140,6 +148,8 @@ export class SceneView {
 	clear() {
 		this.mixer?.stopAllAction();
 		this.mixer = null;
+		this.actions = [];
+		if (this.scene.background?.isTexture) this.scene.background.dispose();
 		this.scene.traverse((object) => {
 			object.geometry?.dispose();
 			for (const material of [object.material ?? []].flat()) {
@@ -152,10 +162,9 @@ export class SceneView {
 			}
 		});
 		this.camera.removeFromParent();
-		if (this.headlight) {
-			this.camera.remove(this.headlight, this.headlight.target);
-			this.headlight.dispose();
-		}
+		this.headlight?.removeFromParent();
+		this.headlight?.target.removeFromParent();
+		this.headlight?.dispose();
 		this.headlight = null;
 		this.viewpoint = null;
 		this.result = null;
@@ -172,12 +181,21 @@ export class SceneView {
 		this.#moveTo(viewpoint);
 	}
 
+	#useCamera(camera) {
+		const previous = this.camera;
+		camera.zoom = 1;
+		if (this.headlight) camera.add(this.headlight, this.headlight.target);
+		previous.removeFromParent();
+		this.scene.add(camera);
+		this.camera = camera;
+		this.controls.object = camera;
+		this.resize();
+	}
+
 	#moveTo(viewpoint) {
 		viewpoint.matrixWorld.decompose(_position, _quaternion, _scale);
 		this.camera.position.copy(_position);
 		this.camera.quaternion.copy(_quaternion);
-		this.#updateFov();
-		this.camera.updateProjectionMatrix();
 		// Orbit about the point of the view line nearest the scene's centre.
 		_forward.set(0, 0, -1).applyQuaternion(_quaternion);
 		const along = _forward.dot(_toCenter.subVectors(this.bounds.center, _position));
@@ -188,9 +206,7 @@ export class SceneView {
 
 	// X3D's default view: along −Z, the whole scene in sight.
 	#frameAll() {
-		this.camera.fov = 45;
-		this.camera.updateProjectionMatrix();
-		const halfFov = (Math.min(this.camera.fov, this.#horizontalFov()) * Math.PI) / 360;
+		const halfFov = this.camera.userData.x3d.fieldOfView / 2; // of the viewport's smaller side
 		const distance = this.bounds.radius / Math.sin(halfFov);
 		this.controls.target.copy(this.bounds.center);
 		this.camera.position.copy(this.bounds.center).add(new Vector3(0, 0, distance));
@@ -198,17 +214,9 @@ export class SceneView {
 		this.controls.update();
 	}
 
-	#horizontalFov() {
-		const tan = Math.tan((this.camera.fov * Math.PI) / 360) * this.camera.aspect;
-		return (Math.atan(tan) * 360) / Math.PI;
-	}
-
-	#updateFov() {
-		if (this.viewpoint) this.camera.fov = viewpointFov(this.viewpoint, this.camera.aspect);
-	}
-
 	// Near and far planes that hold the scene's bounds, wherever the user has flown.
 	#fitClippingPlanes() {
+		if (this.viewpoint?.userData.x3d?.clipping?.automatic === false) return; // the file chose them
 		const { center, radius } = this.bounds;
 		const distance = this.camera.position.distanceTo(center);
 		const far = (distance + radius) * 1.01;
@@ -218,6 +226,13 @@ export class SceneView {
 		this.camera.far = far;
 		this.camera.updateProjectionMatrix();
 	}
+}
+
+/** A camera as X3D's default Viewpoint has it: fieldOfView π/4, looking along −Z. */
+function defaultViewpointCamera() {
+	const camera = new PerspectiveCamera();
+	camera.userData.x3d = { fieldOfView: Math.PI / 4 };
+	return camera;
 }
 
 // The headlight a NavigationInfo switched off, for the GUI to switch on: X3D's
