@@ -185,40 +185,119 @@ async function fetchBuffers(layout, node, context) {
 function buildParts(layout, buffers, node, context) {
 	const f = node.fields;
 	const warn = (message, field) => context.warn(node, message, { field });
-	const { streams } = layout;
-	// Typed views, one per (file, type): the attributes of an interleaved file share theirs.
-	const views = new Map();
-	for (const stream of [...Object.values(streams), layout.index].filter(Boolean)) {
-		const key = `${stream.url.file}\n${stream.type.name}`;
-		if (!views.has(key)) {
-			const type = stream === layout.index ? unsignedIndexType(stream.type) : stream.type;
-			views.set(key, typedView(buffers.get(stream.url.file), type, stream.what, stream.field));
-		}
-		stream.array = views.get(key);
-		if (stream !== layout.index) {
-			stream.count = vertexCountOf(stream.array.length, { ...stream.layout, used: stream.used });
-			if (!stream.url.stride && stream.array.length % stream.layout.stride !== 0)
-				throw new BinaryDataError(
-					`${stream.what} has ${formatCount(stream.array.length)} ${stream.type.name} values, not a whole number of ${stream.layout.stride}-component vertices`,
-					stream.field,
-				);
-		}
-	}
+	const { streams, index } = layout;
+	viewStreams(layout, buffers);
 	const coord = streams.coord;
-	const index = layout.index;
-
 	const { ranges, total } = splitRanges(
 		f.vertexCount,
 		f.primType,
 		index ? index.array.length : coord.count,
-		{
-			indexed: Boolean(index),
-			what: index ? index.what : coord.what,
-			warn,
-		},
+		{ indexed: Boolean(index), what: index ? index.what : coord.what, warn },
 	);
 	if (total === 0) return null;
-	// Vertices the draw reaches: every attribute must hold them.
+	const needed = reachedVertices(layout, total);
+
+	const quantisation = dequantisation(coord, layout, node);
+	for (const k of quantisation.flatAxes) {
+		if (!hasNonZero(coord.array, coord.layout, coord.count, k)) continue;
+		// In a copy: the fetched buffer may be THREE.Cache's or another node's.
+		const flattened = withZeroComponent(coord.array, coord.layout, coord.count, k);
+		for (const stream of Object.values(streams))
+			if (stream.array === coord.array && stream !== coord) stream.array = flattened;
+		coord.array = flattened;
+	}
+	const factory = new AttributeFactory();
+	const position = positionAttribute(coord, quantisation, node, context.options, factory, needed);
+	const attributes = { position: position.attribute };
+	if (streams.color) attributes.color = valueAttribute(streams.color, factory, streams.color.used);
+	let vertexIds = null;
+	if (streams.texCoord) {
+		if (f.idsPerVertex) vertexIds = idsOf(streams.texCoord, streams.texCoord.count);
+		else
+			attributes.uv = valueAttribute(streams.texCoord, factory, Math.min(2, streams.texCoord.used));
+	}
+
+	const groups = groupByPrimitive(ranges);
+	const pointLighting = context.options.pointLighting;
+	const has = (primitive) => groups.some((group) => group.primitive === primitive);
+	// X3DOM never lights POINTS; here they are lit by normals only when pointLighting asks.
+	const litPoints = f.lit && pointLighting === 'normals' && has('points');
+	// Normals only where something is lit by them (lines are unlit).
+	const fileNormals =
+		(f.lit && has('triangles')) || litPoints
+			? normalAttribute(layout, position.scale, coord.count, factory)
+			: null;
+
+	let sourceIndex = null;
+	const parts = groups.map(({ primitive, ranges: members }) => {
+		const geometry = new BufferGeometry();
+		for (const [name, attribute] of Object.entries(attributes))
+			geometry.setAttribute(name, attribute);
+		const litTriangles = primitive === 'triangles' && f.lit;
+		const draw = drawElements(members, {
+			index: index ? index.array : null,
+			ccw: f.ccw,
+			vertexCount: coord.count,
+			warn,
+			// Normals computed over the ranges need them as an index list.
+			forceIndex: litTriangles && (!fileNormals || !f.normalPerVertex),
+		});
+		if (draw.generated) geometry.setIndex(new BufferAttribute(draw.index, 1));
+		else {
+			if (draw.index) geometry.setIndex((sourceIndex ??= new BufferAttribute(draw.index, 1)));
+			geometry.setDrawRange(draw.start, draw.count);
+		}
+		let drawn = geometry;
+		if (litTriangles && !f.normalPerVertex) {
+			// X3DOM: per-face normals, on a triangle soup (the file's normals are not used).
+			drawn = geometry.toNonIndexed();
+			drawn.computeVertexNormals();
+		} else if (litTriangles || (primitive === 'points' && litPoints)) {
+			if (fileNormals) drawn.setAttribute('normal', fileNormals);
+			else if (litTriangles) drawn.computeVertexNormals();
+		}
+		drawn.boundingBox = position.box.clone();
+		drawn.boundingSphere = position.sphere.clone();
+		if (vertexIds) drawn.userData.vertexIds = vertexIds;
+		const lit = litTriangles || (primitive === 'points' && f.lit && pointLighting !== undefined);
+		return {
+			geometry: drawn,
+			primitive,
+			vertexColors: Boolean(attributes.color),
+			vertexAlpha: attributes.color?.itemSize === 4,
+			colorSpace: 'srgb', // the file's values, uploaded as they are
+			normals: Boolean(drawn.attributes.normal),
+			solid: f.solid,
+			lit: lit ? undefined : false,
+			matrix: position.matrix.clone(),
+		};
+	});
+	if (!context.options.keepBinaryData) releaseAfterUpload(parts);
+	return parts;
+}
+
+/** Typed views of the fetched buffers, one per (file, type): the attributes of an interleaved file share theirs. */
+function viewStreams({ streams, index }, buffers) {
+	const views = new Map();
+	for (const stream of [...Object.values(streams), index].filter(Boolean)) {
+		const key = `${stream.url.file}\n${stream.type.name}`;
+		if (!views.has(key)) {
+			const type = stream === index ? unsignedIndexType(stream.type) : stream.type;
+			views.set(key, typedView(buffers.get(stream.url.file), type, stream.what, stream.field));
+		}
+		stream.array = views.get(key);
+		if (stream === index) continue;
+		stream.count = vertexCountOf(stream.array.length, { ...stream.layout, used: stream.used });
+		if (!stream.url.stride && stream.array.length % stream.layout.stride !== 0)
+			throw new BinaryDataError(
+				`${stream.what} has ${formatCount(stream.array.length)} ${stream.type.name} values, not a whole number of ${stream.layout.stride}-component vertices`,
+				stream.field,
+			);
+	}
+}
+
+/** Vertices the draw reaches (through the index, if any), which every attribute must hold. */
+function reachedVertices({ streams, index }, total) {
 	let needed = total;
 	if (index) {
 		let max = 0;
@@ -236,96 +315,7 @@ function buildParts(layout, buffers, node, context) {
 			stream.field,
 		);
 	}
-
-	const quantisation = dequantisation(coord, layout, node);
-	for (const k of quantisation.flatAxes) {
-		if (!hasNonZero(coord.array, coord.layout, coord.count, k)) continue;
-		// In a copy: the fetched buffer may be THREE.Cache's or another node's.
-		const flattened = withZeroComponent(coord.array, coord.layout, coord.count, k);
-		for (const stream of Object.values(streams))
-			if (stream.array === coord.array && stream !== coord) stream.array = flattened;
-		coord.array = flattened;
-	}
-	const factory = new AttributeFactory();
-	const position = positionAttribute(coord, quantisation, node, context.options, factory, needed);
-	const attributes = { position: position.attribute };
-	const part = { vertexColors: false, vertexAlpha: false, colorSpace: 'srgb', solid: f.solid };
-	if (streams.color) {
-		attributes.color = valueAttribute(streams.color, factory, streams.color.used);
-		part.vertexColors = true;
-		part.vertexAlpha = streams.color.used === 4;
-	}
-	let vertexIds = null;
-	if (streams.texCoord) {
-		if (f.idsPerVertex) vertexIds = idsOf(streams.texCoord, streams.texCoord.count);
-		else
-			attributes.uv = valueAttribute(streams.texCoord, factory, Math.min(2, streams.texCoord.used));
-	}
-
-	const groups = groupByPrimitive(ranges);
-	const pointLighting = context.options.pointLighting;
-	const litTriangles = f.lit && groups.some((group) => group.primitive === 'triangles');
-	const litPoints =
-		f.lit && pointLighting === 'normals' && groups.some((g) => g.primitive === 'points');
-	// Normals only where something is lit by them: X3DOM never lights POINTS, lines are unlit.
-	const fileNormals =
-		litTriangles || litPoints
-			? normalAttribute(layout, position.scale, coord.count, factory)
-			: null;
-
-	const vertexCount = coord.count;
-	let sourceIndex = null;
-	const parts = groups.map(({ primitive, ranges: members }) => {
-		const geometry = new BufferGeometry();
-		for (const [name, attribute] of Object.entries(attributes))
-			geometry.setAttribute(name, attribute);
-		// Triangles without usable normals get computed ones, from an index list that walks their ranges.
-		const computeNormals =
-			primitive === 'triangles' && f.lit && (!fileNormals || !f.normalPerVertex);
-		const draw = drawElements(members, {
-			index: index ? index.array : null,
-			ccw: f.ccw,
-			vertexCount,
-			warn,
-			forceIndex: computeNormals,
-		});
-		if (draw.index) {
-			if (!draw.generated) sourceIndex ??= new BufferAttribute(draw.index, 1);
-			geometry.setIndex(draw.generated ? new BufferAttribute(draw.index, 1) : sourceIndex);
-		}
-		if (!draw.generated) geometry.setDrawRange(draw.start, draw.count);
-		let drawn = geometry;
-		let normals = false;
-		if (primitive === 'triangles' && f.lit) {
-			if (!f.normalPerVertex) {
-				// X3DOM: per-face normals, on a triangle soup (the file's normals are not used).
-				drawn = geometry.toNonIndexed();
-				drawn.computeVertexNormals();
-			} else if (fileNormals) drawn.setAttribute('normal', fileNormals);
-			else drawn.computeVertexNormals();
-			normals = true;
-		} else if (primitive === 'points' && litPoints && fileNormals) {
-			drawn.setAttribute('normal', fileNormals);
-			normals = true;
-		}
-		drawn.boundingBox = position.box.clone();
-		drawn.boundingSphere = position.sphere.clone();
-		if (vertexIds) drawn.userData.vertexIds = vertexIds;
-		const lit =
-			primitive === 'triangles'
-				? f.lit
-				: primitive === 'points' && f.lit && pointLighting !== undefined;
-		return {
-			...part,
-			geometry: drawn,
-			primitive,
-			normals,
-			lit: lit ? undefined : false,
-			matrix: position.matrix.clone(),
-		};
-	});
-	if (!context.options.keepBinaryData) releaseAfterUpload(parts);
-	return parts;
+	return needed;
 }
 
 /** Index views read unsigned: Int16 bytes as Uint16 (negative values then fail the range check). */
