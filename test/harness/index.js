@@ -85,11 +85,11 @@ export async function launchBrowser(options = {}) {
  *   scripts maps a URL path (e.g. '/page.js') to the module file esbuild bundles for it.
  */
 export async function startServer({ root, scripts = {}, html } = {}) {
+	// Bundle up front, so that a script that does not build fails here, with esbuild's message.
 	const bundles = new Map();
-	const bundle = (urlPath) => {
-		if (!bundles.has(urlPath)) bundles.set(urlPath, bundleModule(scripts[urlPath]));
-		return bundles.get(urlPath);
-	};
+	for (const [urlPath, file] of Object.entries(scripts))
+		bundles.set(urlPath, await bundleModule(file));
+	const bundle = (urlPath) => bundles.get(urlPath);
 	const rootDir = root ? resolve(root) : undefined;
 	const server = createServer(async (request, response) => {
 		try {
@@ -146,8 +146,9 @@ function defaultHtml(scriptPaths) {
 }
 
 async function bundleModule(file) {
+	const path = file instanceof URL ? fileURLToPath(file) : file;
 	const result = await build({
-		entryPoints: [file instanceof URL ? fileURLToPath(file) : file],
+		entryPoints: [path],
 		bundle: true,
 		format: 'esm',
 		target: 'es2022',
@@ -155,6 +156,13 @@ async function bundleModule(file) {
 		write: false,
 		sourcemap: 'inline',
 		logLevel: 'silent',
+	}).catch((error) => {
+		const details = (error.errors ?? [])
+			.map((e) => `${e.location?.file}:${e.location?.line}: ${e.text}`)
+			.join('\n');
+		throw new Error(`harness: ${path} does not bundle:\n${details || error.message}`, {
+			cause: error,
+		});
 	});
 	return result.outputFiles[0].text;
 }
