@@ -7,6 +7,7 @@ export { navigationGroupHandlers } from './three/handlers/Navigation/grouping.js
 export { shapeHandlers } from './three/handlers/Shape/index.js';
 export { texturingHandlers } from './three/handlers/Texturing/index.js';
 export { renderingHandlers, renderingPropertyHandlers } from './three/handlers/Rendering/index.js';
+export { geometry3DHandlers } from './three/handlers/Geometry3D/index.js';
 export { x3domHandlers } from './three/handlers/X3DOM/index.js';
 export { navigationHandlers } from './three/handlers/Navigation/index.js';
 export { lightingHandlers } from './three/handlers/Lighting/index.js';

@@ -177,6 +177,7 @@ export const shapeHandlers: NodeHandler[];
 export const texturingHandlers: NodeHandler[];
 export const renderingHandlers: NodeHandler[];
 export const renderingPropertyHandlers: NodeHandler[];
+export const geometry3DHandlers: NodeHandler[];
 
 export function computeStats(root: Object3D): X3DStats;
 /** An X3D sRGB colour as a three.js Color in the linear working space. */

@@ -1,0 +1,139 @@
+// Cylinder and Cone in X3D's layout and texture mapping (19775-1, 13.3.2 Cone,
+// 13.3.3 Cylinder), with each part (side, top, bottom) present only when asked
+// for. three.js's CylinderGeometry differs: its side seam is at +Z and its caps
+// are mapped turned by 90°, and its caps can only be left out together.
+//
+// Side: S wraps counterclockwise seen from above, from 0 at the back (−Z)
+// through −X (0.25), +Z (0.5) and +X (0.75); T from 0 at the bottom to 1 at the
+// top. Caps: the unit square centred on the cap, 2·radius wide; the top reads
+// upright with the top tilted towards +Z (S along +X, T along −Z), the bottom with
+// the top tilted towards −Z (S along +X, T along +Z).
+import { BufferAttribute, BufferGeometry, Float32BufferAttribute } from 'three';
+import { indexArray } from './indexed.js';
+
+/**
+ * @param {{ bottomRadius: number, topRadius: number, height: number, side: boolean, top: boolean, bottom: boolean, segments: number }} options
+ *   topRadius 0 makes a cone (its apex gets one vertex per side segment, each with that segment's normal)
+ * @returns {BufferGeometry | null}  null when no part is asked for
+ */
+export function roundGeometry({ bottomRadius, topRadius, height, side, top, bottom, segments }) {
+	const n = Math.max(3, Math.floor(segments));
+	const cone = topRadius === 0;
+	let vertexCount = 0;
+	let indexCount = 0;
+	if (side) {
+		vertexCount += cone ? n + 1 + n : 2 * (n + 1);
+		indexCount += cone ? 3 * n : 6 * n;
+	}
+	const capVertices = n + 2; // centre and n + 1 ring vertices (the seam twice keeps the loop simple)
+	if (top && !cone) {
+		vertexCount += capVertices;
+		indexCount += 3 * n;
+	}
+	if (bottom) {
+		vertexCount += capVertices;
+		indexCount += 3 * n;
+	}
+	if (vertexCount === 0) return null;
+	const position = new Float32Array(vertexCount * 3);
+	const normal = new Float32Array(vertexCount * 3);
+	const uv = new Float32Array(vertexCount * 2);
+	const index = indexArray(indexCount, vertexCount);
+	let v = 0;
+	let i = 0;
+	const put = (x, y, z, nx, ny, nz, s, t) => {
+		position[v * 3] = x;
+		position[v * 3 + 1] = y;
+		position[v * 3 + 2] = z;
+		normal[v * 3] = nx;
+		normal[v * 3 + 1] = ny;
+		normal[v * 3 + 2] = nz;
+		uv[v * 2] = s;
+		uv[v * 2 + 1] = t;
+		return v++;
+	};
+	// Direction at S = s: −Z at 0, −X at 0.25, +Z at 0.5, +X at 0.75.
+	const dx = (s) => -Math.sin(2 * Math.PI * s);
+	const dz = (s) => -Math.cos(2 * Math.PI * s);
+	const half = height / 2;
+	if (side) {
+		// Side normals lean up by the slope: (h·radial, r_bottom − r_top) normalised.
+		const rise = bottomRadius - topRadius;
+		const length = Math.hypot(height, rise);
+		const nr = height / length;
+		const ny = rise / length;
+		const bottomRow = v;
+		for (let k = 0; k <= n; k++) {
+			const s = k / n;
+			const x = dx(s);
+			const z = dz(s);
+			put(bottomRadius * x, -half, bottomRadius * z, nr * x, ny, nr * z, s, 0);
+		}
+		if (cone) {
+			const apex = v;
+			for (let k = 0; k < n; k++) {
+				const s = (k + 0.5) / n;
+				put(0, half, 0, nr * dx(s), ny, nr * dz(s), s, 1);
+			}
+			for (let k = 0; k < n; k++) {
+				index[i++] = bottomRow + k;
+				index[i++] = bottomRow + k + 1;
+				index[i++] = apex + k;
+			}
+		} else {
+			const topRow = v;
+			for (let k = 0; k <= n; k++) {
+				const s = k / n;
+				const x = dx(s);
+				const z = dz(s);
+				put(topRadius * x, half, topRadius * z, nr * x, ny, nr * z, s, 1);
+			}
+			// Seen from outside S grows to the right: bottom k, bottom k+1, top k+1, top k.
+			for (let k = 0; k < n; k++) {
+				index[i++] = bottomRow + k;
+				index[i++] = bottomRow + k + 1;
+				index[i++] = topRow + k + 1;
+				index[i++] = bottomRow + k;
+				index[i++] = topRow + k + 1;
+				index[i++] = topRow + k;
+			}
+		}
+	}
+	if (top && !cone) {
+		const centre = put(0, half, 0, 0, 1, 0, 0.5, 0.5);
+		for (let k = 0; k <= n; k++) {
+			const s = k / n;
+			const x = dx(s);
+			const z = dz(s);
+			put(topRadius * x, half, topRadius * z, 0, 1, 0, 0.5 + x / 2, 0.5 - z / 2);
+		}
+		// Growing S turns counterclockwise seen from above: centre, k, k+1 faces +Y.
+		for (let k = 0; k < n; k++) {
+			index[i++] = centre;
+			index[i++] = centre + 1 + k;
+			index[i++] = centre + 2 + k;
+		}
+	}
+	if (bottom) {
+		const centre = put(0, -half, 0, 0, -1, 0, 0.5, 0.5);
+		for (let k = 0; k <= n; k++) {
+			const s = k / n;
+			const x = dx(s);
+			const z = dz(s);
+			put(bottomRadius * x, -half, bottomRadius * z, 0, -1, 0, 0.5 + x / 2, 0.5 + z / 2);
+		}
+		for (let k = 0; k < n; k++) {
+			index[i++] = centre;
+			index[i++] = centre + 2 + k;
+			index[i++] = centre + 1 + k;
+		}
+	}
+	const geometry = new BufferGeometry();
+	geometry.setAttribute('position', new Float32BufferAttribute(position, 3));
+	geometry.setAttribute('normal', new Float32BufferAttribute(normal, 3));
+	geometry.setAttribute('uv', new Float32BufferAttribute(uv, 2));
+	geometry.setIndex(new BufferAttribute(index, 1));
+	geometry.computeBoundingBox();
+	geometry.computeBoundingSphere();
+	return geometry;
+}

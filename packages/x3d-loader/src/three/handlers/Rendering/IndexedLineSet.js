@@ -1,0 +1,154 @@
+// IndexedLineSet (19775-1, 11.4.4): polylines of coordIndex, -1 separated (the
+// last may end without -1), drawn as one LineSegments geometry (a segment per
+// pair of consecutive vertices). Colours per vertex (colorIndex, or coordIndex
+// when empty) or per polyline (colorPerVertex FALSE: colorIndex per polyline,
+// or polyline order). Lines are unlit: no normals. Polylines of one vertex are
+// skipped; a polyline with an index out of range is left out, with a warning.
+import { BufferAttribute, BufferGeometry, Float32BufferAttribute } from 'three';
+import IndexedLineSetType from '../../../core/nodes/Rendering/IndexedLineSet.js';
+import { readColors, readCoordinates, setFiniteBounds } from '../../geometry/attributes.js';
+import { IndexProblems, indexArray, plural } from '../../geometry/indexed.js';
+import { propertyCount, warnUnsupportedFields } from '../../geometry/properties.js';
+
+async function geometry(node, context) {
+	const f = node.fields;
+	const coords = readCoordinates(node, context);
+	if (!coords) {
+		context.warn(node, 'no Coordinate; nothing to draw', { field: 'coord' });
+		return null;
+	}
+	warnUnsupportedFields(node, context);
+	const coordIndex = f.coordIndex;
+	if (coords.count === 0 || coordIndex.length === 0) return null;
+	const colors = propertyCount(readColors(node, context), node, context, 'color', 'colours');
+	const colorIndex = f.colorIndex;
+	const perVertex = f.colorPerVertex;
+	const coordCount = coords.count;
+	const problems = new IndexProblems(context, node, 'polyline');
+
+	// Corners kept (positions in coordIndex) and, per corner, its colour.
+	const cornerAt = new Int32Array(coordIndex.length);
+	const cornerColor = colors ? new Int32Array(coordIndex.length) : null;
+	const segments = new Int32Array(Math.max(0, 2 * (coordIndex.length - 1)));
+	let segmentLength = 0;
+	let corners = 0;
+	let line = 0;
+	let short = 0;
+	let start = 0;
+	for (let k = 0; k <= coordIndex.length; k++) {
+		if (k < coordIndex.length && coordIndex[k] >= 0) continue;
+		const n = k - start;
+		if (n === 1) short++;
+		if (n >= 2) {
+			if (check(start, k, line)) {
+				for (let j = start; j < k; j++) {
+					cornerAt[corners] = j;
+					if (cornerColor) {
+						cornerColor[corners] = perVertex
+							? colorIndex.length
+								? colorIndex[j]
+								: coordIndex[j]
+							: colorIndex.length
+								? colorIndex[line]
+								: line;
+					}
+					if (j > start) {
+						segments[segmentLength++] = corners - 1;
+						segments[segmentLength++] = corners;
+					}
+					corners++;
+				}
+			} else {
+				problems.leftOut++;
+			}
+		}
+		if (n > 0) line++;
+		start = k + 1;
+	}
+
+	function check(from, to, polyline) {
+		let ok = true;
+		for (let j = from; j < to; j++) {
+			if (coordIndex[j] >= coordCount) {
+				problems.badIndex('coordIndex', coordIndex, j, coordCount, 'coordinates');
+				ok = false;
+			}
+		}
+		if (!colors) return ok;
+		const count = colors.count;
+		if (!perVertex) {
+			if (colorIndex.length === 0) {
+				if (polyline >= count) {
+					problems.note(
+						'color',
+						() => `${count} colours for more polylines (one per polyline, in order)`,
+					);
+					ok = false;
+				}
+			} else if (
+				polyline >= colorIndex.length ||
+				colorIndex[polyline] < 0 ||
+				colorIndex[polyline] >= count
+			) {
+				problems.badIndex('colorIndex', colorIndex, polyline, count, 'colours');
+				ok = false;
+			}
+			return ok;
+		}
+		for (let j = from; j < to; j++) {
+			if (colorIndex.length === 0) {
+				if (coordIndex[j] >= count) {
+					const value = coordIndex[j];
+					problems.note(
+						'color',
+						() =>
+							`${count} colours for coordIndex ${value} at position ${j} (colorIndex is empty, so coordIndex indexes them)`,
+					);
+					ok = false;
+				}
+			} else if (j >= colorIndex.length || colorIndex[j] < 0 || colorIndex[j] >= count) {
+				problems.badIndex('colorIndex', colorIndex, j, count, 'colours');
+				ok = false;
+			}
+		}
+		return ok;
+	}
+
+	if (short > 0)
+		context.warn(node, `${plural(short, 'polyline')} of a single vertex skipped`, {
+			field: 'coordIndex',
+		});
+	problems.report(line - short - problems.leftOut);
+	if (segmentLength === 0) return null;
+
+	const positions = coords.positions;
+	const position = new Float32Array(corners * 3);
+	for (let c = 0; c < corners; c++) {
+		const p = coordIndex[cornerAt[c]] * 3;
+		position[c * 3] = positions[p];
+		position[c * 3 + 1] = positions[p + 1];
+		position[c * 3 + 2] = positions[p + 2];
+	}
+	const result = new BufferGeometry();
+	result.setAttribute('position', new Float32BufferAttribute(position, 3));
+	const part = { geometry: result, primitive: 'lines', colorSpace: 'linear' };
+	if (colors) {
+		const size = colors.components;
+		const out = new Float32Array(corners * size);
+		for (let c = 0; c < corners; c++) {
+			const i = cornerColor[c] * size;
+			for (let j = 0; j < size; j++) out[c * size + j] = colors.colors[i + j];
+		}
+		result.setAttribute('color', new Float32BufferAttribute(out, size));
+		part.vertexColors = true;
+		part.vertexAlpha = size === 4;
+	}
+	const index = indexArray(segmentLength, corners);
+	index.set(segments.subarray(0, segmentLength));
+	result.setIndex(new BufferAttribute(index, 1));
+	setFiniteBounds(result, position);
+	if (coords.matrix) part.matrix = coords.matrix;
+	return part;
+}
+
+export default { type: IndexedLineSetType, geometry };
