@@ -23,6 +23,19 @@ expose({
 		return { image: readPixels(renderer), warnings: result.warnings.map(String) };
 	},
 
+	/** One frame with the first Background as scene.background (its texture, else its colour). */
+	async renderBackground(text, { size = 16 } = {}) {
+		const { result, renderer, camera } = await load(text, size);
+		const background = result.background;
+		result.scene.background = background.texture ?? background.color;
+		renderer.render(result.scene, camera);
+		return {
+			image: readPixels(renderer),
+			warnings: result.warnings.map(String),
+			texture: background.texture?.constructor.name ?? null,
+		};
+	},
+
 	/** A frame at each of `times` (seconds, increasing) of the scene's animations, all playing. */
 	async renderAnimated(text, times, { size = 64 } = {}) {
 		const { result, renderer, camera } = await load(text, size);

@@ -17,8 +17,10 @@ import { isMainScene, sortBindables } from '../../animation/scene-graph.js';
 /** Rows of the gradient texture, from nadir to zenith (0.7° each). */
 const GRADIENT_ROWS = 256;
 const GRADIENT_COLUMNS = 4; // every column alike: the gradient depends on the polar angle only
-// three.js's CubeTexture order (+X −X +Y −Y +Z −Z) in X3D's names; X3D's front faces −Z.
-const CUBE_FIELDS = ['rightUrl', 'leftUrl', 'topUrl', 'bottomUrl', 'backUrl', 'frontUrl'];
+// X3D's images in three.js's CubeTexture slots (px nx py ny pz nz). three.js draws
+// cube backgrounds with x mirrored (flipEnvMap), so the image X3D puts at +X (right)
+// goes in the −X slot and shows, unmirrored, when looking along +X; front is −Z.
+const CUBE_FIELDS = ['leftUrl', 'rightUrl', 'topUrl', 'bottomUrl', 'backUrl', 'frontUrl'];
 
 async function build(node, context) {
 	const f = node.fields;
