@@ -236,8 +236,9 @@ describe('lighting', () => {
 	});
 
 	it("follows X3D's equation for a headlight at the splat's centre", () => {
-		const headlight = { direction: [0, 0, 1], color: [2, 2, 2] };
-		const ambientLight = [0.5, 0.5, 0.5];
+		// three.js's units: a light of colour × intensity π·c is X3D's intensity c.
+		const headlight = { direction: [0, 0, 1], color: [2 * Math.PI, 2 * Math.PI, 2 * Math.PI] };
+		const ambientLight = [0.5 * Math.PI, 0.5 * Math.PI, 0.5 * Math.PI];
 		const { rgba } = fragmentColor(lit, [0.5, 0.5], { lights: [headlight], ambientLight });
 		// N = L = V = H: diffuse and specular terms are both at their maximum, 1.
 		const expected = [0, 1, 2].map(
@@ -266,7 +267,9 @@ describe('lighting', () => {
 	it('goes to 0 continuously for grazing light (N·L → 0)', () => {
 		const grazing = (angle) =>
 			fragmentColor({ ...lit, emissive: [0, 0, 0], specular: [0, 0, 0] }, [0.5, 0.5], {
-				lights: [{ direction: [Math.sin(angle), 0, Math.cos(angle)], color: [1, 1, 1] }],
+				lights: [
+					{ direction: [Math.sin(angle), 0, Math.cos(angle)], color: [Math.PI, Math.PI, Math.PI] },
+				],
 			}).rgba[0];
 		expect(grazing(Math.PI / 2)).toBeCloseTo(0, 12);
 		expect(grazing(Math.PI / 2 - 1e-4)).toBeCloseTo(0.5 * 1e-4, 8);

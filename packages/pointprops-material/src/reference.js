@@ -188,18 +188,23 @@ function surfaceColor(params, pointCoord, context, lit) {
  * X3D's lighting equation: emissive + ambient·diffuse·ambientIntensity
  * + Σ light·(diffuse·max(N·L, 0) + specular·max(N·H, 0)^(shininess·128)).
  * The ambient light stands for Σ ambientIntensity_i·colour_i of X3D's lights.
+ *
+ * Light colours arrive in three.js's units (colour × intensity of the three.js
+ * light), where a Lambert surface shows albedo·E/π: a three.js light of
+ * intensity π is X3D's intensity 1. So every light term is divided by π, and
+ * points lit by a scene's lights match the meshes three.js lights beside them.
  */
 export function blinnPhong(params, surface, normal, viewDirection, context) {
 	const ambient = context.ambientLight ?? [0, 0, 0];
 	const rgb = [0, 1, 2].map(
-		(k) => params.emissive[k] + ambient[k] * surface[k] * params.ambientIntensity,
+		(k) => params.emissive[k] + (ambient[k] / Math.PI) * surface[k] * params.ambientIntensity,
 	);
 	for (const light of context.lights ?? []) {
 		const { direction, color } = incidentLight(light, context.viewPosition ?? [0, 0, 0]);
 		const nDotL = Math.max(dot(normal, direction), 0);
 		const specular = specularFactor(params.shininess, normal, direction, viewDirection);
 		for (let k = 0; k < 3; k++) {
-			rgb[k] += color[k] * (surface[k] * nDotL + params.specular[k] * specular);
+			rgb[k] += (color[k] / Math.PI) * (surface[k] * nDotL + params.specular[k] * specular);
 		}
 	}
 	return rgb;

@@ -88,9 +88,12 @@ void addLight( vec3 N, vec3 V, vec3 L, vec3 lightColor, bool hasSpecular, inout 
 }
 
 // N: unit normal; V: unit vector towards the eye; viewPosition: the point, eye space.
+// Light colours are in three.js's units, where a Lambert surface shows albedo·E/π
+// (a three.js light of intensity π is X3D's intensity 1): the sums are divided by
+// π, so points match the meshes the same lights light beside them.
 void pointLighting( vec3 N, vec3 V, vec3 viewPosition, out vec3 diffuseLight, out vec3 specularLight ) {
 	diffuseLight = ambientLightColor * ambientIntensity;
-	specularLight = emissive;
+	specularLight = vec3( 0.0 );
 	// X3D's default specularColor is black: skip the pow() then (a uniform, so coherent).
 	bool hasSpecular = any( greaterThan( specular, vec3( 0.0 ) ) );
 	#if NUM_DIR_LIGHTS > 0
@@ -115,5 +118,8 @@ void pointLighting( vec3 N, vec3 V, vec3 viewPosition, out vec3 diffuseLight, ou
 			addLight( N, V, L, lightColor, hasSpecular, diffuseLight, specularLight );
 		}
 	#endif
+	// 1/π as a literal: this chunk comes before three.js's <common> (RECIPROCAL_PI).
+	diffuseLight *= 0.3183098861837907;
+	specularLight = emissive + specularLight * 0.3183098861837907;
 }
 `;
