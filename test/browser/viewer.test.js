@@ -149,6 +149,11 @@ describe('viewer app', () => {
 		const area = (expected.maxX - expected.minX) * (expected.maxY - expected.minY);
 		expect(area).toBeGreaterThan(2000); // the cloud is well in view
 		expect(inside.length / changed.length).toBeGreaterThan(0.99);
+		// The points reach most of the way from the box's far top edge to its near bottom one
+		// (a wrong field of view would shrink or grow the picture by the aspect, 4/3).
+		const rows = changed.map(({ y }) => y);
+		const height = Math.max(...rows) - Math.min(...rows);
+		expect(height).toBeGreaterThan(0.75 * (expected.maxY - expected.minY));
 		// An oblique box's outline fills part of its rectangle; 110,000 points cover most of that.
 		expect(changed.length).toBeGreaterThan(0.3 * area);
 	});
@@ -246,8 +251,37 @@ describe('viewer app', () => {
 		expect(shown.items[0]).toMatch(/^drop\/parts\/part\.x3d:2:8: Box .*field size/);
 	});
 
+	it('loads files dropped on the page, finding an Inline among them by its file name', async () => {
+		const shown = await page.evaluate(async () => {
+			const dropped = new DataTransfer();
+			const main = '<X3D><Scene><Inline url="parts/part.x3d"/></Scene></X3D>';
+			const part = '<X3D><Scene><Shape><Sphere/></Shape></Scene></X3D>';
+			dropped.items.add(new File([main], 'main.x3d'));
+			dropped.items.add(new File([part], 'part.x3d'));
+			dispatchEvent(new DragEvent('dragover', { dataTransfer: dropped, cancelable: true }));
+			const overlay = !document.getElementById('drop-zone').hidden;
+			const loaded = new Promise((done) => {
+				const info = document.getElementById('info');
+				new MutationObserver(() => info.textContent.startsWith('main.x3d:') && done()).observe(
+					info,
+					{ childList: true },
+				);
+			});
+			dispatchEvent(new DragEvent('drop', { dataTransfer: dropped, cancelable: true }));
+			await loaded;
+			return {
+				overlay,
+				overlayAfter: !document.getElementById('drop-zone').hidden,
+				shapes: window.viewer.result.stats.shapes,
+				warnings: window.viewer.result.warnings.length,
+			};
+		});
+		expect(shown).toEqual({ overlay: true, overlayAfter: false, shapes: 1, warnings: 0 });
+	});
+
 	it('shows an error and keeps the last scene when a file is not X3D', async () => {
 		const shown = await page.evaluate(async () => {
+			const before = window.viewer.result;
 			await window.viewer.openFiles([
 				{ file: new File(['hello'], 'notes.x3d'), path: 'notes.x3d' },
 			]);
@@ -255,12 +289,13 @@ describe('viewer app', () => {
 			return {
 				hidden: box.hidden,
 				message: box.textContent,
-				triangles: window.viewer.result.stats.triangles,
+				kept: window.viewer.result === before,
 			};
 		});
 		expect(shown.hidden).toBe(false);
 		expect(shown.message).toMatch(/^notes\.x3d:1:1: .*XML/);
-		expect(shown.triangles).toBe(12); // the previous scene is still shown
+		expect(shown.kept).toBe(true);
+		expect(pageErrors).toEqual([]);
 	});
 });
 

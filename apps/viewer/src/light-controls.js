@@ -4,6 +4,8 @@
 // X3D's units; three.js's are π times larger (ARCHITECTURE.md, "Lights").
 import { AmbientLight, DirectionalLight, Vector3 } from 'three';
 
+const X3D_MATERIAL_AMBIENT = 0.2; // Material's default ambientIntensity
+
 const _origin = new Vector3();
 const _target = new Vector3();
 
@@ -22,6 +24,8 @@ export function addLightControls(gui, view) {
 		sceneLights.find((candidate) => candidate.isAmbientLight) ??
 		addViewerLight(scene, new AmbientLight(0xffffff, 0), 'viewer ambient light');
 
+	// The loader's AmbientLight is π · m · Σ ambientIntensity (m: the Materials' ambientIntensity).
+	const materialAmbient = ambient.userData.x3d?.materialAmbient ?? X3D_MATERIAL_AMBIENT;
 	const direction = worldDirection(light);
 	const params = {
 		headlight: headlight.visible,
@@ -30,7 +34,7 @@ export function addLightControls(gui, view) {
 		z: direction.z,
 		intensity: light.intensity / Math.PI,
 		color: `#${light.color.getHexString()}`,
-		ambient: ambient.intensity / Math.PI,
+		ambient: ambient.intensity / (Math.PI * materialAmbient),
 	};
 	const folder = gui.addFolder(light.name ? `Lights (${light.name})` : 'Lights').close();
 	folder.add(params, 'headlight').onChange((on) => (headlight.visible = on));
@@ -42,7 +46,7 @@ export function addLightControls(gui, view) {
 	folder
 		.add(params, 'ambient', 0, 1)
 		.name('ambient intensity')
-		.onChange((value) => (ambient.intensity = value * Math.PI));
+		.onChange((value) => (ambient.intensity = value * Math.PI * materialAmbient));
 	return folder;
 }
 

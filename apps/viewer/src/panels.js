@@ -20,10 +20,10 @@ export class StatusPanels {
 	showResult({ result, name }) {
 		const { points, triangles, lines, drawCalls, gpuBytes } = result.stats;
 		const counts = [
-			`${count(points)} points`,
-			`${count(triangles)} triangles`,
-			lines ? `${count(lines)} lines` : '',
-			`${count(drawCalls)} draw calls`,
+			plural(points, 'point'),
+			plural(triangles, 'triangle'),
+			lines ? plural(lines, 'line') : '',
+			plural(drawCalls, 'draw call'),
 			`${bytes(gpuBytes)} on the GPU`,
 		].filter(Boolean);
 		const title = result.scene.name
@@ -70,6 +70,6 @@ function bytes(n) {
 	return n < 2 ** 20 ? `${(n / 2 ** 10).toFixed(1)} KB` : `${(n / 2 ** 20).toFixed(1)} MB`;
 }
 
-function count(n) {
-	return n.toLocaleString('en-US');
+function plural(n, noun) {
+	return `${n.toLocaleString('en-US')} ${noun}${n === 1 ? '' : 's'}`;
 }
