@@ -40,21 +40,26 @@ export function sampleFiles(mounts) {
 	};
 
 	const middleware = async (request, response, next) => {
-		const pathname = decodeURIComponent(new URL(request.url, 'http://localhost').pathname);
-		const file = fileOf(pathname);
-		if (!file) return next();
-		const info = await stat(file).catch(() => null);
-		if (!info?.isFile()) {
-			// A 404, not Vite's fallback to index.html, which would reach the loader as a scene.
-			response.statusCode = 404;
-			return response.end(`not found: ${pathname}`);
+		try {
+			const pathname = decodeURIComponent(new URL(request.url, 'http://localhost').pathname);
+			const file = fileOf(pathname);
+			if (!file) return next();
+			const info = await stat(file).catch(() => null);
+			if (!info?.isFile()) {
+				// A 404, not Vite's fallback to index.html, which would reach the loader as a scene.
+				response.statusCode = 404;
+				return response.end(`not found: ${pathname}`);
+			}
+			const body = await readFile(file);
+			response.setHeader(
+				'content-type',
+				CONTENT_TYPES[extname(file).toLowerCase()] ?? 'application/octet-stream',
+			);
+			response.setHeader('content-length', body.length);
+			response.end(body);
+		} catch (error) {
+			next(error);
 		}
-		response.setHeader(
-			'content-type',
-			CONTENT_TYPES[extname(file).toLowerCase()] ?? 'application/octet-stream',
-		);
-		response.setHeader('content-length', info.size);
-		response.end(await readFile(file));
 	};
 
 	return {

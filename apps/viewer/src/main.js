@@ -8,8 +8,12 @@ import { StatusPanels } from './panels.js';
 import { DEFAULT_SAMPLE, SAMPLES } from './samples.js';
 import { SceneView } from './scene-view.js';
 
-const view = new SceneView(document.getElementById('view'));
 const panels = new StatusPanels();
+// Anything that goes wrong outside a load (no WebGL, a control's setter) shows too.
+addEventListener('error', (event) => panels.showError('', event.error ?? event.message));
+addEventListener('unhandledrejection', (event) => panels.showError('', event.reason));
+
+const view = new SceneView(document.getElementById('view'));
 const picker = document.getElementById('file-picker');
 const gui = new ViewerGUI(view, {
 	samples: SAMPLES,
@@ -78,9 +82,6 @@ addEventListener('drop', async (event) => {
 	dropZone.hidden = true;
 	openFiles(await droppedFiles(event.dataTransfer));
 });
-
-addEventListener('error', (event) => panels.showError('', event.error ?? event.message));
-addEventListener('unhandledrejection', (event) => panels.showError('', event.reason));
 
 window.viewer = {
 	view,
