@@ -82,7 +82,7 @@ describe('Background', () => {
 		expect(background.texture).toBe(null);
 		expect(warnings.map(String)).toEqual([
 			expect.stringMatching(
-				/field rightUrl: background images need all six .*\(1 given\); sky colours used/,
+				/field backUrl: background images need all six .*\(1 given\); sky colours used/,
 			),
 		]);
 	});

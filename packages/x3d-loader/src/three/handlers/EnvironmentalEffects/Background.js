@@ -136,10 +136,11 @@ async function cubeTexture(node, context) {
 			? await Promise.all(urls.map((list) => context.loadTexture(list, node)))
 			: [];
 	if (textures.length === 0 || textures.some((texture) => !texture)) {
+		const names = ['frontUrl', 'backUrl', 'leftUrl', 'rightUrl', 'topUrl', 'bottomUrl'];
 		context.warn(
 			node,
-			`background images need all six of ${CUBE_FIELDS.join(', ')} to load (${given} given); sky colours used`,
-			{ field: CUBE_FIELDS.find((field, i) => urls[i].length === 0) ?? 'frontUrl' },
+			`background images need all six of ${names.join(', ')} to load (${given} given); sky colours used`,
+			{ field: names.find((name) => node.fields[name].length === 0) ?? 'frontUrl' },
 		);
 		return null;
 	}
