@@ -109,6 +109,9 @@ importers:
       '@pointprops/test':
         specifier: workspace:^
         version: link:../../test
+      esbuild:
+        specifier: 'catalog:'
+        version: 0.27.7
       three:
         specifier: 'catalog:'
         version: 0.187.0

@@ -6,7 +6,13 @@ export { networkingHandlers } from './three/handlers/Networking/index.js';
 export { navigationGroupHandlers } from './three/handlers/Navigation/grouping.js';
 export { shapeHandlers } from './three/handlers/Shape/index.js';
 export { texturingHandlers } from './three/handlers/Texturing/index.js';
-export { renderingHandlers, renderingPropertyHandlers } from './three/handlers/Rendering/index.js';
+export {
+	renderingHandlers,
+	renderingPropertyHandlers,
+	pointSetHandlers,
+	lineSetHandlers,
+	triangleSetHandlers,
+} from './three/handlers/Rendering/index.js';
 export { geometry3DHandlers } from './three/handlers/Geometry3D/index.js';
 export { x3domHandlers } from './three/handlers/X3DOM/index.js';
 export { navigationHandlers } from './three/handlers/Navigation/index.js';

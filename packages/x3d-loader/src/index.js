@@ -2,7 +2,8 @@
 import { X3DLoaderBase } from './X3DLoader.js';
 import * as handlers from './handlers.js';
 
-export const allHandlers = Object.values(handlers).flat();
+/** Every handler, once (some groups are also offered in parts, e.g. pointSetHandlers). */
+export const allHandlers = [...new Set(Object.values(handlers).flat())];
 
 /**
  * Loads X3D scenes into three.js: X3D XML (`.x3d`, optionally gzipped) and X3D

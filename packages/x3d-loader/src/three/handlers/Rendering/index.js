@@ -1,11 +1,5 @@
 // Rendering component: the property nodes (read by the geometries) and the point, line and triangle sets.
-import {
-	Color,
-	ColorRGBA,
-	Coordinate,
-	CoordinateDouble,
-	Normal,
-} from '../../../core/nodes/Rendering/index.js';
+import { renderingPropertyHandlers } from './properties.js';
 import PointSetHandler from './PointSet.js';
 import IndexedLineSetHandler from './IndexedLineSet.js';
 import LineSetHandler from './LineSet.js';
@@ -16,20 +10,14 @@ import IndexedTriangleStripSetHandler from './IndexedTriangleStripSet.js';
 import TriangleFanSetHandler from './TriangleFanSet.js';
 import IndexedTriangleFanSetHandler from './IndexedTriangleFanSet.js';
 
-/** Coordinate, Color, Normal…: read by geometry nodes. */
-export const renderingPropertyHandlers = [
-	{ type: Coordinate },
-	{ type: CoordinateDouble },
-	{ type: Color },
-	{ type: ColorRGBA },
-	{ type: Normal },
-];
+export { renderingPropertyHandlers };
 
-export const renderingHandlers = [
-	...renderingPropertyHandlers,
-	PointSetHandler,
-	IndexedLineSetHandler,
-	LineSetHandler,
+/** PointSet and the nodes it reads. */
+export const pointSetHandlers = [...renderingPropertyHandlers, PointSetHandler];
+
+export const lineSetHandlers = [IndexedLineSetHandler, LineSetHandler];
+
+export const triangleSetHandlers = [
 	TriangleSetHandler,
 	IndexedTriangleSetHandler,
 	TriangleStripSetHandler,
@@ -37,3 +25,5 @@ export const renderingHandlers = [
 	TriangleFanSetHandler,
 	IndexedTriangleFanSetHandler,
 ];
+
+export const renderingHandlers = [...pointSetHandlers, ...lineSetHandlers, ...triangleSetHandlers];
