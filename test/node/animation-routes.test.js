@@ -272,6 +272,47 @@ describe('targets', () => {
 	});
 });
 
+describe('list interpolators', () => {
+	it('morph the normals of a Normal that a NormalInterpolator animates', async () => {
+		const { animations, scene, warnings } = await load(
+			`<Shape><PointSet><Coordinate point='0 0 0'/><Normal DEF='n' vector='0 0 1'/></PointSet></Shape>
+			<TimeSensor DEF='clock'/>
+			<NormalInterpolator DEF='ni' key='0 1' keyValue='0 0 1 1 0 0'/>
+			<ROUTE fromNode='clock' fromField='fraction_changed' toNode='ni' toField='set_fraction'/>
+			<ROUTE fromNode='ni' fromField='value_changed' toNode='n' toField='vector'/>`,
+		);
+		expect(warnings).toEqual([]);
+		let points;
+		scene.traverse((object) => object.isPoints && (points = object));
+		const targets = points.geometry.morphAttributes.normal;
+		expect(targets.map((target) => Array.from(target.array))).toEqual([
+			[0, 0, 1],
+			[1, 0, 0],
+		]);
+		expect(points.geometry.morphAttributes.position).toBe(undefined);
+		expect(animations[0].tracks[0].name).toBe(`${points.uuid}.morphTargetInfluences`);
+	});
+
+	it('warn when the key lists do not fit the geometry', async () => {
+		const { animations, warnings } = await load(
+			`<Shape><PointSet><Coordinate DEF='pts' point='0 0 0 1 0 0'/></PointSet></Shape>
+			<TimeSensor DEF='clock'/>
+			<CoordinateInterpolator DEF='ci' key='0 1' keyValue='0 0 0 1 1 1 2 2 2'/>
+			<ROUTE fromNode='clock' fromField='fraction_changed' toNode='ci' toField='set_fraction'/>
+			<ROUTE fromNode='ci' fromField='value_changed' toNode='pts' toField='point'/>`,
+		);
+		expect(animations).toEqual([]);
+		expect(warnings.map(String)).toEqual([
+			expect.stringMatching(
+				/CoordinateInterpolator "ci".* field keyValue: 3 key values are not the same number for each of the 2 keys; 1 per key used/,
+			),
+			expect.stringMatching(
+				/ROUTE ci\.value_changed TO pts\.point: PointSet: key 0 gives 1 positions for 2; not animated/,
+			),
+		]);
+	});
+});
+
 describe('routes that are not animations', () => {
 	it('warn, naming the ROUTE and where it is', async () => {
 		const { warnings, animations } = await load(

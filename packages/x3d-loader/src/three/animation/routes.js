@@ -90,7 +90,9 @@ export async function buildAnimations(context) {
 		}
 	}
 	const order = documentOrder(context);
-	const sensors = [...clips.keys()].sort((a, b) => (order.get(a) ?? 0) - (order.get(b) ?? 0));
+	const sensors = [...clips.keys()]
+		.filter((sensor) => clips.get(sensor).tracks.length > 0)
+		.sort((a, b) => (order.get(a) ?? 0) - (order.get(b) ?? 0));
 	for (const sensor of sensors) {
 		const clip = new AnimationClip(
 			sensor.def || 'TimeSensor',

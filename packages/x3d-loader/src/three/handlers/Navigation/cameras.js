@@ -77,13 +77,8 @@ function setClipping(camera, node, context) {
 		near = Math.min(Math.max(avatar / 2, far * 1e-6), far * 1e-2);
 	}
 	if (!(far > near)) {
-		context.warn(
-			node,
-			`farDistance ${far} is not beyond nearDistance ${near}; far set to ${near * 1e4}`,
-			{
-				field: 'farDistance',
-			},
-		);
+		const message = `farDistance ${far} is not beyond nearDistance ${near}; ${near * 1e4} used`;
+		context.warn(node, message, { field: 'farDistance' });
 		far = near * 1e4;
 	}
 	camera.near = near;
