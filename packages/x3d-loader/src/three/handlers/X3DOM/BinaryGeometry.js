@@ -391,8 +391,14 @@ function positionAttribute(coord, { center, scale }, node, options, factory, nee
 		}
 	}
 	let attribute;
-	if (type.uploadable) attribute = factory.attribute(array, layout, 3, !type.float);
-	else if (type.float)
+	if (type.uploadable) {
+		// Where the record has a fourth value (`+8` files, w), read it too: 16- and 8-bit
+		// formats of 3 components are missing in D3D11 and many Vulkan drivers, and
+		// ANGLE converts those at the first draw (400 ms per million points on
+		// SwiftShader), while 4 components upload as they are. The shader ignores w.
+		const itemSize = !type.float && layout.offset + 4 <= layout.stride ? 4 : 3;
+		attribute = factory.attribute(array, layout, itemSize, !type.float);
+	} else if (type.float)
 		// Float64: relative to the data's centre, which goes into the matrix (DESIGN §6).
 		attribute = new BufferAttribute(floatCopy(array, layout, coord.count, 3, 1, center), 3);
 	else

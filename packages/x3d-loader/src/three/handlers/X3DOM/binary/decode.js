@@ -34,34 +34,49 @@ export function vertexCountOf(length, { offset, stride, used }) {
  * @returns {{ min: number[], max: number[] }} min > max when no vertex counts
  */
 export function componentBounds(array, { offset, stride }, count) {
+	const float = array instanceof Float32Array || array instanceof Float64Array;
+	return float
+		? finiteBounds(array, offset, stride, count)
+		: integerBounds(array, offset, stride, count);
+}
+
+// One pass, the three axes together, so that the array is read once.
+function integerBounds(array, offset, stride, count) {
+	let x0 = Infinity;
+	let y0 = Infinity;
+	let z0 = Infinity;
+	let x1 = -Infinity;
+	let y1 = -Infinity;
+	let z1 = -Infinity;
+	const end = offset + count * stride;
+	for (let j = offset; j < end; j += stride) {
+		const x = array[j];
+		const y = array[j + 1];
+		const z = array[j + 2];
+		if (x < x0) x0 = x;
+		if (x > x1) x1 = x;
+		if (y < y0) y0 = y;
+		if (y > y1) y1 = y;
+		if (z < z0) z0 = z;
+		if (z > z1) z1 = z;
+	}
+	return { min: [x0, y0, z0], max: [x1, y1, z1] };
+}
+
+function finiteBounds(array, offset, stride, count) {
 	const min = [Infinity, Infinity, Infinity];
 	const max = [-Infinity, -Infinity, -Infinity];
-	if (!(array instanceof Float32Array || array instanceof Float64Array)) {
-		// Integers are always finite: one tight loop per axis.
-		for (let k = 0; k < 3; k++) {
-			let lo = Infinity;
-			let hi = -Infinity;
-			const end = offset + k + count * stride;
-			for (let i = offset + k; i < end; i += stride) {
-				const v = array[i];
-				if (v < lo) lo = v;
-				if (v > hi) hi = v;
-			}
-			min[k] = lo;
-			max[k] = hi;
-		}
-		return { min, max };
-	}
-	for (let i = 0, j = offset; i < count; i++, j += stride) {
+	const end = offset + count * stride;
+	for (let j = offset; j < end; j += stride) {
 		const x = array[j];
 		const y = array[j + 1];
 		const z = array[j + 2];
 		if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) continue;
 		if (x < min[0]) min[0] = x;
-		if (y < min[1]) min[1] = y;
-		if (z < min[2]) min[2] = z;
 		if (x > max[0]) max[0] = x;
+		if (y < min[1]) min[1] = y;
 		if (y > max[1]) max[1] = y;
+		if (z < min[2]) min[2] = z;
 		if (z > max[2]) max[2] = z;
 	}
 	return { min, max };
