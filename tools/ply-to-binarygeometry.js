@@ -3,7 +3,11 @@
 // blue) into X3DOM BinaryGeometry: Int16 coordinates and Uint8 colours in .bin
 // files, and an .x3d scene that references them.
 //
-//   node tools/ply-to-binarygeometry.js cloud.ply out/ [--name cloud] [--title "…"]
+//   node tools/ply-to-binarygeometry.js cloud.ply out/ [--name cloud] [--title "…"] [--padded]
+//
+// --padded writes 4 values per point, as X3DOM's own data (`coord.bin+8`,
+// `color.bin+4`): 12 bytes instead of 9, but 4-component positions upload as
+// they are where ANGLE (D3D11, Vulkan) would convert 3-component 16-bit ones.
 //
 // Quantisation as X3DOM decodes it (DESIGN.md §2): pos = position + size · v / 32767,
 // with position the box centre and size its extent (X3DOM's bounding volume is
@@ -107,7 +111,15 @@ export function quantize(positions) {
 	return { coords, position, size, min, max };
 }
 
-function scene({ name, title, count, position, size, hasColor }) {
+/** Records of `values` numbers per point, the extra ones `fill`. */
+function padded(array, values, fill) {
+	const out = new array.constructor((array.length / 3) * values).fill(fill);
+	for (let i = 0, j = 0; i < array.length; i += 3, j += values)
+		out.set(array.subarray(i, i + 3), j);
+	return out;
+}
+
+function scene({ name, title, count, position, size, coordFile, colorFile }) {
 	const distance = Math.max(...size) * 1.2;
 	const viewpoint = [position[0], position[1], position[2] + distance];
 	return `<?xml version="1.0" encoding="UTF-8"?>
@@ -126,7 +138,7 @@ function scene({ name, title, count, position, size, hasColor }) {
       </Appearance>
       <BinaryGeometry DEF='${name}' vertexCount='${count}' primType='"POINTS"'
         position='${position.join(' ')}' size='${size.join(' ')}'
-        coord='${name}_coord.bin' coordType='Int16'${hasColor ? `\n        color='${name}_color.bin' colorType='Uint8'` : ''}/>
+        coord='${coordFile}' coordType='Int16'${colorFile ? `\n        color='${colorFile}' colorType='Uint8'` : ''}/>
     </Shape>
   </Scene>
 </X3D>
@@ -136,12 +148,12 @@ function scene({ name, title, count, position, size, hasColor }) {
 function main() {
 	const { values, positionals } = parseArgs({
 		allowPositionals: true,
-		options: { name: { type: 'string' }, title: { type: 'string' } },
+		options: { name: { type: 'string' }, title: { type: 'string' }, padded: { type: 'boolean' } },
 	});
 	const [input, outDir] = positionals;
 	if (!input || !outDir) {
 		console.error(
-			'usage: node tools/ply-to-binarygeometry.js cloud.ply outDir [--name cloud] [--title "…"]',
+			'usage: node tools/ply-to-binarygeometry.js cloud.ply outDir [--name cloud] [--title "…"] [--padded]',
 		);
 		process.exit(2);
 	}
@@ -149,14 +161,18 @@ function main() {
 	const { count, positions, colors } = readPLY(readFileSync(input));
 	const { coords, position, size, min, max } = quantize(positions);
 	mkdirSync(outDir, { recursive: true });
-	writeFileSync(join(outDir, `${name}_coord.bin`), new Uint8Array(coords.buffer));
-	if (colors) writeFileSync(join(outDir, `${name}_color.bin`), colors);
+	const coordFile = `${name}_coord.bin${values.padded ? '+8' : ''}`;
+	const colorFile = colors ? `${name}_color.bin${values.padded ? '+4' : ''}` : null;
+	const coordData = values.padded ? padded(coords, 4, 0) : coords;
+	writeFileSync(join(outDir, coordFile), new Uint8Array(coordData.buffer));
+	if (colors)
+		writeFileSync(join(outDir, colorFile), values.padded ? padded(colors, 4, 255) : colors);
 	writeFileSync(
 		join(outDir, `${name}.x3d`),
-		scene({ name, title: values.title ?? name, count, position, size, hasColor: Boolean(colors) }),
+		scene({ name, title: values.title ?? name, count, position, size, coordFile, colorFile }),
 	);
 	console.log(
-		`${count} points → ${join(outDir, name)}.x3d, ${name}_coord.bin${colors ? `, ${name}_color.bin` : ''}`,
+		`${count} points → ${join(outDir, name)}.x3d, ${coordFile}${colorFile ? `, ${colorFile}` : ''}`,
 	);
 	console.log(`box min ${min.join(' ')}\n    max ${max.join(' ')}`);
 	console.log(`step ${size.map((s) => s / 32767).join(' ')}`);
