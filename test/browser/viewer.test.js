@@ -216,15 +216,15 @@ describe('viewer app', () => {
 		await setControl('viewpoint', '4: Flight along the diagonal (animated)');
 		const position = () => page.evaluate(() => window.viewer.view.camera.position.toArray());
 		const wait = () => page.evaluate(() => new Promise((done) => setTimeout(done, 400)));
+		const distance = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 		const start = await position();
 		await wait();
-		const later = await position();
-		// The flight runs along the bounding box's diagonal: x grows with time (until it loops).
-		expect(later).not.toEqual(start);
+		// The flight covers the box's 1,300 ft diagonal in 10 s: 400 ms and more are tens of feet.
+		expect(distance(await position(), start)).toBeGreaterThan(10);
 		await setControl('play 1 animation', false);
 		const paused = await position();
 		await wait();
-		expect(await position()).toEqual(paused);
+		expect(distance(await position(), paused)).toBeLessThan(1e-6); // OrbitControls rounding only
 		await setControl('play 1 animation', true);
 	});
 
