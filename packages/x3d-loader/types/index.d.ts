@@ -1,5 +1,9 @@
 import {
+	AnimationAction,
 	AnimationClip,
+	AnimationMixer,
+	OrthographicCamera,
+	PerspectiveCamera,
 	BufferGeometry,
 	Camera,
 	Color,
@@ -178,6 +182,30 @@ export const texturingHandlers: NodeHandler[];
 export const renderingHandlers: NodeHandler[];
 export const renderingPropertyHandlers: NodeHandler[];
 export const geometry3DHandlers: NodeHandler[];
+export const pointSetHandlers: NodeHandler[];
+export const lineSetHandlers: NodeHandler[];
+export const triangleSetHandlers: NodeHandler[];
+export const x3domHandlers: NodeHandler[];
+export const navigationHandlers: NodeHandler[];
+export const lightingHandlers: NodeHandler[];
+export const environmentHandlers: NodeHandler[];
+export const animationHandlers: NodeHandler[];
+
+/**
+ * Sets a Viewpoint camera's aspect so that X3D's fieldOfView spans the smaller
+ * side of the viewport (vertical fov for landscape, horizontal for portrait).
+ */
+export function applyViewpointAspect<C extends PerspectiveCamera | OrthographicCamera>(
+	camera: C,
+	aspect: number,
+): C;
+
+/** An AnimationAction per X3D TimeSensor clip, looping or held at the end as its TimeSensor says. */
+export function playX3DAnimations(
+	mixer: AnimationMixer,
+	result: X3DResult | AnimationClip[],
+	options?: { play?: boolean | 'enabled' },
+): AnimationAction[];
 
 export function computeStats(root: Object3D): X3DStats;
 /** An X3D sRGB colour as a three.js Color in the linear working space. */
