@@ -98,13 +98,13 @@ function packedTable(type, OutArray, scale) {
  * X3DOM's shader: θ and φ are the high and low byte of position.w,
  * θ = π·floor(w/256)/255, φ = π·(2·(w mod 256)/255 − 1).
  */
-export function fromPacked(w, n) {
+function fromPacked(w, n) {
 	const high = Math.floor(w / 256);
 	fromAngles(high / 255, (w - 256 * high) / 255, n);
 }
 
 /** θ = π·u, φ = π·(2v − 1); n = (sin θ cos φ, sin θ sin φ, cos θ). */
-export function fromAngles(u, v, n) {
+function fromAngles(u, v, n) {
 	const theta = Math.PI * u;
 	const phi = Math.PI * (v * 2 - 1);
 	const s = Math.sin(theta);
