@@ -82,6 +82,7 @@ describe('X3DLoader', () => {
 				'attachHeadlight',
 				'background',
 				'cameras',
+				'fog',
 				'lights',
 				'metadata',
 				'navigationInfo',
@@ -187,5 +188,30 @@ describe('X3DLoader', () => {
 			'unknown node Frobnicator; its children are read',
 		]);
 		expect(result.stats.points).toBe(1);
+	});
+});
+
+describe('X3DLoader results', () => {
+	it('sets the bound Background and Fog on the scene', async () => {
+		const text = `<X3D><Scene><Background skyColor='0.5 0.5 1'/><Background skyColor='1 0 0'/><Fog color='1 1 1' visibilityRange='50'/></Scene></X3D>`;
+		const result = await new X3DLoader().parse(text);
+		expect(result.scene.background).toBe(result.background.color);
+		expect(result.background.skyColor).toEqual([0.5, 0.5, 1]);
+		expect(result.scene.fog).toBe(result.fog);
+		expect(result.fog.far).toBe(50);
+	});
+
+	it("lights points with X3D's ambient term once: the point material divides out the mean Material ambientIntensity the AmbientLight carries", async () => {
+		const text = `<X3D><Scene><DirectionalLight ambientIntensity='1'/>
+<Shape><Appearance><Material ambientIntensity='0.4'/><PointProperties/></Appearance><PointSet><Coordinate point='0 0 0'/></PointSet></Shape>
+<Shape><Appearance><Material ambientIntensity='0.2'/></Appearance><IndexedTriangleSet index='0 1 2'><Coordinate point='0 0 0 1 0 0 0 1 0'/></IndexedTriangleSet></Shape></Scene></X3D>`;
+		const result = await new X3DLoader().setOptions({ pointLighting: 'sphere' }).parse(text);
+		const ambient = result.lights.find((light) => light.isAmbientLight);
+		const mean = (0.4 + 0.2) / 2;
+		expect(ambient.intensity).toBeCloseTo(Math.PI * mean, 12);
+		let points;
+		result.scene.traverse((o) => o.isPoints && (points = o));
+		// The shader computes ambient/π · ambientIntensity: X3D's 1 · 0.4 for this material.
+		expect((ambient.intensity / Math.PI) * points.material.ambientIntensity).toBeCloseTo(0.4, 12);
 	});
 });

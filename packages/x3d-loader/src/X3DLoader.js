@@ -156,12 +156,19 @@ export class X3DLoaderBase extends Loader {
 		};
 		const navigationInfo = shared.navigationInfos[0] ?? null;
 		const headlightOn = navigationInfo ? navigationInfo.headlight : true;
+		// The first Background and Fog are the bound ones.
+		const background = shared.backgrounds[0] ?? null;
+		if (background && !(background.transparency >= 1))
+			scene.background = background.texture ?? background.color;
+		const fog = shared.fogs[0]?.fog ?? null;
+		if (fog) scene.fog = fog;
 		return {
 			scene,
-			cameras: orderCameras(shared.cameras),
+			cameras: shared.cameras,
 			animations: shared.animations,
 			lights: shared.lights,
-			background: shared.backgrounds[0] ?? null,
+			background,
+			fog,
 			navigationInfo,
 			warnings: diagnostics.list,
 			metadata: {
@@ -214,14 +221,10 @@ function createShared() {
 		animations: [],
 		backgrounds: [],
 		navigationInfos: [],
+		fogs: [],
 		worldInfo: null,
 		inlines: new Map(),
 	};
-}
-
-/** The first bound Viewpoint first: the first in the file, unless a later one says otherwise. */
-function orderCameras(cameras) {
-	return cameras.slice();
 }
 
 function attachHeadlight(camera) {
@@ -270,7 +273,8 @@ async function gunzip(bytes) {
  * @property {import('three').Camera[]} cameras
  * @property {import('three').AnimationClip[]} animations
  * @property {import('three').Light[]} lights
- * @property {object | null} background
+ * @property {object | null} background  the bound Background: { color, texture, skyColor, … }; also set as scene.background
+ * @property {import('three').Fog | import('three').FogExp2 | null} fog  the bound Fog; also set as scene.fog
  * @property {object | null} navigationInfo
  * @property {import('./core/diagnostics.js').Diagnostic[]} warnings
  * @property {object} metadata

@@ -91,10 +91,11 @@ export function finishLights(context) {
 			}
 		});
 	}
-	for (const root of roots) addAmbient(root, context);
+	const rescaled = new Set();
+	for (const root of roots) addAmbient(root, context, rescaled);
 }
 
-function addAmbient(root, context) {
+function addAmbient(root, context, rescaled) {
 	const sum = new Color(0, 0, 0);
 	const term = new Color();
 	root.traverse((object) => {
@@ -114,6 +115,15 @@ function addAmbient(root, context) {
 	ambient.userData.x3d = { type: 'AmbientLight', ambientFor: 'X3D lights', materialAmbient };
 	root.add(ambient);
 	context.shared.lights.push(ambient);
+	// The point material has its own ambientIntensity (X3D's, per material) and
+	// multiplies the AmbientLight by it: divide out the mean that light carries.
+	root.traverse((object) => {
+		const material = object.material;
+		if (!material?.isPointPropertiesMaterial || rescaled.has(material) || !(materialAmbient > 0))
+			return;
+		rescaled.add(material);
+		material.ambientIntensity /= materialAmbient;
+	});
 }
 
 /** The ambientIntensity of the scene's Materials (X3D's default 0.2 when there are none). */
