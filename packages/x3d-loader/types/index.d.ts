@@ -8,6 +8,8 @@ import {
 	Camera,
 	Color,
 	DirectionalLight,
+	Fog,
+	FogExp2,
 	Group,
 	Light,
 	Loader,
@@ -105,15 +107,29 @@ export interface X3DLoaderOptions {
 	[option: string]: unknown;
 }
 
+/** The bound Background (the first); the loader sets `scene.background` from it unless transparency is 1. */
 export interface X3DBackground {
-	color?: Color;
-	[key: string]: unknown;
+	/** skyColor's first entry, linear. */
+	color: Color;
+	/** A sky/ground gradient (equirectangular) or the six images (CubeTexture), when the node has them. */
+	texture: Texture | null;
+	skyColor: number[];
+	skyAngle: number[];
+	groundColor: number[];
+	groundAngle: number[];
+	transparency: number;
+	node: X3DNode;
 }
 
 export interface X3DNavigationInfo {
 	headlight: boolean;
-	type?: string[];
-	speed?: number;
+	type: string[];
+	speed: number;
+	avatarSize: number[];
+	visibilityLimit: number;
+	transitionType: string[];
+	transitionTime: number;
+	node?: X3DNode;
 	[key: string]: unknown;
 }
 
@@ -137,6 +153,8 @@ export interface X3DResult {
 	animations: AnimationClip[];
 	lights: Light[];
 	background: X3DBackground | null;
+	/** The bound Fog, also set as `scene.fog`. */
+	fog: Fog | FogExp2 | null;
 	navigationInfo: X3DNavigationInfo | null;
 	/** Every node or field ignored or repaired, with file, line, column and node path. */
 	warnings: Diagnostic[];
