@@ -87,6 +87,9 @@ importers:
         specifier: 'catalog:'
         version: 0.187.0
     devDependencies:
+      '@pointprops/test':
+        specifier: workspace:^
+        version: link:../../test
       vite:
         specifier: 'catalog:'
         version: 7.3.8(@types/node@26.6.12)
