@@ -1,0 +1,62 @@
+// The baselines: three.js's PointsMaterial against PointPropertiesMaterial with
+// every feature off, then one feature at a time, all at a constant point size on
+// the same points and camera path, so that the ratios are the features' cost.
+
+/** The ladder of variants, in the order they run (each round runs all of them). */
+export const VARIANTS = Object.freeze([
+	{ name: 'three.js PointsMaterial', geometry: 'float32', material: 'three' },
+	{ name: 'PointProperties, all off', geometry: 'float32', material: 'pointprops' },
+	{ name: 'PointProperties, all off, Int16+Uint8', geometry: 'int16', material: 'pointprops' },
+	{ name: '+ round', geometry: 'int16', material: 'pointprops', shape: 'round' },
+	{
+		name: '+ round + texture',
+		geometry: 'int16',
+		material: 'pointprops',
+		shape: 'round',
+		texture: true,
+	},
+	{
+		name: '+ round + sphere lighting, 1 light',
+		geometry: 'int16',
+		material: 'pointprops',
+		shape: 'round',
+		lighting: 'sphere',
+		lights: 1,
+	},
+	{
+		name: '+ round + sphere lighting, 4 lights',
+		geometry: 'int16',
+		material: 'pointprops',
+		shape: 'round',
+		lighting: 'sphere',
+		lights: 4,
+	},
+]);
+
+export const MAX_LIGHTS = 4;
+
+/**
+ * The ratios the report prints, from the median frame time (ms) of each variant
+ * at one size: `times` maps variant name → median ms.
+ * @returns {{ label: string, ratio: number, note?: string }[]}
+ */
+export function featureRatios(times) {
+	const t = (index) => times[VARIANTS[index].name];
+	const ratio = (a, b) => t(a) / t(b);
+	return [
+		{
+			label: 'PointProperties all off / PointsMaterial (same Float32 data)',
+			ratio: ratio(1, 0),
+			note: 'target ≤ 1.05',
+		},
+		{ label: 'Int16+Uint8 data / Float32 data (all off)', ratio: ratio(2, 1) },
+		{ label: 'round / square', ratio: ratio(3, 2) },
+		{ label: 'texture / no texture (round)', ratio: ratio(4, 3) },
+		{ label: 'sphere lighting, 1 light / unlit (round)', ratio: ratio(5, 3) },
+		{
+			label: 'each further directional light / unlit (round)',
+			ratio: 1 + (t(6) - t(5)) / (MAX_LIGHTS - 1) / t(3),
+			note: `(t(${MAX_LIGHTS} lights) − t(1 light)) / ${MAX_LIGHTS - 1}, relative`,
+		},
+	];
+}

@@ -1,0 +1,388 @@
+// The browser half of the bench: loads a condition's X3D scene with X3DLoader,
+// drives its camera animation with an AnimationMixer at fixed times, and times
+// frames as DESIGN §5 says: render, then a 1×1 readPixels (the only call that
+// waits for the frame), with EXT_disjoint_timer_query_webgl2 alongside.
+import {
+	AnimationMixer,
+	Points,
+	PointsMaterial,
+	Scene,
+	SRGBColorSpace,
+	TextureLoader,
+} from 'three';
+import { applyViewpointAspect, playX3DAnimations, X3DLoader } from '@pointprops/x3d-loader';
+import { PointPropertiesMaterial } from '@pointprops/pointprops-material';
+import { expose, getRenderer, toBase64 } from '../../../../test/harness/page.js';
+import { createImageError } from '../image-error.js';
+import {
+	cameraRig,
+	directionalLights,
+	fetchBinary,
+	float32Points,
+	quantizedPoints,
+} from './objects.js';
+
+const state = {
+	renderer: null,
+	gl: null,
+	timer: null,
+	width: 0,
+	height: 0,
+	view: null, // { scene, camera, mixer, materials, light, points }
+	references: new Map(),
+	baseline: null,
+};
+const pixel = new Uint8Array(4);
+
+function setup({ width, height }) {
+	state.renderer = getRenderer({ width, height });
+	state.renderer.setClearColor(0x000000, 1);
+	state.gl = state.renderer.getContext();
+	state.timer = state.gl.getExtension('EXT_disjoint_timer_query_webgl2');
+	state.width = width;
+	state.height = height;
+}
+
+function environment() {
+	const gl = state.gl;
+	const debug = gl.getExtension('WEBGL_debug_renderer_info');
+	const range = gl.getParameter(gl.ALIASED_POINT_SIZE_RANGE);
+	return {
+		userAgent: navigator.userAgent,
+		hardwareConcurrency: navigator.hardwareConcurrency,
+		renderer: gl.getParameter(debug ? debug.UNMASKED_RENDERER_WEBGL : gl.RENDERER),
+		vendor: gl.getParameter(debug ? debug.UNMASKED_VENDOR_WEBGL : gl.VENDOR),
+		version: gl.getParameter(gl.VERSION),
+		shadingLanguage: gl.getParameter(gl.SHADING_LANGUAGE_VERSION),
+		aliasedPointSizeRange: [range[0], range[1]],
+		maxTextureSize: gl.getParameter(gl.MAX_TEXTURE_SIZE),
+		timerQuery: Boolean(state.timer),
+		drawingBuffer: [gl.drawingBufferWidth, gl.drawingBufferHeight],
+		devicePixelRatio: window.devicePixelRatio,
+	};
+}
+
+// ---------------------------------------------------------------- the sweep
+
+/**
+ * Loads one condition's scene. Whatever the loader does not build yet (a node
+ * without a handler) the bench builds from the same numbers, and says so in
+ * `provided`; whatever it builds is checked against the expected camera path.
+ */
+async function loadScene({ url, count, box, path, coord, color, texture }) {
+	disposeView();
+	const warnings = [];
+	const loader = new X3DLoader().setOptions({
+		pointLighting: 'sphere',
+		onWarning: (w) => warnings.push(w.message ?? String(w)),
+	});
+	const result = await loader.loadAsync(url);
+	const scene = result.scene;
+	const provided = { points: false, camera: false, animation: false, light: false, texture: false };
+
+	const points = [];
+	scene.traverse((object) => {
+		if (object.isPoints) points.push(object);
+	});
+	const drawn = points.reduce((sum, p) => sum + (p.geometry.attributes.position?.count ?? 0), 0);
+	if (drawn === count && points.every((p) => p.material.isPointPropertiesMaterial)) {
+		provided.points = true;
+	} else {
+		for (const object of points) object.removeFromParent();
+		points.length = 0;
+		const part = quantizedPoints(
+			await fetchBinary(coord, Int16Array),
+			await fetchBinary(color, Uint8Array),
+			box,
+		);
+		const material = new PointPropertiesMaterial({
+			vertexColors: true,
+			vertexColorSpace: part.colorSpace,
+			lighting: 'sphere',
+		});
+		const object = new Points(part.geometry, material);
+		object.applyMatrix4(part.matrix);
+		scene.add(object);
+		points.push(object);
+	}
+	const materials = [...new Set(points.map((p) => p.material))];
+
+	if (texture) {
+		provided.texture = materials.every((m) => m.map);
+		if (!provided.texture) {
+			const map = await new TextureLoader().loadAsync(texture);
+			map.colorSpace = SRGBColorSpace;
+			for (const material of materials) material.map = map;
+		}
+	}
+
+	const aspect = state.width / state.height;
+	let camera = result.cameras?.[0] ?? null;
+	let mixer = null;
+	provided.camera = Boolean(camera);
+	if (camera) applyViewpointAspect(camera, aspect);
+	if (camera && result.animations?.length) {
+		mixer = new AnimationMixer(scene);
+		playX3DAnimations(mixer, result);
+		provided.animation = followsPath(mixer, camera, path, scene);
+		if (!provided.animation) {
+			warnings.push('the loaded animation does not move the camera along the expected path');
+		}
+	}
+	if (!provided.animation) {
+		const rig = cameraRig(path, aspect);
+		scene.add(rig.rig);
+		camera = rig.camera;
+		mixer = new AnimationMixer(scene);
+		mixer.clipAction(rig.clip).play();
+	}
+
+	let light = result.lights?.find((l) => l.isDirectionalLight) ?? null;
+	if (!light) scene.traverse((o) => (light ??= o.isDirectionalLight ? o : null));
+	provided.light = Boolean(light);
+	if (!light) {
+		[light] = directionalLights(path.lightDirection, 1);
+		scene.add(light);
+	}
+	state.view = { scene, camera, mixer, materials, light, points };
+	return { provided, warnings: warnings.slice(0, 20), loaderWarnings: warnings.length };
+}
+
+/** Does the camera sit where Listing 3.3 puts it halfway along the path? */
+function followsPath(mixer, camera, path, scene) {
+	mixer.setTime(path.cycleInterval / 2);
+	scene.updateMatrixWorld(true);
+	const at = camera.getWorldPosition(camera.position.clone());
+	const expected = path.position.map((p, k) => p + path.travel[k] / 2);
+	const length = Math.hypot(...path.travel);
+	return Math.hypot(at.x - expected[0], at.y - expected[1], at.z - expected[2]) < 1e-3 * length;
+}
+
+/** Scale and light change on the loaded material, as the thesis's sliders did. */
+function applyCondition({ scale, light }) {
+	for (const material of state.view.materials) {
+		material.pointSizeScaleFactor = scale;
+		material.pointSizeMinValue = 1;
+		material.pointSizeMaxValue = scale;
+		material.attenuation = [1, 0, 0.01];
+		material.shape = 'round'; // every condition, as the thesis
+		material.lighting = light ? 'sphere' : 'unlit';
+	}
+	state.view.light.visible = Boolean(light);
+}
+
+function renderAt(view, time) {
+	view.mixer.setTime(time);
+	state.renderer.render(view.scene, view.camera);
+}
+
+function waitForFrame() {
+	state.gl.readPixels(0, 0, 1, 1, state.gl.RGBA, state.gl.UNSIGNED_BYTE, pixel);
+}
+
+/**
+ * Renders one frame at times[0] (dropped: it compiles shaders and uploads
+ * textures), then one per time. Wall ms is render + the readPixels wait.
+ */
+async function timeFrames(view, times) {
+	renderAt(view, times[0]);
+	waitForFrame();
+	const { gl, timer } = state;
+	const wall = [];
+	const queries = [];
+	for (const time of times) {
+		const query = timer ? gl.createQuery() : null;
+		const start = performance.now();
+		if (query) gl.beginQuery(timer.TIME_ELAPSED_EXT, query);
+		renderAt(view, time);
+		if (query) gl.endQuery(timer.TIME_ELAPSED_EXT);
+		waitForFrame();
+		wall.push(performance.now() - start);
+		queries.push(query);
+	}
+	return { wall, gpu: await queryResults(queries) };
+}
+
+/** Timer query results in ms (null where unavailable or disjoint); they arrive after a task ends. */
+async function queryResults(queries) {
+	const { gl, timer } = state;
+	if (!timer) return queries.map(() => null);
+	const ready = (q) => gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE);
+	for (let attempt = 0; attempt < 200 && !queries.every(ready); attempt++) {
+		await new Promise((resolve) => setTimeout(resolve, 5));
+	}
+	const disjoint = gl.getParameter(timer.GPU_DISJOINT_EXT);
+	return queries.map((query) => {
+		const value =
+			!disjoint && ready(query) ? gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6 : null;
+		gl.deleteQuery(query);
+		return value;
+	});
+}
+
+async function measure({ scale, light, times }) {
+	applyCondition({ scale, light });
+	return timeFrames(state.view, times);
+}
+
+function readFrame() {
+	const { gl } = state;
+	const data = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
+	gl.readPixels(
+		0,
+		0,
+		gl.drawingBufferWidth,
+		gl.drawingBufferHeight,
+		gl.RGBA,
+		gl.UNSIGNED_BYTE,
+		data,
+	);
+	return data;
+}
+
+/** Frames turned top row first, for PNGs. */
+function topDown(data) {
+	const { drawingBufferWidth: width, drawingBufferHeight: height } = state.gl;
+	const row = width * 4;
+	const flipped = new Uint8Array(data.length);
+	for (let y = 0; y < height; y++) {
+		flipped.set(data.subarray((height - 1 - y) * row, (height - y) * row), y * row);
+	}
+	return { width, height, data: toBase64(flipped) };
+}
+
+/**
+ * Frames at `times` against the reference frames stored under `referenceKey`
+ * (stored now when `reference` is true). Returns the error and, when asked, the
+ * middle frame.
+ */
+function compareFrames(view, { times, referenceKey, reference, keepImage }) {
+	const error = createImageError();
+	let image = null;
+	times.forEach((time, i) => {
+		renderAt(view, time);
+		const frame = readFrame();
+		const key = `${referenceKey}|${i}`;
+		if (reference) state.references.set(key, frame);
+		const expected = state.references.get(key);
+		if (!expected) throw new Error(`bench: no reference frame ${key}`);
+		error.add(frame, expected);
+		if (keepImage && i === Math.floor(times.length / 2)) image = topDown(frame);
+	});
+	return { ...error.result(), image };
+}
+
+function imageError({ scale, light, ...options }) {
+	applyCondition({ scale, light });
+	return compareFrames(state.view, options);
+}
+
+function disposeView() {
+	const view = state.view;
+	if (!view) return;
+	view.scene.traverse((object) => {
+		object.geometry?.dispose();
+		const materials = Array.isArray(object.material) ? object.material : [object.material];
+		for (const material of materials) {
+			if (!material) continue;
+			material.map?.dispose();
+			material.dispose();
+		}
+	});
+	state.renderer.renderLists.dispose();
+	state.view = null;
+}
+
+// ---------------------------------------------------------------- baselines
+
+/** The baselines' scene: both geometries of the same points, the same camera path, 0–4 lights. */
+async function prepareBaselines({ coord, color, box, path, texture, maxLights }) {
+	disposeView();
+	const codes = await fetchBinary(coord, Int16Array);
+	const colors = await fetchBinary(color, Uint8Array);
+	const scene = new Scene();
+	const rig = cameraRig(path, state.width / state.height);
+	scene.add(rig.rig);
+	const mixer = new AnimationMixer(scene);
+	mixer.clipAction(rig.clip).play();
+	const lights = directionalLights(path.lightDirection, maxLights);
+	for (const light of lights) scene.add(light);
+	const map = await new TextureLoader().loadAsync(texture);
+	map.colorSpace = SRGBColorSpace;
+	const object = new Points();
+	object.matrixAutoUpdate = false;
+	scene.add(object);
+	state.baseline = {
+		view: { scene, camera: rig.camera, mixer },
+		object,
+		lights,
+		map,
+		parts: {
+			int16: quantizedPoints(codes, colors, box),
+			float32: float32Points(codes, colors, box),
+		},
+		materials: new Map(),
+	};
+}
+
+/**
+ * Puts a variant on the baseline object: { geometry: 'float32' | 'int16',
+ * material: 'three' | 'pointprops', shape, texture, lighting, lights } at a
+ * constant size in px (PointProperties with min = max = scale, attenuation 1 0 0).
+ */
+function useVariant(variant, size) {
+	const baseline = state.baseline;
+	const part = baseline.parts[variant.geometry];
+	baseline.object.geometry = part.geometry;
+	baseline.object.matrix.copy(part.matrix);
+	baseline.object.matrixWorldNeedsUpdate = true;
+	const key = `${variant.name}|${part.colorSpace}`;
+	let material = baseline.materials.get(key);
+	if (!material) {
+		material =
+			variant.material === 'three'
+				? new PointsMaterial({ vertexColors: true, sizeAttenuation: false })
+				: new PointPropertiesMaterial({
+						vertexColors: true,
+						vertexColorSpace: part.colorSpace,
+						shape: variant.shape ?? 'square',
+						lighting: variant.lighting ?? 'unlit',
+						map: variant.texture ? baseline.map : null,
+						attenuation: [1, 0, 0],
+					});
+		baseline.materials.set(key, material);
+	}
+	if (material.isPointsMaterial) material.size = size;
+	else {
+		material.pointSizeScaleFactor = size;
+		material.pointSizeMinValue = size;
+		material.pointSizeMaxValue = size;
+	}
+	baseline.object.material = material;
+	baseline.lights.forEach((light, i) => (light.visible = i < (variant.lights ?? 0)));
+}
+
+async function measureVariant({ variant, size, times }) {
+	useVariant(variant, size);
+	return timeFrames(state.baseline.view, times);
+}
+
+function variantError({ variant, size, ...options }) {
+	useVariant(variant, size);
+	return compareFrames(state.baseline.view, options);
+}
+
+expose({
+	setup,
+	environment,
+	loadScene,
+	measure,
+	imageError,
+	prepareBaselines,
+	measureVariant,
+	variantError,
+	dispose: () => {
+		disposeView();
+		state.references.clear();
+	},
+});

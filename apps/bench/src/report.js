@@ -1,0 +1,356 @@
+// Writes a run's report folder: report.md (also the summary printed on stdout),
+// run.json (everything measured), CSVs of frames, conditions and baselines, the
+// SVG figures, and optionally the reference frames as PNG.
+import { mkdir, writeFile } from 'node:fs/promises';
+import { join } from 'node:path';
+import { baselineSummaries, conditionSummaries, fitModels, paretoFront } from './analysis.js';
+import { encodePNG } from './png.js';
+import { sweepFigures } from './plots.js';
+
+const fixed = (value, digits = 2) => (Number.isFinite(value) ? value.toFixed(digits) : '–');
+const scientific = (value) =>
+	Number.isFinite(value) ? (value === 0 ? '0' : value.toExponential(3)) : '–';
+const textureName = (edge) => (edge ? `${edge}²` : 'none');
+const table = (head, rows) =>
+	[
+		`| ${head.join(' | ')} |`,
+		`| ${head.map(() => '---').join(' | ')} |`,
+		...rows.map((row) => `| ${row.join(' | ')} |`),
+	].join('\n');
+const csv = (head, rows) =>
+	`${[head, ...rows].map((row) => row.map((v) => (v == null ? '' : String(v))).join(',')).join('\n')}\n`;
+
+/** Writes everything into `out`; returns the markdown summary. */
+export async function writeReport(out, run) {
+	await mkdir(out, { recursive: true });
+	const sections = [`# pointprops bench, ${run.started}`, `Command: \`${run.command}\``];
+	sections.push(environmentSection(run));
+	// Frames saved as PNG stay out of the JSON.
+	const files = {
+		'run.json': JSON.stringify(run, (key, value) => (key === 'image' ? undefined : value), 1),
+	};
+	if (run.sweep) {
+		const rows = conditionSummaries(run.sweep);
+		const models = fitModels(run.sweep.samples);
+		sections.push(loaderSection(run.sweep), conditionsSection(rows, run), modelSection(models));
+		sections.push(paretoSection(rows));
+		Object.assign(files, sweepFigures(rows));
+		files['frames.csv'] = framesCSV(run.sweep.samples);
+		files['conditions.csv'] = conditionsCSV(rows);
+		if (!models.skipped) files['anova.csv'] = anovaCSV(models);
+		for (const condition of run.sweep.conditions) {
+			const image = condition.error?.image;
+			if (image) {
+				files[
+					`frame-${condition.points}-s${condition.scale}-t${condition.texture}-l${condition.light}.png`
+				] = encodePNG(image.width, image.height, Buffer.from(image.data, 'base64'));
+			}
+		}
+	}
+	if (run.baselines) {
+		const summaries = baselineSummaries(run.baselines);
+		sections.push(baselineSection(summaries, run.baselines));
+		files['baselines.csv'] = baselinesCSV(summaries);
+	}
+	if (run.pageErrors?.length) {
+		sections.push(
+			`## Page messages\n\n${run.pageErrors
+				.slice(0, 20)
+				.map((e) => `- ${e}`)
+				.join('\n')}`,
+		);
+	}
+	sections.push(
+		`## Files\n\n${Object.keys(files)
+			.sort()
+			.map((f) => `- ${f}`)
+			.join('\n')}`,
+	);
+	const markdown = `${sections.join('\n\n')}\n`;
+	files['report.md'] = markdown;
+	for (const [name, content] of Object.entries(files)) await writeFile(join(out, name), content);
+	return markdown;
+}
+
+function environmentSection({ environment: e, options: o, survey, started, finished }) {
+	const lines = [
+		`- Chromium: ${e.chromium} (${e.executablePath})`,
+		`- WebGL: ${e.renderer}; ${e.version}; ${e.shadingLanguage}`,
+		`- ALIASED_POINT_SIZE_RANGE: [${e.aliasedPointSizeRange.join(', ')}]; MAX_TEXTURE_SIZE ${e.maxTextureSize}; EXT_disjoint_timer_query_webgl2: ${e.timerQuery ? 'yes' : 'no'}`,
+		`- CPU: ${e.cpus} × ${e.cpuModel} (navigator.hardwareConcurrency ${e.hardwareConcurrency}); load average at start ${e.loadAverage.map((l) => l.toFixed(2)).join(' ')}`,
+		`- ${e.platform}; Node ${e.node}; three.js r${e.three}; commit ${e.commit}`,
+		`- Canvas ${o.width}×${o.height} CSS px at devicePixelRatio ${e.devicePixelRatio}; ${o.rounds} round(s) × ${o.frames} frames per condition over a ${o.duration} s path; ${o.errorFrames} frame(s) compared per condition`,
+		`- Survey: ${survey.count} points from ${survey.file} (× ${survey.metresPerUnit.toPrecision(7)} m per unit), box ${survey.box.size.map((s) => s.toFixed(1)).join(' × ')} m`,
+		`- Run: ${started} → ${finished}`,
+	];
+	return `## Environment\n\n${lines.join('\n')}\n\nTimes are wall-clock ms of render + a 1×1 readPixels (which waits for the frame), with the GPU time of EXT_disjoint_timer_query_webgl2 next to them. On a software rasterizer shared with other work they are noisy: compare ratios within one run, not absolute numbers across machines.`;
+}
+
+function loaderSection(sweep) {
+	const parts = ['points', 'camera', 'animation', 'light', 'texture'];
+	const missing = new Map();
+	for (const load of sweep.loads) {
+		for (const part of parts) {
+			if (part === 'texture' && !load.texture) continue;
+			if (!load.provided[part]) missing.set(part, (missing.get(part) ?? 0) + 1);
+		}
+	}
+	const warnings = [...new Set(sweep.loads.flatMap((l) => l.warnings))];
+	const status = missing.size
+		? `Built by the bench because X3DLoader did not: ${[...missing].map(([p, n]) => `${p} (${n} of ${sweep.loads.length} scenes)`).join(', ')}.`
+		: `X3DLoader built every part of all ${sweep.loads.length} scenes (BinaryGeometry points with PointPropertiesMaterial, Viewpoint, TimeSensor/interpolator/ROUTE animation following the expected path, DirectionalLight, ImageTexture).`;
+	return `## Scenes\n\n${status}${warnings.length ? `\n\nLoader warnings:\n${warnings.map((w) => `- ${w}`).join('\n')}` : ''}`;
+}
+
+function conditionsSection(rows) {
+	const body = rows.map((r) => [
+		r.points,
+		r.scale,
+		textureName(r.texture),
+		r.light ? 'on' : 'off',
+		r.wall.n,
+		fixed(r.wall.median),
+		fixed(r.wall.p10),
+		fixed(r.wall.p90),
+		fixed(r.fps, 1),
+		fixed(r.gpu.median),
+		fixed(r.rmse),
+		fixed(r.differing * 100, 1),
+	]);
+	return `## Frame times per condition\n\n${table(
+		[
+			'points',
+			'scale',
+			'texture',
+			'light',
+			'frames',
+			'median ms',
+			'p10 ms',
+			'p90 ms',
+			'FPS',
+			'GPU ms (timer query)',
+			'RMSE',
+			'% px > 2/255',
+		],
+		body,
+	)}\n\nRMSE and % px: against the same scale, texture and light at the largest point count (${Math.max(...rows.map((r) => r.points))}), at the same camera times.`;
+}
+
+function olsTable(fit) {
+	return table(
+		['term', 'coefficient', 'std err', 't', 'P>|t|'],
+		fit.terms.map((t) => [
+			t.name,
+			fixed(t.coefficient, 4),
+			fixed(t.standardError, 4),
+			fixed(t.t, 2),
+			scientific(t.p),
+		]),
+	);
+}
+
+function olsSummary(fit) {
+	return table(
+		['R²', 'adj. R²', 'F', 'p(F)', 'cond. no.', 'Durbin–Watson', 'Jarque–Bera', 'Prob(JB)', 'n'],
+		[
+			[
+				fixed(fit.r2, 3),
+				fixed(fit.adjustedR2, 3),
+				fixed(fit.fStatistic, 1),
+				scientific(fit.fPValue),
+				fixed(fit.conditionNumber, 1),
+				fixed(fit.durbinWatson, 3),
+				fixed(fit.jarqueBera, 2),
+				scientific(fit.jarqueBeraPValue),
+				fit.n,
+			],
+		],
+	);
+}
+
+function anovaTable(result) {
+	return table(
+		['term', 'sum_sq', 'df', 'F', 'PR(>F)'],
+		[
+			...result.rows.map((r) => [r.term, fixed(r.sumSq, 6), r.df, fixed(r.F, 3), scientific(r.p)]),
+			['Residual', fixed(result.residual.sumSq, 6), result.residual.df, '', ''],
+		],
+	);
+}
+
+function modelSection(models) {
+	const ranges = Object.entries(models.normalization)
+		.map(([name, { min, max }]) => `${name} ${fixed(min, 2)}…${fixed(max, 2)}`)
+		.join(', ');
+	const head = `## Statistics (thesis chapter 4)\n\nEvery frame is one sample (FPS = 1000 / frame ms). Factors and FPS are min–max normalised to [0, 1] as in the thesis (ranges: ${ranges}; texSize is the sprite's edge, 0 = none).${models.constant.length ? ` Left out, one level only: ${models.constant.join(', ')}.` : ''}`;
+	if (models.skipped) return `${head}\n\nNot fitted: ${models.skipped}.`;
+	return [
+		head,
+		`### OLS, main effects: fps ~ ${models.mainEffects.terms
+			.slice(1)
+			.map((t) => t.name)
+			.join(' + ')}`,
+		olsSummary(models.mainEffects),
+		olsTable(models.mainEffects),
+		'### OLS with all interactions (the model the ANOVA tests; Table 4.1 summarises this one)',
+		olsSummary(models.interactions),
+		olsTable(models.interactions),
+		'### Multi-way ANOVA, Type I (sequential, statsmodels anova_lm default; the thesis’s Table 4.2, whose sums of squares add up to the total)',
+		anovaTable(models.anovaTypeOne),
+		'### Multi-way ANOVA, Type II (each term given all terms not containing it; anova_lm typ=2)',
+		anovaTable(models.anovaTypeTwo),
+		'Thesis (Iris 6100, 220,721 samples): R² 0.853, every main effect and two-way interaction significant, scale:texSize:light (p 0.081) and the four-way term (p 0.25) not.',
+	].join('\n\n');
+}
+
+function paretoSection(rows) {
+	const points = rows.map((r) => ({ time: r.wall.median, error: r.rmse, row: r }));
+	const front = paretoFront(points);
+	if (!front.length)
+		return '## Error against run time\n\nNo image error measured (--error-frames 0).';
+	const body = front.map(({ row: r }) => [
+		r.points,
+		r.scale,
+		textureName(r.texture),
+		r.light ? 'on' : 'off',
+		fixed(r.wall.median),
+		fixed(r.rmse),
+		fixed(r.differing * 100, 1),
+	]);
+	return `## Error against run time\n\nThe conditions no other beats on both median frame time and RMSE (pareto-error-vs-time.svg plots all):\n\n${table(
+		['points', 'scale', 'texture', 'light', 'median ms', 'RMSE', '% px > 2/255'],
+		body,
+	)}`;
+}
+
+function baselineSection(summaries, baselines) {
+	const parts = [
+		`## Baselines (${baselines.points} points, constant size, same camera path)\n\nPointPropertiesMaterial with min = max = size and attenuation 1 0 0 draws every point at \`size\` px, as PointsMaterial with sizeAttenuation false. RMSE / % px compare each variant's frames with PointsMaterial's.`,
+	];
+	for (const { size, rows, ratios, gpuRatios } of summaries) {
+		parts.push(
+			`### ${size} px`,
+			table(
+				[
+					'variant',
+					'median ms',
+					'p10',
+					'p90',
+					'GPU ms',
+					'× PointsMaterial',
+					'RMSE',
+					'% px > 2/255',
+				],
+				rows.map((r) => [
+					r.variant,
+					fixed(r.wall.median),
+					fixed(r.wall.p10),
+					fixed(r.wall.p90),
+					fixed(r.gpu.median),
+					fixed(r.ratio, 3),
+					fixed(r.rmse),
+					fixed(r.differing * 100, 1),
+				]),
+			),
+			table(
+				['ratio', 'wall', 'GPU', 'note'],
+				ratios.map((r, i) => [
+					r.label,
+					fixed(r.ratio, 3),
+					fixed(gpuRatios[i].ratio, 3),
+					r.note ?? '',
+				]),
+			),
+		);
+	}
+	return parts.join('\n\n');
+}
+
+function framesCSV(samples) {
+	return csv(
+		['points', 'scale', 'texture', 'light', 'round', 'frame', 'time_s', 'wall_ms', 'gpu_ms', 'fps'],
+		samples.map((s) => [
+			s.points,
+			s.scale,
+			s.texture,
+			s.light,
+			s.round,
+			s.frame,
+			s.time,
+			s.wallMs.toFixed(3),
+			s.gpuMs?.toFixed(3),
+			(1000 / s.wallMs).toFixed(3),
+		]),
+	);
+}
+
+function conditionsCSV(rows) {
+	return csv(
+		[
+			'points',
+			'scale',
+			'texture',
+			'light',
+			'frames',
+			'median_ms',
+			'p10_ms',
+			'p90_ms',
+			'fps',
+			'gpu_median_ms',
+			'rmse',
+			'differing',
+		],
+		rows.map((r) => [
+			r.points,
+			r.scale,
+			r.texture,
+			r.light,
+			r.wall.n,
+			r.wall.median.toFixed(3),
+			r.wall.p10.toFixed(3),
+			r.wall.p90.toFixed(3),
+			r.fps.toFixed(3),
+			fixed(r.gpu.median, 3),
+			fixed(r.rmse, 4),
+			fixed(r.differing, 5),
+		]),
+	);
+}
+
+function anovaCSV(models) {
+	const rows = [];
+	for (const result of [models.anovaTypeOne, models.anovaTypeTwo]) {
+		for (const r of result.rows) rows.push([result.type, r.term, r.sumSq, r.df, r.F, r.p]);
+		rows.push([result.type, 'Residual', result.residual.sumSq, result.residual.df, '', '']);
+	}
+	return csv(['type', 'term', 'sum_sq', 'df', 'F', 'p'], rows);
+}
+
+function baselinesCSV(summaries) {
+	return csv(
+		[
+			'size',
+			'variant',
+			'median_ms',
+			'p10_ms',
+			'p90_ms',
+			'gpu_median_ms',
+			'ratio',
+			'rmse',
+			'differing',
+		],
+		summaries.flatMap(({ size, rows }) =>
+			rows.map((r) => [
+				size,
+				`"${r.variant}"`,
+				r.wall.median.toFixed(3),
+				r.wall.p10.toFixed(3),
+				r.wall.p90.toFixed(3),
+				fixed(r.gpu.median, 3),
+				r.ratio.toFixed(4),
+				fixed(r.rmse, 4),
+				fixed(r.differing, 5),
+			]),
+		),
+	);
+}
