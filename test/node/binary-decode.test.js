@@ -4,7 +4,7 @@
 import { gzipSync } from 'node:zlib';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { Matrix4 } from 'three';
-import { X3DLoader } from '@pointprops/x3d-loader';
+import { X3DLoader, computeStats } from '@pointprops/x3d-loader';
 import { isFloat, packBinaryGeometry, TYPES } from '../support/binary-writer.js';
 import { referenceDecode } from '../support/binary-reference.js';
 import {
@@ -149,6 +149,15 @@ describe('BinaryGeometry types and layouts', () => {
 		const result = await load(packed);
 		expect(result.stats.points).toBe(data.count);
 		expect(result.stats.gpuBytes / result.stats.points).toBe(9);
+		// After upload the CPU copies are released (keepBinaryData off), and the count stays.
+		result.scene.traverse((object) => {
+			for (const attribute of Object.values(object.geometry?.attributes ?? {}))
+				attribute.onUploadCallback();
+		});
+		expect(computeStats(result.scene).gpuBytes).toBe(result.stats.gpuBytes);
+		result.scene.traverse(
+			(object) => object.geometry && expect(object.geometry.attributes.position.array).toBe(null),
+		);
 	});
 
 	it('unsigned coords with 4 components are relative to the minimum corner, with 3 to position', async () => {

@@ -100,8 +100,13 @@ export interface X3DLoaderOptions {
 	allScenes: boolean;
 	/** Lighting of points: 'unlit' (X3D's rule for points without normals), 'sphere' (lit splats) or 'normals'. */
 	pointLighting?: 'unlit' | 'sphere' | 'normals';
-	/** Keep CPU copies of binary buffers after upload (for raycasting). */
+	/** Keep CPU copies of binary buffers after upload (for raycasting, computeBoundingBox, clone). */
 	keepBinaryData: boolean;
+	/**
+	 * BinaryGeometry bounds: 'declared' (X3DOM's position ± size/2, one quantisation
+	 * step wider; no pass over the data) or 'data' (exact, one pass over the points).
+	 */
+	binaryBounds?: 'declared' | 'data';
 	/** Called for every warning as it happens. */
 	onWarning?: (diagnostic: Diagnostic) => void;
 	[option: string]: unknown;

@@ -36,10 +36,7 @@ export function computeStats(root) {
 			];
 			for (const attribute of attributes) {
 				// Interleaved attributes share one buffer: count it once.
-				const array = attribute.isInterleavedBufferAttribute
-					? attribute.data.array
-					: attribute.array;
-				buffers.add(array);
+				buffers.add(attribute.isInterleavedBufferAttribute ? attribute.data : attribute);
 			}
 		}
 		for (const material of [object.material].flat()) {
@@ -48,7 +45,9 @@ export function computeStats(root) {
 				if (uniform.value?.isTexture) textures.add(uniform.value);
 		}
 	});
-	for (const array of buffers) stats.gpuBytes += array.byteLength;
+	// A buffer whose CPU copy was released after upload remembers its size.
+	for (const buffer of buffers)
+		stats.gpuBytes += buffer.array?.byteLength ?? buffer.releasedByteLength ?? 0;
 	for (const texture of textures) stats.gpuBytes += textureBytes(texture);
 	stats.geometries = geometries.size;
 	stats.textures = textures.size;

@@ -465,6 +465,8 @@ function releaseAfterUpload(parts) {
 }
 
 function releaseArray() {
+	// computeStats still counts the GPU bytes of a released buffer.
+	this.releasedByteLength = this.array.byteLength;
 	this.array = null;
 }
 
