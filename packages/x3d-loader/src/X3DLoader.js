@@ -31,6 +31,8 @@ export class X3DLoaderBase extends Loader {
 			pointLighting: undefined,
 			/** Keep CPU copies of binary buffers after upload (for raycasting). */
 			keepBinaryData: false,
+			/** BinaryGeometry bounds: 'declared' (position ± size/2, no pass over the data) or 'data' (exact). */
+			binaryBounds: 'declared',
 			onWarning: undefined,
 		};
 		this.textureLoader = null;
