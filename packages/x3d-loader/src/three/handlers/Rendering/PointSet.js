@@ -4,7 +4,12 @@
 // million-point cloud costs no CPU pass beyond its bounds.
 import { BufferAttribute, BufferGeometry } from 'three';
 import PointSetType from '../../../core/nodes/Rendering/PointSet.js';
-import { readCoordinates, readNormals, readRawColors, setFiniteBounds } from '../../geometry/attributes.js';
+import {
+	readCoordinates,
+	readNormals,
+	readRawColors,
+	setFiniteBounds,
+} from '../../geometry/attributes.js';
 
 async function geometry(node, context) {
 	const coords = readCoordinates(node, context);
