@@ -45,6 +45,9 @@ describe('options and grid', () => {
 
 	it('rejects bad values with the option’s name', () => {
 		expect(() => parseOptions(['--frames', '2.5'])).toThrow(/--frames/);
+		expect(() => parseOptions(['--rounds', '0'])).toThrow(/--rounds/);
+		expect(() => parseOptions(['--attenuation', '1,0'])).toThrow(/--attenuation/);
+		expect(parseOptions(['--attenuation', '1 0 0.5']).attenuation).toEqual([1, 0, 0.5]);
 		expect(() => parseOptions(['--lights', '2'])).toThrow(/--lights/);
 		expect(() => parseOptions(['--points', 'many'])).toThrow(/many/);
 		expect(() => parseOptions(['--bogus'])).toThrow();
@@ -272,19 +275,25 @@ describe('PNG, image error, Pareto front, baseline ratios', () => {
 		expect(front.map((p) => p.time)).toEqual([5, 7, 20]);
 	});
 
-	it('baseline ratios from median frame times', () => {
-		const times = Object.fromEntries(
-			VARIANTS.map((v, i) => [v.name, [10, 10.4, 11, 12, 15, 18, 24][i]]),
+	it('baseline ratios pair frames at the same camera time', () => {
+		// Two camera positions, the second 10× as expensive; every variant keeps its ratio.
+		const base = [10, 100];
+		const factors = [1, 1.04, 1.1, 1.2, 1.5, 1.8, 2.4];
+		const frames = Object.fromEntries(
+			VARIANTS.map((v, i) => [v.name, base.map((ms) => ms * factors[i])]),
 		);
 		const ratios = Object.fromEntries(
-			featureRatios(times).map((r) => [r.label.split(' (')[0].split(' /')[0], r.ratio]),
+			featureRatios(frames).map((r) => [r.label.split(' (')[0].split(' /')[0], r.ratio]),
 		);
 		expect(ratios['PointProperties all off']).toBeCloseTo(1.04, 12);
-		expect(ratios['round']).toBeCloseTo(12 / 11, 12);
-		expect(ratios['texture']).toBeCloseTo(15 / 12, 12);
-		expect(ratios['sphere lighting, 1 light']).toBeCloseTo(18 / 12, 12);
-		// (24 − 18) / 3 lights = 2 ms a light, over the unlit round 12 ms
-		expect(ratios['each further directional light']).toBeCloseTo(1 + 2 / 12, 12);
+		expect(ratios['round']).toBeCloseTo(1.2 / 1.1, 12);
+		expect(ratios['texture']).toBeCloseTo(1.5 / 1.2, 12);
+		expect(ratios['sphere lighting, 1 light']).toBeCloseTo(1.8 / 1.2, 12);
+		// (2.4 − 1.8) / 3 lights = 0.2 of the unlit round 1.2 a light
+		expect(ratios['each further directional light']).toBeCloseTo(1 + 0.2 / 1.2, 12);
+		// A slow frame of one variant moves only its own pair's ratio.
+		frames[VARIANTS[1].name][0] = 50;
+		expect(featureRatios(frames)[0].ratio).toBeCloseTo((5 + 1.04) / 2, 12);
 	});
 });
 

@@ -80,24 +80,27 @@ export function fitModels(samples) {
 	};
 }
 
-/** Baseline rows (median ms per variant and size) and the feature ratios at each size. */
+/** Baseline rows (summaries per variant and size) and the paired feature ratios at each size. */
 export function baselineSummaries(baselines) {
 	const sizes = [...new Set(baselines.results.map((r) => r.size))];
 	return sizes.map((size) => {
-		const rows = baselines.results
-			.filter((r) => r.size === size)
-			.map((r) => ({
-				variant: r.variant,
-				wall: summarize(r.wall),
-				gpu: summarize(finite(r.gpu)),
-				rmse: r.error?.rmse ?? NaN,
-				differing: r.error?.differing ?? NaN,
-			}));
-		const medians = Object.fromEntries(rows.map((r) => [r.variant, r.wall.median]));
-		const gpuMedians = Object.fromEntries(rows.map((r) => [r.variant, r.gpu.median]));
-		const reference = medians[VARIANTS[0].name];
-		for (const row of rows) row.ratio = row.wall.median / reference;
-		return { size, rows, ratios: featureRatios(medians), gpuRatios: featureRatios(gpuMedians) };
+		const results = baselines.results.filter((r) => r.size === size);
+		const frames = (field) => Object.fromEntries(results.map((r) => [r.variant, r[field]]));
+		const wallRatios = featureRatios(frames('wall'));
+		const reference = results.find((r) => r.variant === VARIANTS[0].name);
+		const rows = results.map((r) => ({
+			variant: r.variant,
+			wall: summarize(r.wall),
+			gpu: summarize(finite(r.gpu)),
+			// per-frame ratio to PointsMaterial at the same camera time, median over frames
+			ratio: summarize(r.wall.map((ms, i) => ms / reference.wall[i])).median,
+			rmse: r.error?.rmse ?? NaN,
+			differing: r.error?.differing ?? NaN,
+		}));
+		const gpuFrames = Object.fromEntries(
+			results.map((r) => [r.variant, r.gpu.map((ms) => ms ?? NaN)]),
+		);
+		return { size, rows, ratios: wallRatios, gpuRatios: featureRatios(gpuFrames) };
 	});
 }
 

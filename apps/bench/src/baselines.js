@@ -1,6 +1,7 @@
 // The baselines: three.js's PointsMaterial against PointPropertiesMaterial with
 // every feature off, then one feature at a time, all at a constant point size on
 // the same points and camera path, so that the ratios are the features' cost.
+import { quantileSorted } from './stats/descriptive.js';
 
 /** The ladder of variants, in the order they run (each round runs all of them). */
 export const VARIANTS = Object.freeze([
@@ -36,13 +37,23 @@ export const VARIANTS = Object.freeze([
 export const MAX_LIGHTS = 4;
 
 /**
- * The ratios the report prints, from the median frame time (ms) of each variant
- * at one size: `times` maps variant name → median ms.
+ * The ratios the report prints. `frames` maps variant name → frame times (ms) in
+ * run order; the i-th frame of every variant is at the same camera time, so each
+ * ratio is the median over frames of the per-frame ratio: the camera's path
+ * changes frame times several-fold, and pairing cancels that.
+ * @param {Record<string, number[]>} frames
  * @returns {{ label: string, ratio: number, note?: string }[]}
  */
-export function featureRatios(times) {
-	const t = (index) => times[VARIANTS[index].name];
-	const ratio = (a, b) => t(a) / t(b);
+export function featureRatios(frames) {
+	const t = (index) => frames[VARIANTS[index].name];
+	const pairedMedian = (perFrame) => {
+		const values = t(0)
+			.map((_, i) => perFrame(i))
+			.filter(Number.isFinite)
+			.sort((a, b) => a - b);
+		return values.length ? quantileSorted(values, 0.5) : NaN;
+	};
+	const ratio = (a, b) => pairedMedian((i) => t(a)[i] / t(b)[i]);
 	return [
 		{
 			label: 'PointProperties all off / PointsMaterial (same Float32 data)',
@@ -55,8 +66,8 @@ export function featureRatios(times) {
 		{ label: 'sphere lighting, 1 light / unlit (round)', ratio: ratio(5, 3) },
 		{
 			label: 'each further directional light / unlit (round)',
-			ratio: 1 + (t(6) - t(5)) / (MAX_LIGHTS - 1) / t(3),
-			note: `(t(${MAX_LIGHTS} lights) − t(1 light)) / ${MAX_LIGHTS - 1}, relative`,
+			ratio: pairedMedian((i) => 1 + (t(6)[i] - t(5)[i]) / (MAX_LIGHTS - 1) / t(3)[i]),
+			note: `1 + (t(${MAX_LIGHTS} lights) − t(1 light)) / ${MAX_LIGHTS - 1} / t(unlit)`,
 		},
 	];
 }

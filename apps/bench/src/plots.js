@@ -68,7 +68,7 @@ export function sweepFigures(rows) {
 			x: 'scale',
 			panelBy: 'points',
 			colorBy: 'texture',
-			xLabel: 'pointSizeScaleFactor (max = scale, min 1, attenuation 1 0 0.01)',
+			xLabel: 'pointSizeScaleFactor (= pointSizeMaxValue; min 1)',
 			panelTitle: (points) => `${shortNumber(points)} points`,
 			colorName: (t) => `texture ${textureName(t)}`,
 		}),

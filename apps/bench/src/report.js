@@ -80,6 +80,7 @@ function environmentSection({ environment: e, options: o, survey, started, finis
 		`- CPU: ${e.cpus} × ${e.cpuModel} (navigator.hardwareConcurrency ${e.hardwareConcurrency}); load average at start ${e.loadAverage.map((l) => l.toFixed(2)).join(' ')}`,
 		`- ${e.platform}; Node ${e.node}; three.js r${e.three}; commit ${e.commit}`,
 		`- Canvas ${o.width}×${o.height} CSS px at devicePixelRatio ${e.devicePixelRatio}; ${o.rounds} round(s) × ${o.frames} frames per condition over a ${o.duration} s path; ${o.errorFrames} frame(s) compared per condition`,
+		`- PointProperties: pointSizeMinValue 1, pointSizeMaxValue = pointSizeScaleFactor = scale, attenuation ${o.attenuation.join(' ')}; round splats; light on = sphere lighting with one DirectionalLight`,
 		`- Survey: ${survey.count} points from ${survey.file} (× ${survey.metresPerUnit.toPrecision(7)} m per unit), box ${survey.box.size.map((s) => s.toFixed(1)).join(' × ')} m`,
 		`- Run: ${started} → ${finished}`,
 	];

@@ -45,6 +45,7 @@ async function main() {
 			baselinePoints: options.baselinePoints,
 			seed: options.seed,
 			path,
+			attenuation: options.attenuation,
 			textureForBaselines: BASELINE_TEXTURE,
 		});
 		const server = await startServer({
@@ -61,7 +62,11 @@ async function main() {
 				.catch((error) => {
 					throw new Error(`bench: ${name} failed in the page: ${error.message}`, { cause: error });
 				});
-		await call('setup', { width: options.width, height: options.height });
+		await call('setup', {
+			width: options.width,
+			height: options.height,
+			attenuation: options.attenuation,
+		});
 		const environment = {
 			...(await call('environment')),
 			...nodeEnvironment(),
@@ -106,10 +111,21 @@ async function openPage(browser, url, options) {
 		if (process.env.BENCH_DEBUG) log(`page: ${message.text()}`);
 		if (message.type() === 'error' || message.type() === 'warn') page.errors.push(message.text());
 	});
+	page.on('response', (response) => {
+		if (response.status() >= 400) page.errors.push(`HTTP ${response.status()} ${response.url()}`);
+	});
 	page.setDefaultTimeout(600_000);
 	await page.setViewport({ width: options.width, height: options.height });
 	await page.goto(url, { waitUntil: 'load' });
-	await page.waitForFunction(() => window.harnessReady === true || window.harnessError);
+	await page
+		.waitForFunction(() => window.harnessReady === true || window.harnessError, {
+			timeout: 120_000,
+		})
+		.catch(() => {
+			throw new Error(
+				`bench: the page did not start in 120 s: ${page.errors.join('; ') || 'no message'}`,
+			);
+		});
 	const startupError = await page.evaluate(() => window.harnessError);
 	if (startupError) throw new Error(`bench: the page failed: ${startupError}`);
 	return page;

@@ -51,10 +51,20 @@ const numbers = (values) => values.map((value) => Number(value.toPrecision(9))).
  * @param {string} options.color  URL of the Uint8 colours (3 a point)
  * @param {string | null} options.texture  URL of the sprite, or null
  * @param {number} options.scale  pointSizeScaleFactor and pointSizeMaxValue
+ * @param {number[]} [options.attenuation]  PointProperties attenuation (the thesis's 1 0 0.01)
  * @param {ReturnType<typeof cameraPath>} options.path
  * @returns {string} X3D XML
  */
-export function benchScene({ count, box, coord, color, texture, scale, path }) {
+export function benchScene({
+	count,
+	box,
+	coord,
+	color,
+	texture,
+	scale,
+	attenuation = [1, 0, 0.01],
+	path,
+}) {
 	const end = numbers(path.travel);
 	return `<?xml version="1.0" encoding="UTF-8"?>
 <X3D profile="Immersive" version="4.0">
@@ -73,7 +83,7 @@ export function benchScene({ count, box, coord, color, texture, scale, path }) {
 				<Material diffuseColor="0.8 0.8 0.8" specularColor="0.3 0.3 0.3" shininess="0.2"/>${
 					texture ? `\n\t\t\t\t<ImageTexture url='"${texture}"'/>` : ''
 				}
-				<PointProperties pointSizeScaleFactor="${scale}" pointSizeMinValue="1" pointSizeMaxValue="${scale}" attenuation="1 0 0.01"/>
+				<PointProperties pointSizeScaleFactor="${scale}" pointSizeMinValue="1" pointSizeMaxValue="${scale}" attenuation="${numbers(attenuation)}"/>
 			</Appearance>
 			<BinaryGeometry DEF="cloud" vertexCount="${count}" primType='"POINTS"' position="${numbers(box.center)}" size="${numbers(box.size)}" coord="${coord}" color="${color}" coordType="Int16" colorType="Uint8"/>
 		</Shape>

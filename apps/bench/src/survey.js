@@ -95,7 +95,7 @@ export function prepareSurvey({ positions, colors }, { metresPerUnit = 1 } = {})
 export async function writeRunFiles(
 	dir,
 	survey,
-	{ grid, baselinePoints, seed, path, textureForBaselines },
+	{ grid, baselinePoints, seed, path, attenuation, textureForBaselines },
 ) {
 	await mkdir(dir, { recursive: true });
 	const spacing = meanSpacing(survey.box, survey.count);
@@ -130,6 +130,7 @@ export async function writeRunFiles(
 				...clouds.get(count),
 				texture: textures.get(texture) ?? null,
 				scale: grid.scales[0],
+				attenuation,
 				path,
 			});
 			await writeFile(join(dir, file), text);

@@ -27,6 +27,7 @@ const OPTIONS = {
 	rounds: { type: 'string' },
 	frames: { type: 'string' },
 	duration: { type: 'string' },
+	attenuation: { type: 'string' },
 	width: { type: 'string' },
 	height: { type: 'string' },
 	'error-frames': { type: 'string' },
@@ -49,9 +50,10 @@ export const USAGE = `pnpm bench [-- options]
   --scales a,b,…         pointSizeScaleFactor    (default 1,10,20,30; max = scale, min 1)
   --textures a,b,…       sprite edge in px, 0 = none (default 0,96,480)
   --lights 0,1           light off / on (sphere lighting, one DirectionalLight)
-  --rounds n             passes along the camera path per condition (default 1; thesis 100)
-  --frames n             frames per pass (default 10 = one a second; thesis 10)
+  --rounds n             passes along the camera path per condition (default 2; thesis 100)
+  --frames n             frames per pass (default 5; thesis 10, one a second)
   --duration s           the animation's cycleInterval (default 10)
+  --attenuation a,b,c    PointProperties attenuation (default 1,0,0.01, the thesis's)
   --width w --height h   canvas in CSS px (default 320×200, the thesis's 16:10)
   --error-frames n       frames per condition compared with the reference image (default 3, 0 = off)
   --baseline-points n    points for the baselines (default: the grid's largest count, ≤ 100000 here)
@@ -77,13 +79,21 @@ const list = (text) =>
 			return value;
 		});
 
-const positiveInteger = (text, name) => {
+const positiveInteger = (text, name, min = 1) => {
 	const value = Number(text);
-	if (!Number.isInteger(value) || value < 0) {
-		throw new Error(`bench: --${name} needs a whole number ≥ 0, got ${text}`);
+	if (!Number.isInteger(value) || value < min) {
+		throw new Error(`bench: --${name} needs a whole number ≥ ${min}, got ${text}`);
 	}
 	return value;
 };
+
+function attenuationOf(text) {
+	const values = list(text.replace(/\s+/g, ','));
+	if (values.length !== 3 || values.some((v) => v < 0)) {
+		throw new Error(`bench: --attenuation needs three numbers ≥ 0, got ${text}`);
+	}
+	return values;
+}
 
 /** Command-line arguments to the run's options. pnpm passes a literal `--` through. */
 export function parseOptions(argv) {
@@ -108,12 +118,13 @@ export function parseOptions(argv) {
 		help: values.help,
 		full: values.full,
 		grid,
-		rounds: positiveInteger(values.rounds ?? '1', 'rounds'),
-		frames: positiveInteger(values.frames ?? '10', 'frames'),
+		rounds: positiveInteger(values.rounds ?? '2', 'rounds'),
+		frames: positiveInteger(values.frames ?? '5', 'frames'),
 		duration: Number(values.duration ?? 10),
+		attenuation: attenuationOf(values.attenuation ?? '1,0,0.01'),
 		width: positiveInteger(values.width ?? '320', 'width'),
 		height: positiveInteger(values.height ?? '200', 'height'),
-		errorFrames: positiveInteger(values['error-frames'] ?? '3', 'error-frames'),
+		errorFrames: positiveInteger(values['error-frames'] ?? '3', 'error-frames', 0),
 		baselines: !values['no-baselines'],
 		sweep: !values['no-sweep'],
 		baselinePoints: positiveInteger(

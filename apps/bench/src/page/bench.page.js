@@ -28,13 +28,15 @@ const state = {
 	timer: null,
 	width: 0,
 	height: 0,
+	attenuation: null,
 	view: null, // { scene, camera, mixer, materials, light, points }
 	references: new Map(),
 	baseline: null,
 };
 const pixel = new Uint8Array(4);
 
-function setup({ width, height }) {
+function setup({ width, height, attenuation = [1, 0, 0.01] }) {
+	state.attenuation = attenuation;
 	state.renderer = getRenderer({ width, height });
 	state.renderer.setClearColor(0x000000, 1);
 	state.gl = state.renderer.getContext();
@@ -164,7 +166,7 @@ function applyCondition({ scale, light }) {
 		material.pointSizeScaleFactor = scale;
 		material.pointSizeMinValue = 1;
 		material.pointSizeMaxValue = scale;
-		material.attenuation = [1, 0, 0.01];
+		material.attenuation = state.attenuation;
 		material.shape = 'round'; // every condition, as the thesis
 		material.lighting = light ? 'sphere' : 'unlit';
 	}
