@@ -14,7 +14,21 @@ export const allHandlers = [...new Set(Object.values(handlers).flat())];
  * const { scene, cameras, animations, warnings } = await new X3DLoader().loadAsync('scene.x3d');
  * ```
  *
- * Supported nodes: see the package README (and `loader.handlers`).
+ * Supported nodes (by component; `loader.handlers` has the live list):
+ * - Core: Metadata{Boolean,Double,Float,Integer,String,Set} (in userData), WorldInfo
+ * - Grouping: Group, Transform, Switch, StaticGroup; Networking: Inline, Anchor
+ * - Navigation: Viewpoint, OrthoViewpoint, NavigationInfo, Billboard, Collision
+ * - Shape: Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial,
+ *   TwoSidedMaterial, PointProperties, LineProperties, FillProperties
+ * - Texturing: ImageTexture, PixelTexture, TextureTransform, TextureCoordinate, TextureProperties
+ * - Rendering: Coordinate, CoordinateDouble, Color, ColorRGBA, Normal, PointSet,
+ *   IndexedLineSet, LineSet, (Indexed)TriangleSet, (Indexed)TriangleStripSet, (Indexed)TriangleFanSet
+ * - Geometry3D: Box, Sphere, Cone, Cylinder, IndexedFaceSet, ElevationGrid
+ * - Lighting: DirectionalLight, PointLight, SpotLight; EnvironmentalEffects: Background, Fog
+ * - Time and Interpolation: TimeSensor, Position/Position2D/Orientation/Scalar/Color/
+ *   Coordinate/NormalInterpolator, and ROUTE
+ * - X3DOM: BinaryGeometry
+ * Scripts and sensors are never executed; other nodes are skipped with a warning.
  */
 export class X3DLoader extends X3DLoaderBase {
 	constructor(manager) {
