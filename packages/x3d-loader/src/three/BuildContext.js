@@ -5,9 +5,9 @@
 import { Group, ImageBitmapLoader, LoaderUtils, Texture, TextureLoader } from 'three';
 import { fetchResource } from './fetch.js';
 
-/** Nodes that are recognised but deliberately not executed or drawn. */
-const NOT_EXECUTED =
-	/^(Script|.*Sensor|ProtoInstance|ComposedShader|PackagedShader|ProgramShader|EspduTransform|Sound|AudioClip|MovieTexture)$/;
+/** Nodes that are recognised but deliberately not executed or drawn (scripts, sensors, event utilities, followers, shaders, sound). */
+export const NOT_EXECUTED =
+	/^(Script|.*Sensor|(Boolean|Integer)(Filter|Sequencer|Toggle|Trigger)|TimeTrigger|.*Chaser|.*Damper|ProtoInstance|ComposedShader|PackagedShader|ProgramShader|EspduTransform|Sound|AudioClip|MovieTexture)$/;
 
 export class BuildContext {
 	/**

@@ -7,6 +7,7 @@
 import { AnimationClip } from 'three';
 import { bindTarget } from './targets.js';
 import { documentOrder } from './scene-graph.js';
+import { NOT_EXECUTED } from '../BuildContext.js';
 
 /** set_translation, translation_changed and translation all name the field translation (any case). */
 export const eventField = (name) =>
@@ -14,9 +15,6 @@ export const eventField = (name) =>
 		.toLowerCase()
 		.replace(/^set_/, '')
 		.replace(/_changed$/, '');
-
-const NOT_EXECUTED =
-	/Sensor$|^Script$|^(Boolean|Integer)(Filter|Sequencer|Toggle|Trigger)$|Chaser$|Damper$/;
 
 /** The scene's ROUTEs as animation clips in context.shared.animations. */
 export async function buildAnimations(context) {
