@@ -1,4 +1,6 @@
 // Checks shared by the geometry handlers on their property nodes and fields.
+import { readColors, readNormals, readTexCoords } from './attributes.js';
+
 const UNSUPPORTED = ['attrib', 'fogCoord'];
 
 /**
@@ -21,4 +23,27 @@ export function warnUnsupportedFields(node, context) {
 		if (Array.isArray(value) ? value.length > 0 : Boolean(value))
 			context.warn(node, `${field} is not supported; ignored`, { field });
 	}
+}
+
+/**
+ * The Normal, Color and TextureCoordinate of a face geometry whose corners index
+ * them directly, each left out with a warning when it is empty or has fewer
+ * values than it needs.
+ * @param {(perVertex: boolean) => { count: number, of: string }} needed  how many values, for what
+ */
+export function readFaceProperties(node, context, needed) {
+	const f = node.fields;
+	const check = (property, field, what, perVertex) => {
+		const read = propertyCount(property, node, context, field, what);
+		if (!read) return null;
+		const { count, of } = needed(perVertex);
+		if (read.count >= count) return read;
+		context.warn(node, `${read.count} ${what} for ${count} ${of}; ${what} left out`, { field });
+		return null;
+	};
+	return {
+		normals: check(readNormals(node, context), 'normal', 'normals', f.normalPerVertex),
+		colors: check(readColors(node, context), 'color', 'colours', f.colorPerVertex),
+		texCoords: check(readTexCoords(node, context), 'texCoord', 'texture coordinates', true),
+	};
 }

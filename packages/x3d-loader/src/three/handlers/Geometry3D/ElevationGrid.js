@@ -8,9 +8,8 @@
 // and T = j / (zDimension − 1) along +Z.
 // Too few heights: a warning, the missing ones are 0; extra heights are ignored.
 import ElevationGridType from '../../../core/nodes/Geometry3D/ElevationGrid.js';
-import { readColors, readNormals, readTexCoords } from '../../geometry/attributes.js';
 import { facesPart } from '../../geometry/mesh.js';
-import { propertyCount, warnUnsupportedFields } from '../../geometry/properties.js';
+import { warnUnsupportedFields, readFaceProperties } from '../../geometry/properties.js';
 
 async function geometry(node, context) {
 	const f = node.fields;
@@ -65,34 +64,8 @@ async function geometry(node, context) {
 		}
 	}
 	const perCorner = (perVertex) => (perVertex ? cornerCoord : cornerQuad);
-	const expect = (perVertex) => (perVertex ? vertexCount : quads);
-	const enough = (property, field, what, perVertex) => {
-		if (!property) return null;
-		if (property.count >= expect(perVertex)) return property;
-		context.warn(
-			node,
-			`${property.count} ${what} for ${expect(perVertex)} ${perVertex ? 'vertices' : 'grid squares'}; ${what} left out`,
-			{ field },
-		);
-		return null;
-	};
-	const normals = enough(
-		propertyCount(readNormals(node, context), node, context, 'normal', 'normals'),
-		'normal',
-		'normals',
-		f.normalPerVertex,
-	);
-	const colors = enough(
-		propertyCount(readColors(node, context), node, context, 'color', 'colours'),
-		'color',
-		'colours',
-		f.colorPerVertex,
-	);
-	const texCoords = enough(
-		propertyCount(readTexCoords(node, context), node, context, 'texCoord', 'texture coordinates'),
-		'texCoord',
-		'texture coordinates',
-		true,
+	const { normals, colors, texCoords } = readFaceProperties(node, context, (perVertex) =>
+		perVertex ? { count: vertexCount, of: 'vertices' } : { count: quads, of: 'grid squares' },
 	);
 	let uvValues = texCoords?.uvs;
 	if (!uvValues) {

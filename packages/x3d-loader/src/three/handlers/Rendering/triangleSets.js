@@ -19,15 +19,10 @@
 //   fans turn around their first vertex (v0 v1 v2, v0 v2 v3…).
 // - Strips and fans of fewer than 3 vertices, and leftover vertices, are warned
 //   about and skipped; a triangle with an index out of range is left out.
-import {
-	readColors,
-	readCoordinates,
-	readNormals,
-	readTexCoords,
-} from '../../geometry/attributes.js';
+import { readCoordinates } from '../../geometry/attributes.js';
 import { IndexProblems, plural } from '../../geometry/indexed.js';
 import { defaultTexCoords, facesPart } from '../../geometry/mesh.js';
-import { propertyCount, warnUnsupportedFields } from '../../geometry/properties.js';
+import { readFaceProperties, warnUnsupportedFields } from '../../geometry/properties.js';
 
 /**
  * A handler for a triangle set node.
@@ -72,36 +67,10 @@ function triangleSetPart(node, context, coords, cornerCoord) {
 	for (let c = 0; c < cornerCoord.length; c++)
 		if (cornerCoord[c] > maxCoord) maxCoord = cornerCoord[c];
 	// A property per vertex needs a value for every coordinate used, per triangle one per triangle.
-	const enough = (property, field, what, perVertex) => {
-		if (!property) return null;
-		const needed = perVertex ? maxCoord + 1 : triangleCount;
-		if (property.count >= needed) return property;
-		context.warn(
-			node,
-			perVertex
-				? `${property.count} ${what} for ${needed} coordinates; ${what} left out`
-				: `${property.count} ${what} for ${triangleCount} triangles (one per triangle); ${what} left out`,
-			{ field },
-		);
-		return null;
-	};
-	const normals = enough(
-		propertyCount(readNormals(node, context), node, context, 'normal', 'normals'),
-		'normal',
-		'normals',
-		f.normalPerVertex,
-	);
-	const colors = enough(
-		propertyCount(readColors(node, context), node, context, 'color', 'colours'),
-		'color',
-		'colours',
-		f.colorPerVertex,
-	);
-	const texCoords = enough(
-		propertyCount(readTexCoords(node, context), node, context, 'texCoord', 'texture coordinates'),
-		'texCoord',
-		'texture coordinates',
-		true,
+	const { normals, colors, texCoords } = readFaceProperties(node, context, (perVertex) =>
+		perVertex
+			? { count: maxCoord + 1, of: 'coordinates' }
+			: { count: triangleCount, of: 'triangles (one per triangle)' },
 	);
 	return facesPart(node, context, {
 		coords,
