@@ -32,11 +32,13 @@ describe('options and grid', () => {
 		const defaults = parseOptions([]);
 		expect(defaults.grid).toEqual({ ...DEFAULT_GRID });
 		expect(defaults.baselinePoints).toBe(100000);
-		const full = parseOptions(['--', '--full', '--rounds', '3']);
+		expect(defaults.rounds * defaults.frames).toBe(15);
+		const full = parseOptions(['--', '--full', '--rounds', '4']);
 		expect(full.grid.points).toEqual([1146222, 2292445, 5731114, 11462229]);
 		expect(full.grid.textures).toEqual([0, 96, 192, 480, 960, 2400, 4800]);
 		expect(full.grid).toEqual({ ...FULL_GRID });
-		expect(full.rounds).toBe(3);
+		expect(full.rounds).toBe(4);
+		expect(full.baselinePoints).toBe(1146222);
 		const custom = parseOptions(['--points', '1000, 2000', '--lights', '1', '--frames', '4']);
 		expect(custom.grid.points).toEqual([1000, 2000]);
 		expect(custom.grid.lights).toEqual([1]);

@@ -5,6 +5,7 @@ import { mkdir, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { baselineSummaries, conditionSummaries, fitModels, paretoFront } from './analysis.js';
 import { encodePNG } from './png.js';
+import { summarize } from './stats/descriptive.js';
 import { sweepFigures } from './plots.js';
 
 const fixed = (value, digits = 2) => (Number.isFinite(value) ? value.toFixed(digits) : '–');
@@ -32,7 +33,11 @@ export async function writeReport(out, run) {
 	if (run.sweep) {
 		const rows = conditionSummaries(run.sweep);
 		const models = fitModels(run.sweep.samples);
-		sections.push(loaderSection(run.sweep), conditionsSection(rows, run), modelSection(models));
+		sections.push(
+			loaderSection(run.sweep),
+			conditionsSection(rows, run.sweep.samples),
+			modelSection(models),
+		);
 		sections.push(paretoSection(rows));
 		Object.assign(files, sweepFigures(rows));
 		files['frames.csv'] = framesCSV(run.sweep.samples);
@@ -103,7 +108,10 @@ function loaderSection(sweep) {
 	return `## Scenes\n\n${status}${warnings.length ? `\n\nLoader warnings:\n${warnings.map((w) => `- ${w}`).join('\n')}` : ''}`;
 }
 
-function conditionsSection(rows) {
+function conditionsSection(rows, samples) {
+	const agreement = summarize(
+		samples.filter((s) => s.gpuMs != null).map((s) => s.gpuMs / s.wallMs),
+	);
 	const body = rows.map((r) => [
 		r.points,
 		r.scale,
@@ -134,7 +142,7 @@ function conditionsSection(rows) {
 			'% px > 2/255',
 		],
 		body,
-	)}\n\nRMSE and % px: against the same scale, texture and light at the largest point count (${Math.max(...rows.map((r) => r.points))}), at the same camera times.`;
+	)}\n\nRMSE and % px: against the same scale, texture and light at the largest point count (${Math.max(...rows.map((r) => r.points))}), at the same camera times.\n\nCross-check: timer-query GPU time / wall time per frame, median ${fixed(agreement.median, 3)} (p10 ${fixed(agreement.p10, 3)}, p90 ${fixed(agreement.p90, 3)}, ${agreement.n} frames).`;
 }
 
 function olsTable(fit) {

@@ -50,13 +50,13 @@ export const USAGE = `pnpm bench [-- options]
   --scales a,b,…         pointSizeScaleFactor    (default 1,10,20,30; max = scale, min 1)
   --textures a,b,…       sprite edge in px, 0 = none (default 0,96,480)
   --lights 0,1           light off / on (sphere lighting, one DirectionalLight)
-  --rounds n             passes along the camera path per condition (default 2; thesis 100)
+  --rounds n             passes along the camera path per condition (default 3; thesis 100)
   --frames n             frames per pass (default 5; thesis 10, one a second)
   --duration s           the animation's cycleInterval (default 10)
   --attenuation a,b,c    PointProperties attenuation (default 1,0,0.01, the thesis's)
   --width w --height h   canvas in CSS px (default 320×200, the thesis's 16:10)
   --error-frames n       frames per condition compared with the reference image (default 3, 0 = off)
-  --baseline-points n    points for the baselines (default: the grid's largest count, ≤ 100000 here)
+  --baseline-points n    points for the baselines (default: the grid's smallest count ≥ 100000)
   --baseline-sizes a,…   point sizes in px for the baselines (default 1,10)
   --no-baselines         skip the PointsMaterial / feature-cost comparison
   --no-sweep             only the baselines
@@ -95,6 +95,12 @@ function attenuationOf(text) {
 	return values;
 }
 
+/** The smallest count of the grid with at least 100,000 points, else its largest. */
+function defaultBaselinePoints(points) {
+	const sorted = [...points].sort((a, b) => a - b);
+	return sorted.find((count) => count >= 100000) ?? sorted[sorted.length - 1];
+}
+
 /** Command-line arguments to the run's options. pnpm passes a literal `--` through. */
 export function parseOptions(argv) {
 	const { values } = parseArgs({
@@ -113,12 +119,11 @@ export function parseOptions(argv) {
 	for (const light of grid.lights) {
 		if (light !== 0 && light !== 1) throw new Error(`bench: --lights takes 0 and 1, got ${light}`);
 	}
-	const largest = Math.max(...grid.points);
 	return {
 		help: values.help,
 		full: values.full,
 		grid,
-		rounds: positiveInteger(values.rounds ?? '2', 'rounds'),
+		rounds: positiveInteger(values.rounds ?? '3', 'rounds'),
 		frames: positiveInteger(values.frames ?? '5', 'frames'),
 		duration: Number(values.duration ?? 10),
 		attenuation: attenuationOf(values.attenuation ?? '1,0,0.01'),
@@ -128,7 +133,7 @@ export function parseOptions(argv) {
 		baselines: !values['no-baselines'],
 		sweep: !values['no-sweep'],
 		baselinePoints: positiveInteger(
-			values['baseline-points'] ?? String(Math.min(largest, 100000)),
+			values['baseline-points'] ?? String(defaultBaselinePoints(grid.points)),
 			'baseline-points',
 		),
 		baselineSizes: list(values['baseline-sizes'] ?? '1,10'),
