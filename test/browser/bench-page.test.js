@@ -46,26 +46,19 @@ afterAll(async () => {
 	if (dir) await rm(dir, { recursive: true, force: true });
 });
 
+// loadScene throws when X3DLoader misses a part of the scene (points, texture, camera, animation, light).
 const load = (texture) =>
 	harness.call('loadScene', {
 		url: files.scenes.get(`${POINTS}|${texture}`),
 		count: POINTS,
-		box: survey.box,
 		path,
-		...files.clouds.get(POINTS),
 		texture: files.textures.get(texture) ?? null,
 	});
 
 describe('bench page', () => {
-	it('X3DLoader builds every part of the bench scene, and its frames equal the baseline objects’', async () => {
+	it('X3DLoader builds the bench scene without warnings, and its frames equal the baseline objects’', async () => {
 		const loaded = await load(0);
-		expect(loaded.provided).toEqual({
-			points: true,
-			camera: true,
-			animation: true,
-			light: true,
-			texture: false,
-		});
+		expect(loaded.warnings).toEqual([]);
 		// scale 1: PointProperties min = max = 1, so every point is 1 px as in the baselines.
 		const sweep = await harness.call('imageError', {
 			scale: 1,
@@ -97,6 +90,23 @@ describe('bench page', () => {
 		});
 		expect(baseline).toMatchObject({ rmse: 0, differing: 0 });
 		expect(harness.errors).toEqual([]);
+	});
+
+	it('stops when the loaded scene lacks what the condition needs', async () => {
+		const withoutTexture = harness.call('loadScene', {
+			url: files.scenes.get(`${POINTS}|0`),
+			count: POINTS,
+			path,
+			texture: files.textures.get(96),
+		});
+		await expect(withoutTexture).rejects.toThrow(/did not build the ImageTexture/);
+		const wrongCount = harness.call('loadScene', {
+			url: files.scenes.get(`${POINTS}|0`),
+			count: POINTS + 1,
+			path,
+			texture: null,
+		});
+		await expect(wrongCount).rejects.toThrow(/it drew 3000/);
 	});
 
 	it('times every frame by readPixels and by the timer query, dropping the warm-up frame', async () => {

@@ -88,7 +88,7 @@ async function main() {
 			environment,
 			survey: { file: surveyFile, count: survey.count, box: survey.box, metresPerUnit },
 			path,
-			sweep: options.sweep ? await runSweep(call, files, survey, path, options) : null,
+			sweep: options.sweep ? await runSweep(call, files, path, options) : null,
 			baselines: options.baselines ? await runBaselines(call, files, survey, path, options) : null,
 			pageErrors: page.errors,
 		};
@@ -155,7 +155,7 @@ function nodeEnvironment() {
 	};
 }
 
-async function runSweep(call, files, survey, path, options) {
+async function runSweep(call, files, path, options) {
 	const rounds = frameTimes(options);
 	const comparedTimes = errorTimes(options);
 	const groups = sceneGroups(options.grid);
@@ -169,9 +169,7 @@ async function runSweep(call, files, survey, path, options) {
 		const loaded = await call('loadScene', {
 			url: files.scenes.get(`${group.points}|${group.texture}`),
 			count: group.points,
-			box: survey.box,
 			path,
-			...files.clouds.get(group.points),
 			texture: files.textures.get(group.texture) ?? null,
 		});
 		loads.push({ points: group.points, texture: group.texture, ...loaded });

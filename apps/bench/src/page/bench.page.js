@@ -29,7 +29,7 @@ const state = {
 	width: 0,
 	height: 0,
 	attenuation: null,
-	view: null, // { scene, camera, mixer, materials, light, points }
+	view: null, // { scene, camera, mixer, materials, light }
 	references: new Map(),
 	baseline: null,
 };
@@ -67,11 +67,12 @@ function environment() {
 // ---------------------------------------------------------------- the sweep
 
 /**
- * Loads one condition's scene. Whatever the loader does not build yet (a node
- * without a handler) the bench builds from the same numbers, and says so in
- * `provided`; whatever it builds is checked against the expected camera path.
+ * Loads one condition's scene with X3DLoader and checks that it built what the
+ * bench measures: the BinaryGeometry points with a PointPropertiesMaterial, the
+ * texture, the Viewpoint and its animation along Listing 3.3's path, the light.
+ * Anything missing is an error: the bench measures the project's loader.
  */
-async function loadScene({ url, count, box, path, coord, color, texture }) {
+async function loadScene({ url, count, path, texture }) {
 	disposeView();
 	const warnings = [];
 	const loader = new X3DLoader().setOptions({
@@ -80,74 +81,31 @@ async function loadScene({ url, count, box, path, coord, color, texture }) {
 	});
 	const result = await loader.loadAsync(url);
 	const scene = result.scene;
-	const provided = { points: false, camera: false, animation: false, light: false, texture: false };
+	const missing = (what) => new Error(`bench: X3DLoader did not build ${what} of ${url}`);
 
 	const points = [];
+	let light = null;
 	scene.traverse((object) => {
 		if (object.isPoints) points.push(object);
+		if (object.isDirectionalLight) light ??= object;
 	});
 	const drawn = points.reduce((sum, p) => sum + (p.geometry.attributes.position?.count ?? 0), 0);
-	if (drawn === count && points.every((p) => p.material.isPointPropertiesMaterial)) {
-		provided.points = true;
-	} else {
-		for (const object of points) object.removeFromParent();
-		points.length = 0;
-		const part = quantizedPoints(
-			await fetchBinary(coord, Int16Array),
-			await fetchBinary(color, Uint8Array),
-			box,
-		);
-		const material = new PointPropertiesMaterial({
-			vertexColors: true,
-			vertexColorSpace: part.colorSpace,
-			lighting: 'sphere',
-		});
-		const object = new Points(part.geometry, material);
-		object.applyMatrix4(part.matrix);
-		scene.add(object);
-		points.push(object);
+	if (drawn !== count || !points.every((p) => p.material.isPointPropertiesMaterial)) {
+		throw missing(`${count} points with a PointPropertiesMaterial (it drew ${drawn})`);
 	}
 	const materials = [...new Set(points.map((p) => p.material))];
+	if (texture && !materials.every((m) => m.map)) throw missing('the ImageTexture');
+	if (!light) throw missing('the DirectionalLight');
 
-	if (texture) {
-		provided.texture = materials.every((m) => m.map);
-		if (!provided.texture) {
-			const map = await new TextureLoader().loadAsync(texture);
-			map.colorSpace = SRGBColorSpace;
-			for (const material of materials) material.map = map;
-		}
-	}
+	const camera = result.cameras[0];
+	if (!camera) throw missing('the Viewpoint');
+	applyViewpointAspect(camera, state.width / state.height);
+	const mixer = new AnimationMixer(scene);
+	playX3DAnimations(mixer, result);
+	if (!followsPath(mixer, camera, path, scene)) throw missing("Listing 3.3's camera animation");
 
-	const aspect = state.width / state.height;
-	let camera = result.cameras?.[0] ?? null;
-	let mixer = null;
-	provided.camera = Boolean(camera);
-	if (camera) applyViewpointAspect(camera, aspect);
-	if (camera && result.animations?.length) {
-		mixer = new AnimationMixer(scene);
-		playX3DAnimations(mixer, result);
-		provided.animation = followsPath(mixer, camera, path, scene);
-		if (!provided.animation) {
-			warnings.push('the loaded animation does not move the camera along the expected path');
-		}
-	}
-	if (!provided.animation) {
-		const rig = cameraRig(path, aspect);
-		scene.add(rig.rig);
-		camera = rig.camera;
-		mixer = new AnimationMixer(scene);
-		mixer.clipAction(rig.clip).play();
-	}
-
-	let light = result.lights?.find((l) => l.isDirectionalLight) ?? null;
-	if (!light) scene.traverse((o) => (light ??= o.isDirectionalLight ? o : null));
-	provided.light = Boolean(light);
-	if (!light) {
-		[light] = directionalLights(path.lightDirection, 1);
-		scene.add(light);
-	}
-	state.view = { scene, camera, mixer, materials, light, points };
-	return { provided, warnings: warnings.slice(0, 20), loaderWarnings: warnings.length };
+	state.view = { scene, camera, mixer, materials, light };
+	return { warnings };
 }
 
 /** Does the camera sit where Listing 3.3 puts it halfway along the path? */

@@ -1,8 +1,8 @@
-// three.js objects the bench builds itself: the point geometries of the
-// baselines (and of the sweep where the loader lacks a node handler), the
+// three.js objects the baselines build themselves: the point geometries, the
 // camera rig with the animation of Listing 3.3, and directional lights. They
-// follow the loader's conventions (ARCHITECTURE.md, DESIGN §2) so that numbers
-// from both paths compare.
+// follow the loader's conventions (ARCHITECTURE.md, DESIGN §2), so that the
+// baselines draw the sweep's points along its path (test/browser/bench-page.test.js
+// checks the frames are equal).
 import {
 	AnimationClip,
 	BufferAttribute,
