@@ -3,8 +3,8 @@
 // light on) and the Pareto plot of image error against frame time.
 import { paretoFront } from './analysis.js';
 import { chart, PALETTE, shortNumber } from './svg.js';
+import { textureName } from './sweep.js';
 
-const textureName = (edge) => (edge ? `${edge}²` : 'none');
 const lightName = (light) => (light ? 'light on' : 'light off');
 const unique = (rows, field) => [...new Set(rows.map((r) => r[field]))].sort((a, b) => a - b);
 

@@ -5,13 +5,13 @@ import { mkdir, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { baselineSummaries, conditionSummaries, fitModels, paretoFront } from './analysis.js';
 import { encodePNG } from './png.js';
+import { textureName } from './sweep.js';
 import { summarize } from './stats/descriptive.js';
 import { sweepFigures } from './plots.js';
 
 const fixed = (value, digits = 2) => (Number.isFinite(value) ? value.toFixed(digits) : '–');
 const scientific = (value) =>
 	Number.isFinite(value) ? (value === 0 ? '0' : value.toExponential(3)) : '–';
-const textureName = (edge) => (edge ? `${edge}²` : 'none');
 const table = (head, rows) =>
 	[
 		`| ${head.join(' | ')} |`,

@@ -12,7 +12,16 @@ import { MAX_LIGHTS, VARIANTS } from './baselines.js';
 import { writeReport } from './report.js';
 import { cameraPath, LIGHT_DIRECTION } from './scene.js';
 import { prepareSurvey, readSurvey, writeRunFiles } from './survey.js';
-import { conditionKey, errorTimes, frameTimes, parseOptions, sceneGroups, USAGE } from './sweep.js';
+import { median } from './stats/descriptive.js';
+import {
+	conditionKey,
+	errorTimes,
+	frameTimes,
+	parseOptions,
+	sceneGroups,
+	textureName,
+	USAGE,
+} from './sweep.js';
 
 const BENCH_DIR = fileURLToPath(new URL('..', import.meta.url));
 const REPO_DIR = fileURLToPath(new URL('../../..', import.meta.url));
@@ -206,14 +215,11 @@ async function runSweep(call, files, path, options) {
 					keepImage: options.images,
 				});
 			}
-			conditions.push({ ...setting, ...results.get(condition), error });
+			const { wall, gpu } = results.get(condition);
+			conditions.push({ ...setting, wall, gpu, error });
 			done++;
-			const median = results
-				.get(condition)
-				.wall.slice()
-				.sort((a, b) => a - b)[Math.floor(results.get(condition).wall.length / 2)];
 			log(
-				`bench: [${done}/${total}] ${group.points} points, scale ${condition.scale}, texture ${group.texture || 'none'}, light ${condition.light ? 'on' : 'off'}: ${median?.toFixed(1)} ms`,
+				`bench: [${done}/${total}] ${group.points} points, scale ${condition.scale}, texture ${textureName(group.texture)}, light ${condition.light ? 'on' : 'off'}: median ${median(wall).toFixed(1)} ms`,
 			);
 		}
 	}

@@ -177,6 +177,9 @@ export function sceneGroups(grid) {
 	);
 }
 
+/** A sprite's name in reports: its edge squared, or none. */
+export const textureName = (edge) => (edge ? `${edge}²` : 'none');
+
 /** One key per condition, the same in the page and the report. */
 export function conditionKey({ points, scale, texture, light }) {
 	return `${points}|${scale}|${texture}|${light}`;
