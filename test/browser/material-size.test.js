@@ -272,3 +272,33 @@ describe('points that are not drawn', () => {
 		expect(harness.errors).toEqual([]);
 	});
 });
+
+describe('round splats of about a pixel', () => {
+	it('keep the fragment nearest their centre, wherever the centre falls in its pixel', async () => {
+		// 100 points of 1 px on a 10 × 10 grid, 6 px apart, each centre at another offset inside its pixel.
+		const positions = [];
+		for (let j = 0; j < 10; j++) {
+			for (let i = 0; i < 10; i++) {
+				positions.push(i * 6 + 3 + (i - 4.5) / 10, j * 6 + 3 + (j - 4.5) / 10, 0);
+			}
+		}
+		const camera = {
+			type: 'orthographic',
+			left: 0,
+			right: 60,
+			top: 60,
+			bottom: 0,
+			near: -1,
+			far: 1,
+		};
+		for (const shape of ['round', 'square']) {
+			const { image } = await render({
+				width: 60,
+				height: 60,
+				camera,
+				clouds: [{ positions, material: { ...sizeParams(), shape } }],
+			});
+			expect(image.count(lit)).toBe(100);
+		}
+	});
+});

@@ -177,6 +177,13 @@ describe('colour', () => {
 		expect(fragmentColor(unlitMaterial({ shape: 'round' }), [0.02, 0.02]).discarded).toBe(true);
 		expect(fragmentColor(unlitMaterial({ shape: 'round' }), [0.5, 0.02]).discarded).toBe(false);
 		expect(fragmentColor(unlitMaterial(), [0.02, 0.02]).discarded).toBe(false);
+		// A round 1 px splat keeps its one fragment wherever the centre falls in the pixel.
+		expect(
+			fragmentColor(unlitMaterial({ shape: 'round' }), [0.02, 0.02], { pointSize: 1 }).discarded,
+		).toBe(false);
+		expect(
+			fragmentColor(unlitMaterial({ shape: 'round' }), [0.02, 0.02], { pointSize: 2 }).discarded,
+		).toBe(true);
 	});
 
 	it('samples the whole texture upright, v = 1 at the top', () => {

@@ -101,6 +101,17 @@ export function splatPixels(center, size) {
 	return pixels;
 }
 
+/**
+ * The squared disc radius beyond which a round splat of `size` device pixels
+ * discards (gl_PointCoord mapped to [-1, 1]²): the disc, 1, widened for splats
+ * under √2 px so that the fragment nearest the centre (at most half a pixel
+ * away on each axis) always stays. Otherwise a 1 px round point would vanish
+ * whenever its centre is not near a pixel centre (1 − π/4, 21 % of points).
+ */
+export function roundLimit2(size) {
+	return Math.max(1, 2 / (size * size));
+}
+
 /** gl_PointCoord mapped to [-1, 1]² with y up (eye-space orientation). */
 export function discCoord(pointCoord) {
 	return [pointCoord[0] * 2 - 1, 1 - pointCoord[1] * 2];
@@ -143,12 +154,14 @@ export function sampleSprite(texture, pointCoord) {
  * @param {object} [context] { vertexColor?: [r,g,b(,a)] (linear), texture? (see sampleSprite),
  *   normal?: eye-space normal (lighting 'normals'), viewDirection?: towards the eye (default +z),
  *   viewPosition?: the point in eye space (for point and spot lights),
- *   lights?: see incidentLight (color = colour × intensity), ambientLight?: [r,g,b] }
+ *   lights?: see incidentLight (color = colour × intensity), ambientLight?: [r,g,b],
+ *   pointSize?: the splat's size in device pixels (round splats under √2 px keep their centre fragment) }
  * @returns {{ discarded: true } | { discarded: false, rgba: number[] }}
  */
 export function fragmentColor(params, pointCoord, context = {}) {
 	const [x, y] = discCoord(pointCoord);
-	if (params.shape === 'round' && x * x + y * y > 1) return { discarded: true };
+	if (params.shape === 'round' && x * x + y * y > roundLimit2(context.pointSize ?? Infinity))
+		return { discarded: true };
 
 	const lit = params.lighting === 'sphere' || params.lighting === 'normals';
 	const surface = surfaceColor(params, pointCoord, context, lit);

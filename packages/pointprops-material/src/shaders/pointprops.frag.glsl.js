@@ -44,6 +44,10 @@ uniform float opacity;
 	flat varying float vSplatRadius;
 #endif
 
+#ifdef USE_ROUND_POINTS
+	flat varying float vRoundLimit2;
+#endif
+
 #include <common>
 #include <color_pars_fragment>
 #include <alphatest_pars_fragment>
@@ -64,7 +68,7 @@ void main() {
 	#endif
 
 	#ifdef USE_ROUND_POINTS
-		if ( discRadius2 > 1.0 ) discard;
+		if ( discRadius2 > vRoundLimit2 ) discard;
 	#endif
 
 	#ifdef USE_COLOR

@@ -39,6 +39,10 @@ uniform vec2 devicePointSizeRange;
 	flat varying float vSplatRadius;
 #endif
 
+#ifdef USE_ROUND_POINTS
+	flat varying float vRoundLimit2;
+#endif
+
 #include <common>
 #include <color_pars_vertex>
 #include <fog_pars_vertex>
@@ -108,6 +112,11 @@ void main() {
 		// A zero normal faces the viewer rather than becoming NaN.
 		viewNormal = normalLength2 > 1e-38 ? viewNormal * inversesqrt( normalLength2 ) : viewDirection;
 		pointLighting( viewNormal, viewDirection, mvPosition.xyz, vDiffuseLight, vSpecularLight );
+	#endif
+
+	#ifdef USE_ROUND_POINTS
+		// Splats under √2 px keep the fragment nearest their centre (see reference.js, roundLimit2).
+		vRoundLimit2 = max( 1.0, 2.0 / ( gl_PointSize * gl_PointSize ) );
 	#endif
 
 	#ifdef USE_SPHERE_DEPTH
