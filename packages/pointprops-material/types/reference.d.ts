@@ -77,8 +77,11 @@ export interface FragmentContext {
 	normal?: Vec3;
 	viewDirection?: Vec3;
 	viewPosition?: Vec3;
+	/** Light colours in three.js's units (colour × intensity; intensity π is X3D's 1). */
 	lights?: LightInput[];
 	ambientLight?: Vec3;
+	/** The splat's size in device pixels: round splats under √2 px keep their centre fragment. */
+	pointSize?: number;
 }
 
 export type FragmentResult = { discarded: true } | { discarded: false; rgba: number[] };
@@ -101,6 +104,8 @@ export declare function splatPixels(
 	size: number,
 ): Array<{ x: number; y: number; pointCoord: Vec2 }>;
 export declare function discCoord(pointCoord: Vec2): Vec2;
+/** The squared disc radius beyond which a round splat of `size` device pixels discards. */
+export declare function roundLimit2(size: number): number;
 export declare function sphereNormal(pointCoord: Vec2): Vec3;
 export declare function sampleSprite(texture: SpriteTexture, pointCoord: Vec2): number[];
 export declare function fragmentColor(
