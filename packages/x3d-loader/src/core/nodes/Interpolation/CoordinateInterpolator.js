@@ -1,11 +1,11 @@
 // CoordinateInterpolator (Interpolation component): Linear interpolation of whole coordinate lists.
 import { defineNode } from '../../node.js';
+import { interpolatorFields } from '../abstract.js';
 
 export default /* @__PURE__ */ defineNode('CoordinateInterpolator', {
 	component: 'Interpolation',
 	containerField: 'children',
 	fields: {
-		key: ['MFFloat'],
-		keyValue: ['MFVec3f'],
+		...interpolatorFields('MFVec3f'),
 	},
 });

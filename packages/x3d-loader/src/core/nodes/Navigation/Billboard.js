@@ -1,18 +1,12 @@
 // Billboard (Navigation component): Children that turn to face the viewer (built as a plain group).
 import { defineNode } from '../../node.js';
+import { groupingFields } from '../abstract.js';
 
 export default /* @__PURE__ */ defineNode('Billboard', {
 	component: 'Navigation',
 	containerField: 'children',
 	fields: {
-		children: ['MFNode'],
-		bboxCenter: ['SFVec3f', [0, 0, 0]],
-		bboxSize: ['SFVec3f', [-1, -1, -1]],
-		visible: ['SFBool', true],
-		bboxDisplay: ['SFBool', false],
-		// X3DOM's bounding-box display
-		bboxMargin: ['SFFloat', 0.01],
-		bboxColor: ['SFColor', [1, 1, 0]],
+		...groupingFields,
 		axisOfRotation: ['SFVec3f', [0, 1, 0]],
 	},
 });

@@ -1,20 +1,12 @@
 // IndexedTriangleSet (Rendering component): Indexed triangles.
 import { defineNode } from '../../node.js';
+import { composedGeometryFields } from '../abstract.js';
 
 export default /* @__PURE__ */ defineNode('IndexedTriangleSet', {
 	component: 'Rendering',
 	containerField: 'geometry',
 	fields: {
-		attrib: ['MFNode'],
-		color: ['SFNode'],
-		coord: ['SFNode'],
-		fogCoord: ['SFNode'],
-		normal: ['SFNode'],
-		texCoord: ['SFNode'],
-		ccw: ['SFBool', true],
-		colorPerVertex: ['SFBool', true],
-		normalPerVertex: ['SFBool', true],
-		solid: ['SFBool', true],
+		...composedGeometryFields,
 		index: ['MFInt32'],
 	},
 });

@@ -1,14 +1,11 @@
 // PointSet (Rendering component): Points, one per coordinate.
 import { defineNode } from '../../node.js';
+import { coordinateGeometryFields } from '../abstract.js';
 
 export default /* @__PURE__ */ defineNode('PointSet', {
 	component: 'Rendering',
 	containerField: 'geometry',
 	fields: {
-		attrib: ['MFNode'],
-		color: ['SFNode'],
-		coord: ['SFNode'],
-		fogCoord: ['SFNode'],
-		normal: ['SFNode'],
+		...coordinateGeometryFields,
 	},
 });

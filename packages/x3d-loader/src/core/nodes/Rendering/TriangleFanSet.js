@@ -1,20 +1,12 @@
 // TriangleFanSet (Rendering component): Triangle fans given by vertex counts.
 import { defineNode } from '../../node.js';
+import { composedGeometryFields } from '../abstract.js';
 
 export default /* @__PURE__ */ defineNode('TriangleFanSet', {
 	component: 'Rendering',
 	containerField: 'geometry',
 	fields: {
-		attrib: ['MFNode'],
-		color: ['SFNode'],
-		coord: ['SFNode'],
-		fogCoord: ['SFNode'],
-		normal: ['SFNode'],
-		texCoord: ['SFNode'],
-		ccw: ['SFBool', true],
-		colorPerVertex: ['SFBool', true],
-		normalPerVertex: ['SFBool', true],
-		solid: ['SFBool', true],
+		...composedGeometryFields,
 		fanCount: ['MFInt32'],
 	},
 });

@@ -1,20 +1,12 @@
 // TriangleStripSet (Rendering component): Triangle strips given by vertex counts.
 import { defineNode } from '../../node.js';
+import { composedGeometryFields } from '../abstract.js';
 
 export default /* @__PURE__ */ defineNode('TriangleStripSet', {
 	component: 'Rendering',
 	containerField: 'geometry',
 	fields: {
-		attrib: ['MFNode'],
-		color: ['SFNode'],
-		coord: ['SFNode'],
-		fogCoord: ['SFNode'],
-		normal: ['SFNode'],
-		texCoord: ['SFNode'],
-		ccw: ['SFBool', true],
-		colorPerVertex: ['SFBool', true],
-		normalPerVertex: ['SFBool', true],
-		solid: ['SFBool', true],
+		...composedGeometryFields,
 		stripCount: ['MFInt32'],
 	},
 });

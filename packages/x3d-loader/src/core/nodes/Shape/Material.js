@@ -1,5 +1,6 @@
 // Material (Shape component): Phong material parameters (19775-1, 12.4.4).
 import { defineNode } from '../../node.js';
+import { materialTextureFields } from '../abstract.js';
 
 export default /* @__PURE__ */ defineNode('Material', {
 	component: 'Shape',
@@ -12,14 +13,7 @@ export default /* @__PURE__ */ defineNode('Material', {
 		diffuseTexture: ['SFNode'],
 		diffuseTextureMapping: ['SFString', ''],
 		emissiveColor: ['SFColor', [0, 0, 0]],
-		emissiveTexture: ['SFNode'],
-		emissiveTextureMapping: ['SFString', ''],
-		normalScale: ['SFFloat', 1],
-		normalTexture: ['SFNode'],
-		normalTextureMapping: ['SFString', ''],
-		occlusionStrength: ['SFFloat', 1],
-		occlusionTexture: ['SFNode'],
-		occlusionTextureMapping: ['SFString', ''],
+		...materialTextureFields,
 		shininess: ['SFFloat', 0.2],
 		shininessTexture: ['SFNode'],
 		shininessTextureMapping: ['SFString', ''],

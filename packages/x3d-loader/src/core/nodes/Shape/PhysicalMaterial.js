@@ -1,5 +1,6 @@
 // PhysicalMaterial (Shape component): Physically based material (metallic-roughness).
 import { defineNode } from '../../node.js';
+import { materialTextureFields } from '../abstract.js';
 
 export default /* @__PURE__ */ defineNode('PhysicalMaterial', {
 	component: 'Shape',
@@ -9,18 +10,11 @@ export default /* @__PURE__ */ defineNode('PhysicalMaterial', {
 		baseTexture: ['SFNode'],
 		baseTextureMapping: ['SFString', ''],
 		emissiveColor: ['SFColor', [0, 0, 0]],
-		emissiveTexture: ['SFNode'],
-		emissiveTextureMapping: ['SFString', ''],
+		...materialTextureFields,
 		metallic: ['SFFloat', 1],
 		roughness: ['SFFloat', 1],
 		metallicRoughnessTexture: ['SFNode'],
 		metallicRoughnessTextureMapping: ['SFString', ''],
-		normalScale: ['SFFloat', 1],
-		normalTexture: ['SFNode'],
-		normalTextureMapping: ['SFString', ''],
-		occlusionStrength: ['SFFloat', 1],
-		occlusionTexture: ['SFNode'],
-		occlusionTextureMapping: ['SFString', ''],
 		transparency: ['SFFloat', 0],
 		// X3DOM's glTF-style PhysicalMaterial (before X3D 4.0 named it)
 		model: ['SFString', 'roughnessMetallic'],
