@@ -4,6 +4,7 @@
 // LineBasicMaterial for lines (X3D lines are unlit: emissiveColor), and the
 // PointProperties material for points that need it (PointsMaterial otherwise).
 import {
+	BackSide,
 	DoubleSide,
 	FrontSide,
 	LineBasicMaterial,
@@ -11,6 +12,7 @@ import {
 	MeshBasicMaterial,
 	MeshPhongMaterial,
 	MeshStandardMaterial,
+	NoColorSpace,
 	PointsMaterial,
 } from 'three';
 import { colorFromX3D } from './color.js';
@@ -62,32 +64,64 @@ async function createMaterial(appearance, part, context) {
 		material = await pointsMaterial(appearance, materialNode, texture, part, context);
 	else if (part.primitive === 'lines')
 		material = linesMaterial(materialNode, part, appearance, context);
-	else material = facesMaterial(materialNode, texture, part, appearance, context);
-	if (part.vertexColors && part.colorSpace === 'srgb' && !material.isPointPropertiesMaterial)
+	else material = await facesMaterial(materialNode, texture, part, appearance, context);
+	if (part.vertexColors && part.colorSpace === 'srgb' && !material.isPointPropertiesMaterial) {
 		decodeSRGBVertexColors(material);
+		if (material.userData.backMaterial) decodeSRGBVertexColors(material.userData.backMaterial);
+	}
 	if (materialNode?.def) material.name = materialNode.def;
 	material.userData.x3d = { type: materialNode?.type ?? 'default' };
 	return material;
 }
 
-function facesMaterial(node, texture, part, appearance, context) {
-	const side = part.solid === false ? DoubleSide : FrontSide;
-	const vertexColors = Boolean(part.vertexColors);
-	const common = { side, vertexColors, map: texture ?? null };
-	const type = node?.type;
+async function facesMaterial(node, texture, part, appearance, context) {
+	const type = node?.known ? node.type : null;
 	const lit = part.lit !== false;
-	if (!node || !node.known || type === 'UnlitMaterial' || !lit) {
-		if (node && !node.known) context.warn(node, `${node.type} is not supported; drawn unlit white`);
+	const material = await faceMaterialOf(node, type, texture, part, context, lit);
+	// Back faces: TwoSidedMaterial's back colours, or X3D 4's Appearance.backMaterial.
+	let back = null;
+	if (type === 'TwoSidedMaterial') {
+		if (node.fields.separateBackColor)
+			back = phongMaterial(backFieldsOf(node.fields), texture, part);
+		else material.side = DoubleSide;
+	} else if (appearance?.fields.backMaterial && part.solid === false && lit) {
+		const backNode = appearance.fields.backMaterial;
+		back = await faceMaterialOf(
+			backNode,
+			backNode.known ? backNode.type : null,
+			texture,
+			part,
+			context,
+			lit,
+		);
+	}
+	if (back) {
+		// The Shape draws the geometry twice: front faces with this material, back faces with that.
+		material.side = FrontSide;
+		back.side = BackSide;
+		back.userData.x3d = {
+			type: node?.type === 'TwoSidedMaterial' ? 'TwoSidedMaterial (back)' : 'backMaterial',
+		};
+		material.userData.backMaterial = back;
+	}
+	return material;
+}
+
+async function faceMaterialOf(node, type, texture, part, context, lit) {
+	if (node && !node.known) context.warn(node, `${node.type} is not supported; drawn unlit white`);
+	const maps = type ? await materialMaps(node, context) : {};
+	if (!type || type === 'UnlitMaterial' || !lit) {
 		const emissive =
 			type === 'UnlitMaterial'
 				? node.fields.emissiveColor
-				: type === 'Material' && !lit
-					? node.fields.diffuseColor
+				: type && !lit
+					? diffuseOf(node)
 					: [1, 1, 1];
 		// With vertex colours the Color node replaces the material's colour (X3D 4, 12.4.4).
 		const material = new MeshBasicMaterial({
-			...common,
-			color: vertexColors ? 0xffffff : colorFromX3D(emissive),
+			...sideAndColors(part),
+			map: maps.map ?? texture ?? null,
+			color: part.vertexColors ? 0xffffff : colorFromX3D(emissive),
 		});
 		return withTransparency(material, node?.fields.transparency ?? 0, part);
 	}
@@ -95,52 +129,112 @@ function facesMaterial(node, texture, part, appearance, context) {
 		const f = node.fields;
 		// X3DOM wrote glTF's names (baseColorFactor…) before X3D 4.0 named the fields.
 		const x3dom = (name, x3dName) => (node.has(name) ? f[name] : f[x3dName]);
-		const base = node.has('baseColorFactor') ? f.baseColorFactor : f.baseColor;
 		const material = new MeshStandardMaterial({
-			...common,
-			color: vertexColors ? 0xffffff : colorFromX3D(base),
+			...sideAndColors(part),
+			...maps,
+			map: maps.map ?? texture ?? null,
+			color: part.vertexColors ? 0xffffff : colorFromX3D(diffuseOf(node)),
 			emissive: colorFromX3D(x3dom('emissiveFactor', 'emissiveColor')),
 			metalness: x3dom('metallicFactor', 'metallic'),
 			roughness: x3dom('roughnessFactor', 'roughness'),
 		});
-		if (node.has('baseColorFactor') && f.baseColorFactor[3] < 1)
-			return withTransparency(material, 1 - f.baseColorFactor[3], part);
-		warnUnusedTextures(node, context, [
-			'baseTexture',
-			'emissiveTexture',
-			'metallicRoughnessTexture',
-			'normalTexture',
-			'occlusionTexture',
-		]);
-		return withTransparency(material, f.transparency, part);
+		applyMapStrengths(material, f);
+		const transparency = node.has('baseColorFactor') ? 1 - f.baseColorFactor[3] : f.transparency;
+		return withTransparency(material, transparency, part);
 	}
-	const f = node.fields;
-	if (type === 'TwoSidedMaterial' && f.separateBackColor) {
-		context.warn(node, 'separate back colours are not drawn: both sides use the front material');
-	}
-	if (appearance?.fields.backMaterial)
-		context.warn(appearance, 'backMaterial is not drawn: both sides use material', {
-			field: 'backMaterial',
-		});
-	if (type === 'Material')
-		warnUnusedTextures(node, context, [
-			'ambientTexture',
-			'diffuseTexture',
-			'emissiveTexture',
-			'normalTexture',
-			'occlusionTexture',
-			'shininessTexture',
-			'specularTexture',
-		]);
+	const material = phongMaterial(node.fields, maps.map ?? texture, part);
+	Object.assign(material, maps, { map: maps.map ?? texture ?? null });
+	applyMapStrengths(material, node.fields);
+	return material;
+}
+
+/** X3D's Phong material (Material, or the front or back of a TwoSidedMaterial) as MeshPhongMaterial. */
+function phongMaterial(f, map, part) {
 	const material = new MeshPhongMaterial({
-		...common,
-		side: type === 'TwoSidedMaterial' ? DoubleSide : side,
-		color: vertexColors ? 0xffffff : colorFromX3D(f.diffuseColor),
+		...sideAndColors(part),
+		map: map ?? null,
+		color: part.vertexColors ? 0xffffff : colorFromX3D(f.diffuseColor),
 		specular: colorFromX3D(f.specularColor),
 		emissive: colorFromX3D(f.emissiveColor),
 		shininess: Math.max(0, f.shininess) * 128,
 	});
 	return withTransparency(material, f.transparency, part);
+}
+
+/** TwoSidedMaterial's back* fields under the names of the front ones. */
+function backFieldsOf(f) {
+	return {
+		diffuseColor: f.backDiffuseColor,
+		specularColor: f.backSpecularColor,
+		emissiveColor: f.backEmissiveColor,
+		shininess: f.backShininess,
+		transparency: f.backTransparency,
+	};
+}
+
+const diffuseOf = (node) =>
+	node.type === 'PhysicalMaterial'
+		? node.has('baseColorFactor')
+			? node.fields.baseColorFactor
+			: node.fields.baseColor
+		: (node.fields.diffuseColor ?? [1, 1, 1]);
+
+const sideAndColors = (part) => ({
+	side: part.solid === false ? DoubleSide : FrontSide,
+	vertexColors: Boolean(part.vertexColors),
+});
+
+/** X3D 4 material textures → three.js maps. Colour maps are sRGB; the others hold data. */
+const MAPS = {
+	Material: {
+		diffuseTexture: 'map',
+		emissiveTexture: 'emissiveMap',
+		normalTexture: 'normalMap',
+		occlusionTexture: 'aoMap',
+		specularTexture: 'specularMap',
+	},
+	PhysicalMaterial: {
+		baseTexture: 'map',
+		emissiveTexture: 'emissiveMap',
+		normalTexture: 'normalMap',
+		occlusionTexture: 'aoMap',
+		metallicRoughnessTexture: ['metalnessMap', 'roughnessMap'], // glTF's channels, as three.js reads them
+	},
+	UnlitMaterial: { emissiveTexture: 'map' },
+	TwoSidedMaterial: {},
+};
+const UNAPPLIED = {
+	Material: ['ambientTexture', 'shininessTexture'],
+	UnlitMaterial: ['normalTexture'],
+};
+const DATA_MAPS = new Set(['normalMap', 'aoMap', 'specularMap', 'metalnessMap', 'roughnessMap']);
+
+async function materialMaps(node, context) {
+	const maps = {};
+	for (const [field, targets] of Object.entries(MAPS[node.type] ?? {})) {
+		const textureNode = node.fields[field];
+		if (!textureNode) continue;
+		const texture = await context.texture(textureNode);
+		if (!texture) continue;
+		for (const target of [targets].flat())
+			maps[target] = DATA_MAPS.has(target) ? asData(texture) : texture;
+	}
+	for (const field of UNAPPLIED[node.type] ?? []) {
+		if (node.fields[field]) context.warn(node, `${field} is not applied`, { field });
+	}
+	return maps;
+}
+
+/** A copy of a texture (sharing its image) read as data, not as an sRGB colour. */
+function asData(texture) {
+	const data = texture.clone();
+	data.colorSpace = NoColorSpace;
+	return data;
+}
+
+function applyMapStrengths(material, f) {
+	if (material.normalMap) material.normalScale.set(f.normalScale, f.normalScale);
+	if (material.aoMap) material.aoMapIntensity = f.occlusionStrength;
 }
 
 function linesMaterial(node, part, appearance, context) {
@@ -203,12 +297,6 @@ function withTransparency(material, transparency, part) {
 	material.transparent = opacity < 1 || Boolean(part.vertexAlpha);
 	if (material.transparent) material.depthWrite = opacity >= 1;
 	return material;
-}
-
-function warnUnusedTextures(node, context, names) {
-	for (const name of names) {
-		if (node.fields[name]) context.warn(node, `${name} is not applied`, { field: name });
-	}
 }
 
 /** X3D TextureTransform: Tc' = −C × S × R × C × T × Tc (19775-1, 18.4.10), on a clone sharing the image. */

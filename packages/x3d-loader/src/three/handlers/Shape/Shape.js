@@ -23,7 +23,14 @@ async function build(node, context) {
 	return group;
 }
 
-function drawable(part, material, node) {
+function drawable(part, material, node, back = material.userData.backMaterial) {
+	if (back && part.primitive === 'triangles') {
+		// Separate back faces (TwoSidedMaterial, Appearance.backMaterial): the geometry drawn
+		// twice, front faces with the material, back faces with its back material.
+		const pair = new Group();
+		pair.add(drawable(part, material, node, null), drawable(part, back, node, null));
+		return pair;
+	}
 	const Type =
 		part.primitive === 'points' ? Points : part.primitive === 'lines' ? LineSegments : Mesh;
 	const object = new Type(part.geometry, material);
