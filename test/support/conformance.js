@@ -62,7 +62,6 @@ const X3DOM_ATTRIBUTES = [
 	'firstcycle',
 	'_buffer',
 	'duration',
-	'interpolation',
 	'set_fraction',
 ];
 
@@ -89,9 +88,8 @@ export function expectedWarningKind(warning) {
 		return 'X3DOM-only field';
 	if (/no node field "baseColorTexture"/.test(m)) return 'X3DOM-only field';
 	if (/^HTML markup repaired/.test(m)) return 'HTML repair';
-	// X3DOM's interpolation="CUBICSPLINE" (glTF's in-tangent, value, out-tangent per key).
-	if (/^\d+ keys and \d+ key values/.test(m) && (warning.path ?? '').includes('glTF_ANIMATION'))
-		return 'X3DOM-only CUBICSPLINE keys';
+	// X3DOM's interpolation="CUBICSPLINE": read, its tangents not used.
+	if (/^CUBICSPLINE: the tangents are not used/.test(m)) return 'X3DOM-only CUBICSPLINE tangents';
 	if (/^\w+Texture is not applied$/.test(m))
 		return 'X3D 4 material textures are outside the node set';
 	if (/^UNIT .* is not applied/.test(m)) return 'UNIT outside the node set';

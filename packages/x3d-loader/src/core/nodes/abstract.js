@@ -43,10 +43,14 @@ export const lightFields = {
 	shadowIntensity: ['SFFloat', 1],
 };
 
-/** X3DInterpolatorNode, whose keyValue type is the concrete node's. */
+/**
+ * X3DInterpolatorNode, whose keyValue type is the concrete node's, with X3DOM's
+ * `interpolation` (LINEAR, STEP, CUBICSPLINE; written by glTF converters).
+ */
 export const interpolatorFields = (keyValueType) => ({
 	key: ['MFFloat'],
 	keyValue: [keyValueType],
+	interpolation: ['SFString', 'LINEAR'],
 });
 
 /** X3DViewpointNode (fieldOfView is the concrete node's), with X3DOM's zNear/zFar as aliases. */

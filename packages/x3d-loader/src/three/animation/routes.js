@@ -4,7 +4,7 @@
 // holding a track for every field its interpolators reach, on every Object3D
 // built for the field's node. Keys, fractions of the cycle, become times
 // key·cycleInterval. Routes that are not such a chain are reported, by ROUTE.
-import { AnimationClip } from 'three';
+import { AnimationClip, InterpolateDiscrete } from 'three';
 import { bindTarget } from './targets.js';
 import { documentOrder } from './scene-graph.js';
 import { NOT_EXECUTED } from '../BuildContext.js';
@@ -74,6 +74,7 @@ export async function buildAnimations(context) {
 			if (!clips.has(sensor)) clips.set(sensor, { tracks: [], names: new Set() });
 			const clip = clips.get(sensor);
 			for (const track of await binding.tracks(frames, cycleInterval(sensor, context), source)) {
+				if (frames.discrete) track.setInterpolation(InterpolateDiscrete);
 				if (clip.names.has(track.name)) {
 					warnRoute(
 						context,

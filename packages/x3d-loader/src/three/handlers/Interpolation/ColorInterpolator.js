@@ -9,7 +9,8 @@ export const HSV_STEPS = 16;
 
 function keyframes(node, context) {
 	const frames = readKeyframes(node, context, 3);
-	return frames && resampleHSV(frames);
+	// STEP jumps from key colour to key colour: nothing to resample.
+	return frames && (frames.discrete ? frames : { ...resampleHSV(frames), discrete: false });
 }
 
 /** Keys and sRGB values with HSV_STEPS − 1 samples added inside each interval of different colours. */
