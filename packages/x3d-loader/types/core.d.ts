@@ -191,6 +191,7 @@ export interface X3DDocument {
 
 export interface ParseOptions {
 	url?: string;
+	/** Node types that type the fields (default: every node type the package declares). */
 	registry?: NodeRegistry;
 	diagnostics?: Diagnostics;
 	/** Read every <x3d> element of a page, not only the first. */
