@@ -3,7 +3,6 @@
 // default texture coordinates, and what happens to bad indices.
 import { describe, expect, it } from 'vitest';
 import { DoubleSide, FrontSide } from 'three';
-import { BuildContext, Diagnostics, X3DLoader } from '@pointprops/x3d-loader';
 import {
 	dot,
 	insidePolygon,
@@ -434,7 +433,8 @@ describe('IndexedFaceSet: problems', () => {
 });
 
 describe('IndexedFaceSet: size', () => {
-	it('builds 100 000 quads in well under a second', async () => {
+	// Its speed is measured by packages/x3d-loader/bench/geometry-bench.js, not asserted here.
+	it('builds 100 000 smoothed quads with every triangle', async () => {
 		const n = 317; // 316 × 316 = 99 856 quads
 		const points = new Array(n * n);
 		for (let j = 0; j < n; j++)
@@ -446,35 +446,13 @@ describe('IndexedFaceSet: size', () => {
 				const v = i + j * n;
 				index.push(`${v} ${v + n} ${v + n + 1} ${v + 1} -1`);
 			}
-		const x3d = ifs(
-			`creaseAngle="0.5" coordIndex="${index.join(' ')}"`,
-			`<Coordinate point="${points.join(' ')}"/>`,
+		const result = await load(
+			ifs(
+				`creaseAngle="0.5" coordIndex="${index.join(' ')}"`,
+				`<Coordinate point="${points.join(' ')}"/>`,
+			),
 		);
-		const text = `<X3D><Scene>${x3d}</Scene></X3D>`;
-		const loader = new X3DLoader();
-		const diagnostics = new Diagnostics();
-		const build = async () => {
-			const document = loader.parseDocument(text, 'test.x3d', diagnostics);
-			const context = new BuildContext({
-				loader,
-				diagnostics,
-				scene: document.scenes[0],
-				baseURL: '',
-				shared: {},
-			});
-			const node = document.scenes[0].root.nodes('children')[0].fields.geometry;
-			const start = performance.now();
-			const parts = await context.geometry(node);
-			return { parts, elapsed: performance.now() - start };
-		};
-		await build(); // warm up the JIT
-		const { parts, elapsed } = await build();
-		expect(diagnostics.list).toEqual([]);
-		expect(parts[0].geometry.index.count / 3).toBe(2 * 316 * 316);
-		// The geometry build alone (the text is parsed before): typically 50–150 ms.
-		expect(elapsed).toBeLessThan(1000);
-		// And the whole load through parse().
-		const result = await load(x3d);
+		expect(result.warnings).toEqual([]);
 		expect(result.stats.triangles).toBe(2 * 316 * 316);
 	});
 });
