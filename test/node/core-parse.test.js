@@ -229,3 +229,23 @@ describe('parseX3D: X3D in HTML pages', () => {
 		]);
 	});
 });
+
+describe('parseX3D: broken text', () => {
+	it('fails with a position, and does not hang, on a prolog cut inside a comment or a PI', () => {
+		for (const text of [
+			'<?xml version="1.0"?>\n<!-- a comment that never ends',
+			'<?xml version="1.0"',
+			'<!DOCTYPE X3D [ <!ENTITY',
+		]) {
+			expect(() => parse(text)).toThrow(/^THREE\.X3DLoader: test\.x3d(:\d+:\d+)?: /);
+		}
+	});
+
+	it('reads a page whose script never closes its CDATA section', () => {
+		const page =
+			'<html><body><x3d><scene><script><![CDATA[ f() </script><transform translation=1,2,3 render></transform></scene></x3d></body></html>';
+		const doc = parseX3D(page, { registry, url: 'cdata.html' });
+		expect(children(doc).map((n) => n.type)).toEqual(['script', 'Transform']);
+		expect(children(doc)[1].fields.translation).toEqual([1, 2, 3]);
+	});
+});

@@ -69,7 +69,17 @@ export function parseX3D(text, options = {}) {
 		});
 	}
 	checkWellFormed(source, diagnostics);
-	const parsed = new XMLParser(PARSER_OPTIONS).parse(source.compact);
+	let parsed;
+	try {
+		parsed = new XMLParser(PARSER_OPTIONS).parse(source.compact);
+	} catch (error) {
+		// What even a forgiving read of a page cannot get past (the parser gives no position).
+		throw new X3DLoadError({
+			severity: 'error',
+			url,
+			message: `unreadable markup: ${error.message}`,
+		});
+	}
 	const reader = new TreeReader(source, registry, diagnostics);
 	const document = {
 		url,
@@ -254,7 +264,9 @@ class TreeReader {
 		return node;
 	}
 
-	setAttribute(node, key, raw) {
+	setAttribute(node, key, value) {
+		// The parser gives `true` for an attribute without a value (broken markup).
+		const raw = typeof value === 'string' ? value : '';
 		const lower = key.toLowerCase();
 		if (
 			lower === SOURCE_ATTRIBUTE ||

@@ -89,6 +89,8 @@ export class SourceText {
 
 	/** Maps a line/column in the compact text (as the parser reports them) to the original text. */
 	originalPosition(line, column) {
+		// The validator leaves the position out for some errors: the end of the text then.
+		if (!Number.isFinite(line) || !Number.isFinite(column)) return this.position(this.text.length);
 		let offset = 0;
 		for (let l = 1; l < line; l++) {
 			const next = this.compact.indexOf('\n', offset);
@@ -102,8 +104,8 @@ export class SourceText {
 			if (marks[i] <= offset) best = i;
 			else break;
 		}
-		if (marks.length === 0) return this.position(offset);
-		return this.position(marks[best + 1] + (offset - marks[best]));
+		if (marks.length === 0) return this.position(Math.min(offset, this.text.length));
+		return this.position(Math.min(marks[best + 1] + (offset - marks[best]), this.text.length));
 	}
 
 	/** The raw text of a lifted value, entity-decoded. */
@@ -189,13 +191,9 @@ export class SourceText {
 				// Script and style bodies are text, whatever they contain.
 				const closeAt = indexOfCaseless(text, `</${tag.lowerName}`, i, end);
 				const bodyEnd = closeAt < 0 ? end : closeAt;
-				const body = text.slice(i, bodyEnd);
-				if (body.trim() !== '')
-					emit(
-						body.includes('<![CDATA[')
-							? body
-							: `<![CDATA[${body.replaceAll(']]>', ']]]]><![CDATA[>')}]]>`,
-					);
+				// One CDATA section holds the body, whatever CDATA markers it had (closed or not).
+				const body = text.slice(i, bodyEnd).replaceAll('<![CDATA[', '').replaceAll(']]>', '');
+				if (body.trim() !== '') emit(`<![CDATA[${body}]]>`);
 				i = copied = bodyEnd;
 			}
 		}
@@ -306,14 +304,19 @@ export class SourceText {
 
 /** The name of the document's first element, skipping the prolog. */
 function rootElementName(text) {
+	// Past what the prolog opens (a PI, a comment), or the text's end when it is not closed.
+	const after = (lt, opening, closing) => {
+		const close = text.indexOf(closing, lt + opening);
+		return close < 0 ? text.length : close + closing.length;
+	};
 	let i = 0;
-	for (;;) {
+	while (i < text.length) {
 		const lt = text.indexOf('<', i);
 		if (lt < 0) return '';
 		if (text.startsWith('<?', lt)) {
-			i = text.indexOf('?>', lt) + 2;
+			i = after(lt, 2, '?>');
 		} else if (text.startsWith('<!--', lt)) {
-			i = text.indexOf('-->', lt) + 3;
+			i = after(lt, 4, '-->');
 		} else if (text.startsWith('<!', lt)) {
 			i = skipDeclaration(text, lt, text.length);
 		} else {
@@ -321,8 +324,8 @@ function rootElementName(text) {
 			while (j < text.length && !isTagNameEnd(text.charCodeAt(j))) j++;
 			return text.slice(lt + 1, j);
 		}
-		if (i <= 1) return '';
 	}
+	return '';
 }
 
 /** [start, end) of each <x3d …>…</x3d> element of a page (case-insensitive), outside comments and scripts. */
