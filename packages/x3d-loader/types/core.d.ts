@@ -89,7 +89,6 @@ export class NodeType {
 	readonly defaults: Record<string, FieldValue>;
 	/** The declared field for an attribute name, case-insensitive, aliases included. */
 	field(name: string): FieldDeclaration | undefined;
-	readonly isGrouping: boolean;
 }
 
 export function defineNode(name: string, spec: NodeTypeSpec): NodeType;
@@ -112,7 +111,6 @@ export class X3DNode {
 	attributes: Record<string, string> | null;
 	source: SourcePosition | null;
 	parent: X3DNode | null;
-	parentField: string;
 	readonly known: boolean;
 	/** Whether the file set this field. */
 	has(fieldName: string): boolean;

@@ -69,10 +69,6 @@ export class NodeType {
 		return this.fields.get(name) ?? this.byLowerName.get(name.toLowerCase());
 	}
 
-	/** True when nodes of this type hold children (a grouping node). */
-	get isGrouping() {
-		return this.fields.get('children')?.type === 'MFNode';
-	}
 }
 
 /** Shorthand for a node module: `export default defineNode('Box', { … })`. */
@@ -101,9 +97,8 @@ export class X3DNode {
 		this.attributes = type ? null : Object.create(null);
 		/** Where the node was defined: { url, line, column }. */
 		this.source = null;
-		/** The node it was first placed in, and in which field (for paths in messages). */
+		/** The node it was first placed in (for paths in messages). */
 		this.parent = null;
-		this.parentField = '';
 	}
 
 	get known() {
