@@ -8,7 +8,7 @@
 // exactly as X3D's linear interpolation.
 import { Box3, NumberKeyframeTrack, Sphere } from 'three';
 import { Diagnostics } from '../../core/diagnostics.js';
-import { documentOrder, objectsOf } from './scene-graph.js';
+import { documentOrder, objectsOf } from '../scene-graph.js';
 
 /**
  * @param {import('../BuildContext.js').BuildContext} context

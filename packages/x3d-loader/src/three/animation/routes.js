@@ -6,7 +6,7 @@
 // key·cycleInterval. Routes that are not such a chain are reported, by ROUTE.
 import { AnimationClip, InterpolateDiscrete } from 'three';
 import { bindTarget } from './targets.js';
-import { documentOrder } from './scene-graph.js';
+import { documentOrder } from '../scene-graph.js';
 import { NOT_EXECUTED } from '../BuildContext.js';
 
 /** set_translation, translation_changed and translation all name the field translation (any case). */

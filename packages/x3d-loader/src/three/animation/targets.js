@@ -12,7 +12,7 @@ import { linearColors } from '../color.js';
 import { quaternionFromRotation } from '../handlers/Grouping/Transform.js';
 import { targetOf } from '../handlers/Lighting/lights.js';
 import { morphTracks } from './morph.js';
-import { correspondingObject, documentOrder, objectsOf } from './scene-graph.js';
+import { correspondingObject, documentOrder, objectsOf } from '../scene-graph.js';
 
 // Value conversions, X3D → three.js, on a key frame list of `width` numbers per key.
 const same = (values) => values;

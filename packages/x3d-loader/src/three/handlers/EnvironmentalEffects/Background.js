@@ -12,7 +12,7 @@ import {
 } from 'three';
 import BackgroundType from '../../../core/nodes/EnvironmentalEffects/Background.js';
 import { colorFromX3D } from '../../color.js';
-import { isMainScene, sortBindables } from '../../animation/scene-graph.js';
+import { isMainScene, sortBindables } from '../../scene-graph.js';
 
 /** Rows of the gradient texture, from nadir to zenith (0.7° each). */
 const GRADIENT_ROWS = 256;

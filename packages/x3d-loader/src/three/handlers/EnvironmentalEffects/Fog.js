@@ -4,7 +4,7 @@
 import { Fog, FogExp2 } from 'three';
 import FogType from '../../../core/nodes/EnvironmentalEffects/Fog.js';
 import { colorFromX3D } from '../../color.js';
-import { isMainScene, sortBindables } from '../../animation/scene-graph.js';
+import { isMainScene, sortBindables } from '../../scene-graph.js';
 
 /** What EXPONENTIAL fog leaves visible at visibilityRange (X3D: 0; one 8-bit step here). */
 export const EXPONENTIAL_VISIBILITY_AT_RANGE = 1 / 256;

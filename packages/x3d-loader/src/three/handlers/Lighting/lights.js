@@ -9,7 +9,7 @@
 // warning once per scene where that changes anything (a light not at the root).
 import { AmbientLight, Color } from 'three';
 import { colorFromX3D } from '../../color.js';
-import { documentOrder, isMainScene, rootOf } from '../../animation/scene-graph.js';
+import { documentOrder, isMainScene, rootOf } from '../../scene-graph.js';
 
 /** Sets what every X3D light has and adds the light to the results. */
 export function configureLight(light, node, context) {

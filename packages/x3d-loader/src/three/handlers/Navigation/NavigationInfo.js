@@ -1,7 +1,7 @@
 // NavigationInfo: no object; its settings go to the result (`navigationInfo` is
 // the first in document order). The loader's attachHeadlight reads `headlight`.
 import NavigationInfoType from '../../../core/nodes/Navigation/NavigationInfo.js';
-import { isMainScene, sortBindables } from '../../animation/scene-graph.js';
+import { isMainScene, sortBindables } from '../../scene-graph.js';
 
 function build(node, context) {
 	const f = node.fields;

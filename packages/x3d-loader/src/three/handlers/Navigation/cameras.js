@@ -3,7 +3,7 @@
 // automatic clipping distances.
 import { Box3, Sphere, Vector3 } from 'three';
 import { quaternionFromRotation } from '../Grouping/Transform.js';
-import { isMainScene, rootOf, sortBindables } from '../../animation/scene-graph.js';
+import { isMainScene, rootOf, sortBindables } from '../../scene-graph.js';
 
 const DEFAULT_AVATAR_SIZE = 0.25; // NavigationInfo avatarSize[0]
 
