@@ -68,7 +68,6 @@ export class NodeType {
 	field(name) {
 		return this.fields.get(name) ?? this.byLowerName.get(name.toLowerCase());
 	}
-
 }
 
 /** Shorthand for a node module: `export default defineNode('Box', { … })`. */
