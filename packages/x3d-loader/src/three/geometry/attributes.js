@@ -3,6 +3,7 @@
 // with the checks every geometry node needs.
 import { Box3, Matrix4, Sphere } from 'three';
 import { linearColors } from '../color.js';
+import { finiteBox } from './bounds.js';
 
 /**
  * Coordinates of `node.fields.coord`. CoordinateDouble stays precise: its points
@@ -32,22 +33,16 @@ export function readCoordinates(node, context, field = 'coord') {
 	return { positions, count: points.length / 3, matrix, coordNode };
 }
 
+/** readCoordinates for geometries that draw nothing without them: a warning when there are none. */
+export function requireCoordinates(node, context) {
+	const coords = readCoordinates(node, context);
+	if (!coords) context.warn(node, 'no Coordinate; nothing to draw', { field: 'coord' });
+	return coords;
+}
+
 /** Centre of the finite points' bounding box, in float64. */
 function finiteCenter(points) {
-	const min = [Infinity, Infinity, Infinity];
-	const max = [-Infinity, -Infinity, -Infinity];
-	for (let i = 0; i < points.length; i += 3) {
-		const x = points[i];
-		const y = points[i + 1];
-		const z = points[i + 2];
-		if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) continue;
-		if (x < min[0]) min[0] = x;
-		if (y < min[1]) min[1] = y;
-		if (z < min[2]) min[2] = z;
-		if (x > max[0]) max[0] = x;
-		if (y > max[1]) max[1] = y;
-		if (z > max[2]) max[2] = z;
-	}
+	const { min, max } = finiteBox(points);
 	if (min[0] === Infinity) return [0, 0, 0];
 	return [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2];
 }
@@ -120,25 +115,9 @@ export function readTexCoords(node, context) {
  * Plain loops: this runs over every point of million-point clouds.
  */
 export function setFiniteBounds(geometry, positions) {
-	let minX = Infinity;
-	let minY = Infinity;
-	let minZ = Infinity;
-	let maxX = -Infinity;
-	let maxY = -Infinity;
-	let maxZ = -Infinity;
-	for (let i = 0; i < positions.length; i += 3) {
-		const x = positions[i];
-		const y = positions[i + 1];
-		const z = positions[i + 2];
-		// x - x is 0 for finite x and NaN for NaN and ±Infinity.
-		if (x - x + (y - y) + (z - z) !== 0) continue;
-		if (x < minX) minX = x;
-		if (x > maxX) maxX = x;
-		if (y < minY) minY = y;
-		if (y > maxY) maxY = y;
-		if (z < minZ) minZ = z;
-		if (z > maxZ) maxZ = z;
-	}
+	const { min, max } = finiteBox(positions);
+	const [minX, minY, minZ] = min;
+	const [maxX, maxY, maxZ] = max;
 	const box = new Box3();
 	const sphere = new Sphere();
 	if (minX === Infinity) {

@@ -6,6 +6,7 @@ import { creaseNormals, cornerFaces, cornersByCoord } from './normals.js';
 import { faceNormals, triangulate } from './polygons.js';
 import { buildIndexedGeometry, plural } from './indexed.js';
 import { setFiniteBounds } from './attributes.js';
+import { finiteBox } from './bounds.js';
 
 /**
  * @param {import('../../core/node.js').X3DNode} node
@@ -94,20 +95,7 @@ export function facesPart(node, context, spec) {
  * @returns {Float32Array}  st per coordinate
  */
 export function defaultTexCoords(positions) {
-	const min = [Infinity, Infinity, Infinity];
-	const max = [-Infinity, -Infinity, -Infinity];
-	for (let i = 0; i < positions.length; i += 3) {
-		const x = positions[i];
-		const y = positions[i + 1];
-		const z = positions[i + 2];
-		if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) continue;
-		if (x < min[0]) min[0] = x;
-		if (x > max[0]) max[0] = x;
-		if (y < min[1]) min[1] = y;
-		if (y > max[1]) max[1] = y;
-		if (z < min[2]) min[2] = z;
-		if (z > max[2]) max[2] = z;
-	}
+	const { min, max } = finiteBox(positions);
 	const out = new Float32Array((positions.length / 3) * 2);
 	if (min[0] === Infinity) return out;
 	const size = [max[0] - min[0], max[1] - min[1], max[2] - min[2]];

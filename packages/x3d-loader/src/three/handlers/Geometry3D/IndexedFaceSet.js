@@ -17,7 +17,7 @@
 import IndexedFaceSetType from '../../../core/nodes/Geometry3D/IndexedFaceSet.js';
 import {
 	readColors,
-	readCoordinates,
+	requireCoordinates,
 	readNormals,
 	readTexCoords,
 } from '../../geometry/attributes.js';
@@ -27,11 +27,8 @@ import { propertyCount, warnUnsupportedFields } from '../../geometry/properties.
 
 async function geometry(node, context) {
 	const f = node.fields;
-	const coords = readCoordinates(node, context);
-	if (!coords) {
-		context.warn(node, 'no Coordinate; nothing to draw', { field: 'coord' });
-		return null;
-	}
+	const coords = requireCoordinates(node, context);
+	if (!coords) return null;
 	warnUnsupportedFields(node, context);
 	const coordIndex = f.coordIndex;
 	if (coords.count === 0 || coordIndex.length === 0) return null;

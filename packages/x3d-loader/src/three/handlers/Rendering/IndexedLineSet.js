@@ -6,17 +6,14 @@
 // skipped; a polyline with an index out of range is left out, with a warning.
 import { BufferAttribute, BufferGeometry, Float32BufferAttribute } from 'three';
 import IndexedLineSetType from '../../../core/nodes/Rendering/IndexedLineSet.js';
-import { readColors, readCoordinates, setFiniteBounds } from '../../geometry/attributes.js';
+import { readColors, requireCoordinates, setFiniteBounds } from '../../geometry/attributes.js';
 import { IndexProblems, indexArray, plural } from '../../geometry/indexed.js';
 import { propertyCount, warnUnsupportedFields } from '../../geometry/properties.js';
 
 async function geometry(node, context) {
 	const f = node.fields;
-	const coords = readCoordinates(node, context);
-	if (!coords) {
-		context.warn(node, 'no Coordinate; nothing to draw', { field: 'coord' });
-		return null;
-	}
+	const coords = requireCoordinates(node, context);
+	if (!coords) return null;
 	warnUnsupportedFields(node, context);
 	const coordIndex = f.coordIndex;
 	if (coords.count === 0 || coordIndex.length === 0) return null;

@@ -4,16 +4,13 @@
 // warning; polylines beyond the coordinates are left out.
 import { BufferAttribute, BufferGeometry, Float32BufferAttribute } from 'three';
 import LineSetType from '../../../core/nodes/Rendering/LineSet.js';
-import { readColors, readCoordinates, setFiniteBounds } from '../../geometry/attributes.js';
+import { readColors, requireCoordinates, setFiniteBounds } from '../../geometry/attributes.js';
 import { indexArray, plural } from '../../geometry/indexed.js';
 import { propertyCount, warnUnsupportedFields } from '../../geometry/properties.js';
 
 async function geometry(node, context) {
-	const coords = readCoordinates(node, context);
-	if (!coords) {
-		context.warn(node, 'no Coordinate; nothing to draw', { field: 'coord' });
-		return null;
-	}
+	const coords = requireCoordinates(node, context);
+	if (!coords) return null;
 	warnUnsupportedFields(node, context);
 	const counts = node.fields.vertexCount;
 	const coordCount = coords.count;

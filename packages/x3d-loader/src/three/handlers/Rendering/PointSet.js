@@ -5,18 +5,15 @@
 import { BufferAttribute, BufferGeometry } from 'three';
 import PointSetType from '../../../core/nodes/Rendering/PointSet.js';
 import {
-	readCoordinates,
+	requireCoordinates,
 	readNormals,
 	readRawColors,
 	setFiniteBounds,
 } from '../../geometry/attributes.js';
 
 async function geometry(node, context) {
-	const coords = readCoordinates(node, context);
-	if (!coords) {
-		context.warn(node, 'no Coordinate; nothing to draw', { field: 'coord' });
-		return null;
-	}
+	const coords = requireCoordinates(node, context);
+	if (!coords) return null;
 	if (coords.count === 0) return null;
 	const result = new BufferGeometry();
 	result.setAttribute('position', new BufferAttribute(coords.positions, 3));

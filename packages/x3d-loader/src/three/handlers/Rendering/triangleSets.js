@@ -19,7 +19,7 @@
 //   fans turn around their first vertex (v0 v1 v2, v0 v2 v3…).
 // - Strips and fans of fewer than 3 vertices, and leftover vertices, are warned
 //   about and skipped; a triangle with an index out of range is left out.
-import { readCoordinates } from '../../geometry/attributes.js';
+import { requireCoordinates } from '../../geometry/attributes.js';
 import { IndexProblems, plural } from '../../geometry/indexed.js';
 import { defaultTexCoords, facesPart } from '../../geometry/mesh.js';
 import { readFaceProperties, warnUnsupportedFields } from '../../geometry/properties.js';
@@ -34,11 +34,8 @@ export function triangleSetHandler(type, makeTriangles) {
 	return {
 		type,
 		async geometry(node, context) {
-			const coords = readCoordinates(node, context);
-			if (!coords) {
-				context.warn(node, 'no Coordinate; nothing to draw', { field: 'coord' });
-				return null;
-			}
+			const coords = requireCoordinates(node, context);
+			if (!coords) return null;
 			warnUnsupportedFields(node, context);
 			if (coords.count === 0) return null;
 			const report = new Report(context, node);

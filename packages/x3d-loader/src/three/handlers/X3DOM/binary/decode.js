@@ -5,6 +5,7 @@
 import { BufferAttribute, InterleavedBuffer, InterleavedBufferAttribute } from 'three';
 import { BinaryDataError } from './errors.js';
 import { formatCount } from './types.js';
+import { finiteBox } from '../../../geometry/bounds.js';
 
 /**
  * A typed array over a whole fetched buffer.
@@ -36,7 +37,7 @@ export function vertexCountOf(length, { offset, stride, used }) {
 export function componentBounds(array, { offset, stride }, count) {
 	const float = array instanceof Float32Array || array instanceof Float64Array;
 	return float
-		? finiteBounds(array, offset, stride, count)
+		? finiteBox(array, offset, stride, count)
 		: integerBounds(array, offset, stride, count);
 }
 
@@ -61,25 +62,6 @@ function integerBounds(array, offset, stride, count) {
 		if (z > z1) z1 = z;
 	}
 	return { min: [x0, y0, z0], max: [x1, y1, z1] };
-}
-
-function finiteBounds(array, offset, stride, count) {
-	const min = [Infinity, Infinity, Infinity];
-	const max = [-Infinity, -Infinity, -Infinity];
-	const end = offset + count * stride;
-	for (let j = offset; j < end; j += stride) {
-		const x = array[j];
-		const y = array[j + 1];
-		const z = array[j + 2];
-		if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) continue;
-		if (x < min[0]) min[0] = x;
-		if (x > max[0]) max[0] = x;
-		if (y < min[1]) min[1] = y;
-		if (y > max[1]) max[1] = y;
-		if (z < min[2]) min[2] = z;
-		if (z > max[2]) max[2] = z;
-	}
-	return { min, max };
 }
 
 /** True when component `k` of some vertex is not 0. */
