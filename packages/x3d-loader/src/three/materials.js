@@ -42,12 +42,11 @@ export function shapeMaterial(appearance, part, context) {
 		part.solid === false ? 'double' : '',
 		part.lit === false ? 'unlit' : '',
 	].join('|');
-	let byKey = context.shared.materialCache?.get(appearance ?? context);
-	if (!context.shared.materialCache) context.shared.materialCache = new WeakMap();
-	if (!byKey) {
-		byKey = new Map();
-		context.shared.materialCache.set(appearance ?? context, byKey);
-	}
+	// Shared with the Inlines' contexts; a Shape without Appearance gets its context's defaults.
+	const cache = (context.shared.materialCache ??= new WeakMap());
+	const owner = appearance ?? context;
+	let byKey = cache.get(owner);
+	if (!byKey) cache.set(owner, (byKey = new Map()));
 	if (!byKey.has(key)) byKey.set(key, createMaterial(appearance, part, context));
 	return byKey.get(key);
 }
