@@ -9,7 +9,7 @@
 // `color.bin+4`): 12 bytes instead of 9, but 4-component positions upload as
 // they are where ANGLE (D3D11, Vulkan) would convert 3-component 16-bit ones.
 //
-// Quantisation as X3DOM decodes it (DESIGN.md §2): pos = position + size · v / 32767,
+// Quantisation as X3DOM decodes it (docs/design.md §2): pos = position + size · v / 32767,
 // with position the box centre and size its extent (X3DOM's bounding volume is
 // position ± size/2), so v = round((p − position) / size · 32767) lies in
 // ±16384 and the step is size / 32767 per axis. Computed in float64.

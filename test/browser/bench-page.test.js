@@ -116,7 +116,7 @@ describe('bench page', () => {
 		for (const ms of wall) expect(ms).toBeGreaterThan(0);
 		expect(gpu).toHaveLength(TIMES.length);
 		if (harness.webgl.renderer.includes('SwiftShader')) {
-			// DESIGN §5: SwiftShader has the extension and it agrees with the wall time.
+			// docs/design.md §5: SwiftShader has the extension and it agrees with the wall time.
 			for (const [i, ms] of gpu.entries()) {
 				expect(ms).toBeGreaterThan(0);
 				expect(ms).toBeLessThanOrEqual(wall[i] * 1.5);

@@ -13,7 +13,7 @@ import { findBrowser } from './find-browser.js';
 export { findBrowser, BrowserNotFoundError, INSTALL_HINT } from './find-browser.js';
 export { Pixels } from './pixels.js';
 
-/** The flags of DESIGN.md §5: WebGL2 through SwiftShader, no network chatter. */
+/** The flags of docs/design.md §5: WebGL2 through SwiftShader, no network chatter. */
 export const CHROMIUM_FLAGS = [
 	'--headless=new',
 	'--no-sandbox',

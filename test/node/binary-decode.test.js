@@ -1,4 +1,4 @@
-// BinaryGeometry: every attribute type and layout decodes to what DESIGN §2
+// BinaryGeometry: every attribute type and layout decodes to what docs/design.md §2
 // says, compared with an independent float64 decode of the same bytes; the
 // integers stay on the GPU as they are in the file.
 import { gzipSync } from 'node:zlib';

@@ -27,7 +27,7 @@ function drawnVertices(object) {
 const chunk = (list, size) =>
 	Array.from({ length: list.length / size }, (_, i) => list.slice(i * size, i * size + size));
 
-/** GL's primitives for one range of element numbers `e` (DESIGN §2: ranges are consecutive). */
+/** GL's primitives for one range of element numbers `e` (docs/design.md §2: ranges are consecutive). */
 function glPrimitives(mode, e) {
 	const out = [];
 	if (mode === 'TRIANGLES')

@@ -1,4 +1,4 @@
-// An independent float64 decode of BinaryGeometry files, written from DESIGN.md
+// An independent float64 decode of BinaryGeometry files, written from docs/design.md
 // §2 (X3DOM's BinaryGeometry.js and ShaderDynamic.js), for the tests to compare
 // the loader against. It reads bytes with DataView, little-endian.
 

@@ -1,9 +1,9 @@
 // Writes X3DOM BinaryGeometry test data: known float64 points (and normals,
 // colours, texture coordinates, an index) packed into any attribute type and
-// layout, following DESIGN.md §2 (X3DOM's quantisation), not the loader's code.
+// layout, following docs/design.md §2 (X3DOM's quantisation), not the loader's code.
 // Used by the Node and browser tests; gzip comes from the caller (node:zlib in Node).
 
-/** Type name → [TypedArray, precisionMax]; precisionMax 1 for floats (DESIGN §2). */
+/** Type name → [TypedArray, precisionMax]; precisionMax 1 for floats (docs/design.md §2). */
 export const TYPES = {
 	Int8: [Int8Array, 127],
 	Uint8: [Uint8Array, 255],
@@ -205,7 +205,7 @@ function quantisationBox(points, coordType, fourComponents, o) {
 	return { position: o.position ?? position, size: o.size ?? size };
 }
 
-/** DESIGN §2 inverted: θ = acos z, φ = atan2(y, x); as fractions u = θ/π, v = (φ/π + 1)/2. */
+/** docs/design.md §2 inverted: θ = acos z, φ = atan2(y, x); as fractions u = θ/π, v = (φ/π + 1)/2. */
 export function sphericalUnit([x, y, z]) {
 	const theta = Math.acos(Math.max(-1, Math.min(1, z)));
 	const phi = Math.atan2(y, x);

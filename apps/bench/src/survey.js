@@ -40,7 +40,7 @@ export async function readSurvey(file) {
 	const codes = new Type(bytes.buffer, bytes.byteOffset, bytes.byteLength / Type.BYTES_PER_ELEMENT);
 	const colorBytes = f.color ? await readFile(join(dirname(file), f.color)) : null;
 	const count = codes.length / 3;
-	// Unsigned types with 3 components decode around position like signed ones (DESIGN §2).
+	// Unsigned types with 3 components decode around position like signed ones (docs/design.md §2).
 	const center = precision === 1 ? [0, 0, 0] : f.position;
 	const size = precision === 1 ? [1, 1, 1] : f.size;
 	const positions = Float64Array.from(

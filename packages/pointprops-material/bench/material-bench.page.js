@@ -1,6 +1,6 @@
 // Browser half of material-bench.js: one point cloud, one camera path, one
 // scene per configuration; frames are timed render + 1×1 readPixels (which
-// waits for the GPU, DESIGN.md §5), interleaved across configurations.
+// waits for the GPU, docs/design.md §5), interleaved across configurations.
 import * as THREE from 'three';
 import { PointPropertiesMaterial } from '../src/index.js';
 import { expose, getRenderer } from '../../../test/harness/page.js';

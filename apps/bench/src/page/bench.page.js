@@ -1,6 +1,6 @@
 // The browser half of the bench: loads a condition's X3D scene with X3DLoader,
 // drives its camera animation with an AnimationMixer at fixed times, and times
-// frames as DESIGN §5 says: render, then a 1×1 readPixels (the only call that
+// frames as docs/design.md §5 says: render, then a 1×1 readPixels (the only call that
 // waits for the frame), with EXT_disjoint_timer_query_webgl2 alongside.
 import {
 	AnimationMixer,

@@ -1,6 +1,6 @@
 // three.js objects the baselines build themselves: the point geometries, the
 // camera rig with the animation of Listing 3.3, and directional lights. They
-// follow the loader's conventions (ARCHITECTURE.md, DESIGN §2), so that the
+// follow the loader's conventions (ARCHITECTURE.md, docs/design.md §2), so that the
 // baselines draw the sweep's points along its path (test/browser/bench-page.test.js
 // checks the frames are equal).
 import {

@@ -1,4 +1,4 @@
-// BinaryGeometry (X3DOM component): X3DOM's quantized binary geometry (.bin buffers); see DESIGN §2 of the project.
+// BinaryGeometry (X3DOM component): X3DOM's quantized binary geometry (.bin buffers); see docs/design.md §2 of the project.
 import { defineNode } from '../../node.js';
 
 export default /* @__PURE__ */ defineNode('BinaryGeometry', {

@@ -3,7 +3,7 @@
 // integers go to the GPU as normalized attributes and the dequantisation
 // `pos = center + size · v / precisionMax` becomes the object's matrix
 // (float64 on the CPU), so a point costs on the GPU exactly its bytes in the
-// file and nothing is converted on the CPU. Semantics: DESIGN.md §2, X3DOM's
+// file and nothing is converted on the CPU. Semantics: docs/design.md §2, X3DOM's
 // BinaryGeometry.js, BinaryContainerSetup.js and ShaderDynamic.js.
 import { Box3, BufferAttribute, BufferGeometry, Matrix4, Sphere, Vector3 } from 'three';
 import BinaryGeometryType from '../../../core/nodes/X3DOM/BinaryGeometry.js';
@@ -399,7 +399,7 @@ function positionAttribute(coord, { center, scale }, node, options, factory, nee
 		const itemSize = !type.float && layout.offset + 4 <= layout.stride ? 4 : 3;
 		attribute = factory.attribute(array, layout, itemSize, !type.float);
 	} else if (type.float)
-		// Float64: relative to the data's centre, which goes into the matrix (DESIGN §6).
+		// Float64: relative to the data's centre, which goes into the matrix (docs/design.md §6).
 		attribute = new BufferAttribute(floatCopy(array, layout, coord.count, 3, 1, center), 3);
 	else
 		attribute = new BufferAttribute(
