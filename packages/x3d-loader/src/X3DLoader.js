@@ -4,7 +4,7 @@ import { DirectionalLight, Group, Loader, LoaderUtils, Scene } from 'three';
 import { Diagnostics, X3DLoadError } from './core/diagnostics.js';
 import { parseX3D } from './core/parse.js';
 import { NodeRegistry } from './core/registry.js';
-import { BuildContext } from './three/BuildContext.js';
+import { BuildContext, resolveAgainst } from './three/BuildContext.js';
 import { fetchResource } from './three/fetch.js';
 import { computeStats } from './three/stats.js';
 
@@ -84,7 +84,10 @@ export class X3DLoaderBase extends Loader {
 	 * @param {(error: unknown) => void} [onError]
 	 */
 	load(url, onLoad, onProgress, onError) {
-		const resourcePath = this.#resourcePathFor(url);
+		// The scene's URL, resolved once (against setPath's path); its folder is the base
+		// for the scene's own references unless setResourcePath gave one.
+		const sceneURL = resolveAgainst(url, this.path);
+		const base = this.resourcePath || LoaderUtils.extractUrlBase(sceneURL);
 		// An extra item keeps manager.onLoad from firing before the scene's own resources are in.
 		this.manager.itemStart(url);
 		const fail = (error) => {
@@ -93,24 +96,17 @@ export class X3DLoaderBase extends Loader {
 			this.manager.itemError(url);
 			this.manager.itemEnd(url);
 		};
-		fetchResource(this.manager, url, {
-			path: this.path,
+		fetchResource(this.manager, sceneURL, {
 			requestHeader: this.requestHeader,
 			withCredentials: this.withCredentials,
 			onProgress,
 		})
-			.then((data) => this.parse(data, resourcePath, LoaderUtils.resolveURL(url, this.path)))
+			.then((data) => this.parse(data, base, sceneURL))
 			.then((result) => {
 				onLoad(result);
 				this.manager.itemEnd(url);
 			})
 			.catch(fail);
-	}
-
-	#resourcePathFor(url) {
-		if (this.resourcePath !== '') return this.resourcePath;
-		if (this.path !== '') return LoaderUtils.resolveURL(LoaderUtils.extractUrlBase(url), this.path);
-		return LoaderUtils.extractUrlBase(url);
 	}
 
 	/**

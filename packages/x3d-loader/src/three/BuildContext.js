@@ -2,7 +2,7 @@
 // per node type) get the context and ask it for what they need: child objects,
 // geometry, textures, files. Everything is cached per X3D node, so a USE shares
 // the geometry, material and texture of its DEF and clones only the Object3D.
-import { Group, ImageBitmapLoader, LoaderUtils, Texture, TextureLoader } from 'three';
+import { Group, ImageBitmapLoader, Texture, TextureLoader } from 'three';
 import { fetchResource } from './fetch.js';
 
 /** Nodes that are recognised but deliberately not executed or drawn (scripts, sensors, event utilities, followers, shaders, sound). */
@@ -186,17 +186,15 @@ export class BuildContext {
 		return this.cache.get(key);
 	}
 
-	/** URL of a reference in this scene: relative to the scene's file, with `.` and `..` resolved. */
+	/**
+	 * URL of a reference in this scene, resolved once against the scene's file: an
+	 * absolute URL (any scheme, or `//host/…`) stays as it is, a root-relative one
+	 * (`/a/b.x3d`) keeps its root (joined to the base's origin when the base has one),
+	 * and a relative one joins the base, with `.` and `..` resolved. Everything that
+	 * fetches (`loadFile`, `loadTexture`, `fetchURL`) takes URLs resolved here.
+	 */
 	resolveURL(url) {
-		if (/^(data:|blob:)/i.test(url)) return url;
-		if (/^[a-z][a-z0-9+.-]*:/i.test(this.baseURL) || /^[a-z][a-z0-9+.-]*:/i.test(url)) {
-			try {
-				return new URL(url, this.baseURL || undefined).href;
-			} catch {
-				// not a URL the platform can parse: fall through
-			}
-		}
-		return normalizePath(LoaderUtils.resolveURL(url, this.baseURL));
+		return resolveAgainst(url, this.baseURL);
 	}
 
 	/**
@@ -213,7 +211,7 @@ export class BuildContext {
 		for (const url of urls) {
 			const resolved = this.resolveURL(url);
 			try {
-				const data = await this.#fetch(resolved, responseType);
+				const data = await this.fetchURL(resolved, responseType);
 				return { data, url: resolved };
 			} catch (error) {
 				failures.push(`${url}: ${error?.message ?? error}`);
@@ -228,7 +226,8 @@ export class BuildContext {
 			: null;
 	}
 
-	#fetch(url, responseType) {
+	/** Fetches one URL already resolved by `resolveURL`, through the LoadingManager. */
+	fetchURL(url, responseType = 'arraybuffer') {
 		return fetchResource(this.manager, url, {
 			responseType,
 			requestHeader: this.loader.requestHeader,
@@ -295,6 +294,22 @@ export class BuildContext {
 	instancesOf(node) {
 		return this.instances.get(node) ?? [];
 	}
+}
+
+const SCHEME = /^[a-z][a-z0-9+.-]*:/i;
+
+/** `url` resolved against `base` (see BuildContext.resolveURL); exported for the loader's tests. */
+export function resolveAgainst(url, base = '') {
+	if (SCHEME.test(url) || url.startsWith('//')) return url;
+	if (SCHEME.test(base)) {
+		try {
+			return new URL(url, base).href;
+		} catch {
+			// not a URL the platform can parse: joined as a path below
+		}
+	}
+	if (url.startsWith('/')) return normalizePath(url);
+	return normalizePath(base + url);
 }
 
 /** Removes `.` and `x/..` segments of a relative or rooted path. */

@@ -43,14 +43,15 @@ async function build(node, context) {
 	return group;
 }
 
-/** Fetches, parses and builds one Inline file: { root } or { failure }. */
+/** Fetches (`url` is resolved already: not again), parses and builds one Inline file: { root } or { failure }. */
 async function loadInline(node, url, context, chain) {
-	const file = await context.loadFile([url], node, {
-		responseType: 'text',
-		quiet: true,
-		detailed: true,
-	});
-	if (!file?.data) return { failure: file?.failure ?? 'not loaded' };
+	let text;
+	try {
+		text = await context.fetchURL(url, 'text');
+	} catch (error) {
+		return { failure: error?.message ?? String(error) };
+	}
+	const file = { data: text, url };
 	const loader = context.loader;
 	let document;
 	try {
