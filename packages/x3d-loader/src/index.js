@@ -17,7 +17,7 @@ export const allHandlers = [...new Set(Object.values(handlers).flat())];
  * Supported nodes (by component; `loader.handlers` has the live list):
  * - Core: Metadata{Boolean,Double,Float,Integer,String,Set} (in userData), WorldInfo
  * - Grouping: Group, Transform, Switch, StaticGroup; Networking: Inline, Anchor
- * - Navigation: Viewpoint, OrthoViewpoint, NavigationInfo, Billboard, Collision
+ * - Navigation: Viewpoint, OrthoViewpoint, NavigationInfo, LOD, Billboard, Collision
  * - Shape: Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial,
  *   TwoSidedMaterial, PointProperties, LineProperties, FillProperties
  * - Texturing: ImageTexture, PixelTexture, TextureTransform, TextureCoordinate, TextureProperties
@@ -39,6 +39,7 @@ export class X3DLoader extends X3DLoaderBase {
 
 export { X3DLoaderBase } from './X3DLoader.js';
 export { BuildContext } from './three/BuildContext.js';
+export { X3DLOD } from './three/X3DLOD.js';
 export { computeStats } from './three/stats.js';
 export { colorFromX3D, linearColors, srgbToLinear } from './three/color.js';
 export { applyViewpointAspect } from './three/handlers/Navigation/Viewpoint.js';
