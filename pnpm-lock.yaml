@@ -118,12 +118,6 @@ importers:
       three:
         specifier: 'catalog:'
         version: 0.187.0
-      x3dom:
-        specifier: ^1.8.3
-        version: 1.8.3
-      x_ite:
-        specifier: ^15.0.1
-        version: 15.0.1
 
   test:
     dependencies:
@@ -133,6 +127,12 @@ importers:
       puppeteer:
         specifier: 'catalog:'
         version: 24.43.1(bare-buffer@3.7.4)(typescript@5.9.3)
+      x3dom:
+        specifier: ^1.8.3
+        version: 1.8.3
+      x_ite:
+        specifier: ^15.0.1
+        version: 15.0.1
     devDependencies:
       '@pointprops/pointprops-material':
         specifier: workspace:^

@@ -31,6 +31,7 @@ export const UNCAPPED_FLAGS = ['--disable-gpu-vsync', '--disable-frame-rate-limi
 const CONTENT_TYPES = {
 	'.html': 'text/html; charset=utf-8',
 	'.js': 'text/javascript; charset=utf-8',
+	'.css': 'text/css; charset=utf-8',
 	'.json': 'application/json',
 	'.x3d': 'model/x3d+xml',
 	'.xhtml': 'application/xhtml+xml',

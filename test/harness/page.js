@@ -2,18 +2,9 @@
 // A page script calls expose({ name: fn, ... }); tests run them with harness.call(name, ...args).
 import * as THREE from 'three';
 
-/** Publishes the page's functions to the test and marks the page ready. */
-export function expose(functions) {
-	window.harness = functions;
-	window.harnessReady = true;
-}
+import { toBase64 } from './expose.js';
 
-window.addEventListener('error', (event) => {
-	window.harnessError = String(event.error?.stack ?? event.message);
-});
-window.addEventListener('unhandledrejection', (event) => {
-	window.harnessError = String(event.reason?.stack ?? event.reason);
-});
+export { expose, toBase64 } from './expose.js';
 
 let shared;
 
@@ -58,15 +49,6 @@ export function readPixels(renderer) {
 		topDown.set(bottomUp.subarray((height - 1 - y) * row, (height - y) * row), y * row);
 	}
 	return { width, height, data: toBase64(topDown) };
-}
-
-export function toBase64(bytes) {
-	let binary = '';
-	const chunk = 0x8000;
-	for (let i = 0; i < bytes.length; i += chunk) {
-		binary += String.fromCharCode.apply(null, bytes.subarray(i, i + chunk));
-	}
-	return btoa(binary);
 }
 
 /** The canvas as a PNG data URL, for saving failing renders. */

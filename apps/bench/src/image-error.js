@@ -1,6 +1,7 @@
 // Image error of a frame against the reference frame of the same condition, on
 // the 8-bit sRGB values the canvas shows: the root-mean-square difference over
-// the RGB channels (0–255), and the fraction of pixels where some channel differs
+// the RGB channels (0–255), the PSNR that is (20·log10(255 / RMSE) dB, ∞ for
+// equal images), and the fraction of pixels where some channel differs
 // by more than `threshold` (2, i.e. 2/255, by default). Runs in the page and in Node.
 
 /**
@@ -28,10 +29,12 @@ export function createImageError(threshold = 2) {
 			pixels += image.length / 4;
 			return this;
 		},
-		/** @returns {{ rmse: number, differing: number }} differing as a fraction of pixels */
+		/** @returns {{ rmse: number, psnr: number, differing: number }} differing as a fraction of pixels */
 		result() {
+			const rmse = channels ? Math.sqrt(squared / channels) : NaN;
 			return {
-				rmse: channels ? Math.sqrt(squared / channels) : NaN,
+				rmse,
+				psnr: 20 * Math.log10(255 / rmse),
 				differing: pixels ? differing / pixels : NaN,
 			};
 		},

@@ -9,6 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { launchBrowser, startServer } from '@pointprops/test/harness';
 import { REVISION } from 'three';
 import { MAX_LIGHTS, VARIANTS } from './baselines.js';
+import { openPage } from './browser.js';
 import { writeReport } from './report.js';
 import { cameraPath, LIGHT_DIRECTION } from './scene.js';
 import { prepareSurvey, readSurvey, writeRunFiles } from './survey.js';
@@ -110,34 +111,6 @@ async function main() {
 	} finally {
 		for (const close of closers.reverse()) await close();
 	}
-}
-
-async function openPage(browser, url, options) {
-	const page = await browser.newPage();
-	page.errors = [];
-	page.on('pageerror', (error) => page.errors.push(String(error?.stack ?? error)));
-	page.on('console', (message) => {
-		if (process.env.BENCH_DEBUG) log(`page: ${message.text()}`);
-		if (message.type() === 'error' || message.type() === 'warn') page.errors.push(message.text());
-	});
-	page.on('response', (response) => {
-		if (response.status() >= 400) page.errors.push(`HTTP ${response.status()} ${response.url()}`);
-	});
-	page.setDefaultTimeout(600_000);
-	await page.setViewport({ width: options.width, height: options.height });
-	await page.goto(url, { waitUntil: 'load' });
-	await page
-		.waitForFunction(() => window.harnessReady === true || window.harnessError, {
-			timeout: 120_000,
-		})
-		.catch(() => {
-			throw new Error(
-				`bench: the page did not start in 120 s: ${page.errors.join('; ') || 'no message'}`,
-			);
-		});
-	const startupError = await page.evaluate(() => window.harnessError);
-	if (startupError) throw new Error(`bench: the page failed: ${startupError}`);
-	return page;
 }
 
 function nodeEnvironment() {

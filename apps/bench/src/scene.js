@@ -35,6 +35,17 @@ export function cameraPath({ center, size }) {
 }
 
 /**
+ * The Viewpoint's Transform translation at animation time `time` (s): what
+ * Listing 3.3's looping TimeSensor → PositionInterpolator (key 0 1, keyValue
+ * 0 → travel) ROUTE gives. The peers block sets it directly in every engine.
+ * @param {ReturnType<typeof cameraPath>} path
+ */
+export function translationAt({ travel, cycleInterval }, time) {
+	const fraction = (((time / cycleInterval) % 1) + 1) % 1;
+	return travel.map((value) => value * fraction);
+}
+
+/**
  * The thesis's light comes from `-0.5 1 0.5`; seen from this camera that lights
  * the far side of the splats' hemispheres, so the bench's light shines from
  * above and behind the camera instead. The cost per fragment is the same.

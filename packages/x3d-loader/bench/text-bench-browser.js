@@ -2,12 +2,17 @@
 // through this loader, through DOMParser + split, and through X3DOM's and
 // X_ITE's own loading, in the same browser. Prints MB/s for each.
 //   node packages/x3d-loader/bench/text-bench-browser.js [--points 1000000] [--runs 3]
-import { mkdtemp, rm, symlink, writeFile } from 'node:fs/promises';
-import { createRequire } from 'node:module';
+import { mkdtemp, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
-import { dirname, join } from 'node:path';
+import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 import { launchBrowser, startServer } from '@pointprops/test/harness';
+import {
+	ENGINE_VERSIONS,
+	linkEngines,
+	x3domPage,
+	xitePage,
+} from '@pointprops/test/harness/engines';
 import { bigPointSetX3D } from './make-big-pointset.js';
 
 const { values } = parseArgs({
@@ -19,20 +24,18 @@ const { values } = parseArgs({
 });
 const points = Number(values.points);
 const runs = Number(values.runs);
-const require = createRequire(import.meta.url);
 
 const dir = await mkdtemp(join(tmpdir(), 'x3d-text-bench-'));
 const text = bigPointSetX3D(points);
 await writeFile(join(dir, 'big.x3d'), text);
 const megabytes = Buffer.byteLength(text) / 1e6;
-await symlink(dirname(require.resolve('x3dom/package.json')), join(dir, 'x3dom'));
-// x_ite exports no package.json: find its dist folder from the package's main file.
-await symlink(dirname(require.resolve('x_ite')), join(dir, 'x_ite'));
+await linkEngines(dir);
 await writeFile(
 	join(dir, 'x3dom.html'),
-	`<!doctype html><html><head><link rel="icon" href="data:,"><script src="/x3dom/x3dom.js"></script></head><body>
-<x3d id="x" width="256px" height="256px"><scene id="scene"></scene></x3d>
-<script>
+	x3domPage({
+		width: 256,
+		height: 256,
+		body: `<script>
 window.loadInline = () => new Promise((resolve) => {
   const start = performance.now();
   const inline = document.createElement('inline');
@@ -40,21 +43,24 @@ window.loadInline = () => new Promise((resolve) => {
   inline.onload = () => requestAnimationFrame(() => requestAnimationFrame(() => resolve(performance.now() - start)));
   document.getElementById('scene').appendChild(inline);
 });
-</script></body></html>`,
+</script>`,
+	}),
 );
 await writeFile(
 	join(dir, 'x_ite.html'),
-	`<!doctype html><html><head><link rel="icon" href="data:,"><script src="/x_ite/x_ite.min.js"></script></head><body>
-<x3d-canvas id="c" style="width:256px;height:256px" splashScreen="false"></x3d-canvas>
-<script>
+	xitePage({
+		width: 256,
+		height: 256,
+		body: `<script>
 window.loadURL = async () => {
-  const browser = X3D.getBrowser('#c');
+  const browser = X3D.getBrowser('#x3d');
   const start = performance.now();
   await browser.loadURL(new X3D.MFString('big.x3d'));
   await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
   return performance.now() - start;
 };
-</script></body></html>`,
+</script>`,
+	}),
 );
 
 const server = await startServer({
@@ -92,8 +98,8 @@ try {
 	await page.close();
 	if (!values['skip-others']) {
 		for (const [name, file, fn] of [
-			['X3DOM 1.8.3 (Inline → first frame)', 'x3dom.html', 'loadInline'],
-			['X_ITE (loadURL → first frame)', 'x_ite.html', 'loadURL'],
+			[`X3DOM ${ENGINE_VERSIONS.x3dom} (Inline → first frame)`, 'x3dom.html', 'loadInline'],
+			[`X_ITE ${ENGINE_VERSIONS.x_ite} (loadURL → first frame)`, 'x_ite.html', 'loadURL'],
 		]) {
 			const times = [];
 			for (let run = 0; run < runs; run++) {

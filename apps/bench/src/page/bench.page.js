@@ -14,6 +14,7 @@ import { applyViewpointAspect, playX3DAnimations, X3DLoader } from '@pointprops/
 import { PointPropertiesMaterial } from '@pointprops/pointprops-material';
 import { expose, getRenderer, toBase64 } from '../../../../test/harness/page.js';
 import { createImageError } from '../image-error.js';
+import { createFrameTimer } from './frame-timer.js';
 import {
 	cameraRig,
 	directionalLights,
@@ -25,7 +26,7 @@ import {
 const state = {
 	renderer: null,
 	gl: null,
-	timer: null,
+	frames: null, // createFrameTimer(gl)
 	width: 0,
 	height: 0,
 	attenuation: null,
@@ -33,14 +34,13 @@ const state = {
 	references: new Map(),
 	baseline: null,
 };
-const pixel = new Uint8Array(4);
 
 function setup({ width, height, attenuation = [1, 0, 0.01] }) {
 	state.attenuation = attenuation;
 	state.renderer = getRenderer({ width, height });
 	state.renderer.setClearColor(0x000000, 1);
 	state.gl = state.renderer.getContext();
-	state.timer = state.gl.getExtension('EXT_disjoint_timer_query_webgl2');
+	state.frames = createFrameTimer(state.gl);
 	state.width = width;
 	state.height = height;
 }
@@ -58,7 +58,7 @@ function environment() {
 		shadingLanguage: gl.getParameter(gl.SHADING_LANGUAGE_VERSION),
 		aliasedPointSizeRange: [range[0], range[1]],
 		maxTextureSize: gl.getParameter(gl.MAX_TEXTURE_SIZE),
-		timerQuery: Boolean(state.timer),
+		timerQuery: Boolean(state.frames.timer),
 		drawingBuffer: [gl.drawingBufferWidth, gl.drawingBufferHeight],
 		devicePixelRatio: window.devicePixelRatio,
 	};
@@ -136,68 +136,12 @@ function renderAt(view, time) {
 	state.renderer.render(view.scene, view.camera);
 }
 
-function waitForFrame() {
-	state.gl.readPixels(0, 0, 1, 1, state.gl.RGBA, state.gl.UNSIGNED_BYTE, pixel);
-}
-
-/**
- * Renders one frame at times[0] (dropped: it compiles shaders and uploads
- * textures), then one per time. Wall ms is render + the readPixels wait.
- */
-async function timeFrames(view, times) {
-	renderAt(view, times[0]);
-	waitForFrame();
-	const { gl, timer } = state;
-	const wall = [];
-	const queries = [];
-	for (const time of times) {
-		const query = timer ? gl.createQuery() : null;
-		const start = performance.now();
-		if (query) gl.beginQuery(timer.TIME_ELAPSED_EXT, query);
-		renderAt(view, time);
-		if (query) gl.endQuery(timer.TIME_ELAPSED_EXT);
-		waitForFrame();
-		wall.push(performance.now() - start);
-		queries.push(query);
-	}
-	return { wall, gpu: await queryResults(queries) };
-}
-
-/** Timer query results in ms (null where unavailable or disjoint); they arrive after a task ends. */
-async function queryResults(queries) {
-	const { gl, timer } = state;
-	if (!timer) return queries.map(() => null);
-	const ready = (q) => gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE);
-	for (let attempt = 0; attempt < 200 && !queries.every(ready); attempt++) {
-		await new Promise((resolve) => setTimeout(resolve, 5));
-	}
-	const disjoint = gl.getParameter(timer.GPU_DISJOINT_EXT);
-	return queries.map((query) => {
-		const value =
-			!disjoint && ready(query) ? gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6 : null;
-		gl.deleteQuery(query);
-		return value;
-	});
-}
+/** Frames at `times`, the first dropped (frame-timer.js). */
+const timeFrames = (view, times) => state.frames.timeFrames((time) => renderAt(view, time), times);
 
 async function measure({ scale, light, times }) {
 	applyCondition({ scale, light });
 	return timeFrames(state.view, times);
-}
-
-function readFrame() {
-	const { gl } = state;
-	const data = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
-	gl.readPixels(
-		0,
-		0,
-		gl.drawingBufferWidth,
-		gl.drawingBufferHeight,
-		gl.RGBA,
-		gl.UNSIGNED_BYTE,
-		data,
-	);
-	return data;
 }
 
 /** Frames turned top row first, for PNGs. */
@@ -221,7 +165,7 @@ function compareFrames(view, { times, referenceKey, reference, keepImage }) {
 	let image = null;
 	times.forEach((time, i) => {
 		renderAt(view, time);
-		const frame = readFrame();
+		const frame = state.frames.readFrame();
 		const key = `${referenceKey}|${i}`;
 		if (reference) state.references.set(key, frame);
 		const expected = state.references.get(key);
