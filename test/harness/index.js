@@ -82,14 +82,15 @@ export async function launchBrowser(options = {}) {
 
 /**
  * Serves `root` (fixtures, data) and bundled page scripts on 127.0.0.1 at a free port.
- * @param {{ root?: string, scripts?: Record<string, string>, html?: string }} options
- *   scripts maps a URL path (e.g. '/page.js') to the module file esbuild bundles for it.
+ * @param {{ root?: string, scripts?: Record<string, string>, html?: string, minify?: boolean }} options
+ *   scripts maps a URL path (e.g. '/page.js') to the module file esbuild bundles for it;
+ *   minify: bundles as a site would ship them (minified, no source map), for load times.
  */
-export async function startServer({ root, scripts = {}, html } = {}) {
+export async function startServer({ root, scripts = {}, html, minify = false } = {}) {
 	// Bundle up front, so that a script that does not build fails here, with esbuild's message.
 	const bundles = new Map();
 	for (const [urlPath, file] of Object.entries(scripts))
-		bundles.set(urlPath, await bundleModule(file));
+		bundles.set(urlPath, await bundleModule(file, { minify }));
 	const bundle = (urlPath) => bundles.get(urlPath);
 	const rootDir = root ? resolve(root) : undefined;
 	const server = createServer(async (request, response) => {
@@ -146,7 +147,7 @@ function defaultHtml(scriptPaths) {
 <style>html,body{margin:0;background:#000}canvas{display:block}</style></head><body>${tags}</body></html>`;
 }
 
-async function bundleModule(file) {
+async function bundleModule(file, { minify = false } = {}) {
 	const path = file instanceof URL ? fileURLToPath(file) : file;
 	const result = await build({
 		entryPoints: [path],
@@ -155,7 +156,8 @@ async function bundleModule(file) {
 		target: 'es2022',
 		platform: 'browser',
 		write: false,
-		sourcemap: 'inline',
+		minify,
+		sourcemap: minify ? false : 'inline',
 		logLevel: 'silent',
 	}).catch((error) => {
 		const details = (error.errors ?? [])

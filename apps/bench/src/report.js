@@ -8,6 +8,7 @@ import { encodePNG } from './png.js';
 import { textureName } from './sweep.js';
 import { summarize } from './stats/descriptive.js';
 import { sweepFigures } from './plots.js';
+import { peersFiles, peersSection } from './peers/report.js';
 
 const fixed = (value, digits = 2) => (Number.isFinite(value) ? value.toFixed(digits) : '–');
 const scientific = (value) =>
@@ -57,9 +58,14 @@ export async function writeReport(out, run) {
 		sections.push(baselineSection(summaries, run.baselines));
 		files['baselines.csv'] = baselinesCSV(summaries);
 	}
-	if (run.pageErrors?.length) {
+	if (run.peers) {
+		sections.push(peersSection(run.peers));
+		Object.assign(files, peersFiles(run.peers, { images: run.options.images }));
+	}
+	const pageErrors = [...(run.pageErrors ?? []), ...(run.peers?.pageErrors ?? [])];
+	if (pageErrors.length) {
 		sections.push(
-			`## Page messages\n\n${run.pageErrors
+			`## Page messages\n\n${pageErrors
 				.slice(0, 20)
 				.map((e) => `- ${e}`)
 				.join('\n')}`,

@@ -10,6 +10,7 @@ import { launchBrowser, startServer } from '@pointprops/test/harness';
 import { REVISION } from 'three';
 import { MAX_LIGHTS, VARIANTS } from './baselines.js';
 import { openPage } from './browser.js';
+import { runPeers } from './peers/run.js';
 import { writeReport } from './report.js';
 import { cameraPath, LIGHT_DIRECTION } from './scene.js';
 import { prepareSurvey, readSurvey, writeRunFiles } from './survey.js';
@@ -57,6 +58,7 @@ async function main() {
 			path,
 			attenuation: options.attenuation,
 			textureForBaselines: BASELINE_TEXTURE,
+			extraPoints: options.peers ? [options.peers.points] : [],
 		});
 		const server = await startServer({
 			root: dir,
@@ -100,6 +102,16 @@ async function main() {
 			path,
 			sweep: options.sweep ? await runSweep(call, files, path, options) : null,
 			baselines: options.baselines ? await runBaselines(call, files, survey, path, options) : null,
+			peers: options.peers
+				? await runPeers({
+						dir,
+						cloud: files.clouds.get(options.peers.points),
+						survey,
+						path,
+						options,
+						log,
+					})
+				: null,
 			pageErrors: page.errors,
 		};
 		run.finished = new Date().toISOString();

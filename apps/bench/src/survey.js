@@ -89,13 +89,14 @@ export function prepareSurvey({ positions, colors }, { metresPerUnit = 1 } = {})
 }
 
 /**
- * Writes the .bin buffers of every point count, the sprites and the scenes of every
- * (count, texture) into `dir`, and returns their names.
+ * Writes the .bin buffers of every point count (the grid's, the baselines' and
+ * `extraPoints`), the sprites and the scenes of every (count, texture) into `dir`,
+ * and returns their names.
  */
 export async function writeRunFiles(
 	dir,
 	survey,
-	{ grid, baselinePoints, seed, path, attenuation, textureForBaselines },
+	{ grid, baselinePoints, seed, path, attenuation, textureForBaselines, extraPoints = [] },
 ) {
 	await mkdir(dir, { recursive: true });
 	const spacing = meanSpacing(survey.box, survey.count);
@@ -104,7 +105,7 @@ export async function writeRunFiles(
 		.map((k) => ((spacing / 2) * INT16_PRECISION) / survey.box.size[k])
 		.concat(0);
 	const clouds = new Map();
-	for (const count of new Set([...grid.points, baselinePoints])) {
+	for (const count of new Set([...grid.points, baselinePoints, ...extraPoints])) {
 		const { codes, colors } = resampleSurvey(survey, count, { seed, jitter });
 		const coord = `cloud-${count}-coord.bin`;
 		const color = `cloud-${count}-color.bin`;

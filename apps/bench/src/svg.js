@@ -63,6 +63,8 @@ export function shortNumber(value) {
  * @property {Series[]} series
  * @property {string[]} [categories]  x categories (then x values are indices)
  * @property {[number, number]} [yDomain]  shared y range
+ * @property {string} [xLabel]  this panel's axis labels, when not the figure's
+ * @property {string} [yLabel]
  */
 
 function panel(p, { x0, y0, width, height, xLabel, yLabel }) {
@@ -159,8 +161,8 @@ export function chart({
 				y0: top + Math.floor(i / columns) * panelHeight,
 				width: panelWidth,
 				height: panelHeight,
-				xLabel,
-				yLabel,
+				xLabel: p.xLabel ?? xLabel,
+				yLabel: p.yLabel ?? yLabel,
 			}),
 		);
 	});

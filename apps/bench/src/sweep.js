@@ -1,6 +1,7 @@
 // The sweep's plan: the grid of Table 3.2 (or a CI-sized one), the order the
 // conditions run in, and the animation times frames are rendered at.
 import { parseArgs } from 'node:util';
+import { PEER_OPTIONS, PEER_USAGE, peerOptions } from './peers/options.js';
 
 /** Table 3.2: 10, 20, 50 and 100 % of the survey; textures by edge length, 0 = none. */
 export const FULL_GRID = Object.freeze({
@@ -41,6 +42,7 @@ const OPTIONS = {
 	out: { type: 'string' },
 	images: { type: 'boolean', default: false },
 	help: { type: 'boolean', short: 'h', default: false },
+	...PEER_OPTIONS,
 };
 
 export const USAGE = `pnpm bench [-- options]
@@ -66,7 +68,7 @@ export const USAGE = `pnpm bench [-- options]
   --seed n               seed of the subsampling and jitter (default 1)
   --out dir              report folder (default apps/bench/results/<timestamp>)
   --images               also save every reference frame as PNG
-`;
+${PEER_USAGE}`;
 
 const list = (text) =>
 	text
@@ -119,19 +121,22 @@ export function parseOptions(argv) {
 	for (const light of grid.lights) {
 		if (light !== 0 && light !== 1) throw new Error(`bench: --lights takes 0 and 1, got ${light}`);
 	}
+	const rounds = positiveInteger(values.rounds ?? '3', 'rounds');
+	const frames = positiveInteger(values.frames ?? '5', 'frames');
 	return {
 		help: values.help,
 		full: values.full,
 		grid,
-		rounds: positiveInteger(values.rounds ?? '3', 'rounds'),
-		frames: positiveInteger(values.frames ?? '5', 'frames'),
+		rounds,
+		frames,
 		duration: Number(values.duration ?? 10),
 		attenuation: attenuationOf(values.attenuation ?? '1,0,0.01'),
 		width: positiveInteger(values.width ?? '320', 'width'),
 		height: positiveInteger(values.height ?? '200', 'height'),
 		errorFrames: positiveInteger(values['error-frames'] ?? '3', 'error-frames', 0),
-		baselines: !values['no-baselines'],
-		sweep: !values['no-sweep'],
+		baselines: !values['no-baselines'] && !values.peers,
+		sweep: !values['no-sweep'] && !values.peers,
+		peers: peerOptions(values, { full: values.full, rounds, frames, number: positiveInteger }),
 		baselinePoints: positiveInteger(
 			values['baseline-points'] ?? String(defaultBaselinePoints(grid.points)),
 			'baseline-points',

@@ -56,7 +56,8 @@ export async function runPeers({
 		errorFrames: Math.max(1, options.errorFrames),
 		duration: path.cycleInterval,
 	});
-	const server = await startServer({ root: dir, scripts: PAGE_SCRIPTS });
+	// Minified like the engines' own dist files: load times compare what a site ships.
+	const server = await startServer({ root: dir, scripts: PAGE_SCRIPTS, minify: true });
 	const loads = [];
 	const samples = [];
 	const setups = {};
