@@ -9,18 +9,7 @@ import { textureName } from './sweep.js';
 import { summarize } from './stats/descriptive.js';
 import { sweepFigures } from './plots.js';
 import { peersFiles, peersSection } from './peers/report.js';
-
-const fixed = (value, digits = 2) => (Number.isFinite(value) ? value.toFixed(digits) : '–');
-const scientific = (value) =>
-	Number.isFinite(value) ? (value === 0 ? '0' : value.toExponential(3)) : '–';
-const table = (head, rows) =>
-	[
-		`| ${head.join(' | ')} |`,
-		`| ${head.map(() => '---').join(' | ')} |`,
-		...rows.map((row) => `| ${row.join(' | ')} |`),
-	].join('\n');
-const csv = (head, rows) =>
-	`${[head, ...rows].map((row) => row.map((v) => (v == null ? '' : String(v))).join(',')).join('\n')}\n`;
+import { csv, fixed, scientific, table } from './tables.js';
 
 /** Writes everything into `out`; returns the markdown summary. */
 export async function writeReport(out, run) {

@@ -3,17 +3,9 @@
 import { encodePNG } from '../png.js';
 import { chart, PALETTE } from '../svg.js';
 import { frameTimesAlongPath, peerSummaries } from './analysis.js';
+import { csv, fixed, table } from '../tables.js';
 
-const fixed = (value, digits = 2) => (Number.isFinite(value) ? value.toFixed(digits) : '–');
 const decibels = (value) => (value === Infinity || value == null ? '∞' : fixed(value, 1));
-const table = (head, rows) =>
-	[
-		`| ${head.join(' | ')} |`,
-		`| ${head.map(() => '---').join(' | ')} |`,
-		...rows.map((row) => `| ${row.join(' | ')} |`),
-	].join('\n');
-const csv = (head, rows) =>
-	`${[head, ...rows].map((row) => row.map((v) => (v == null ? '' : String(v))).join(',')).join('\n')}\n`;
 
 function setupText({ peer, setup }) {
 	const parts = [];
