@@ -56,5 +56,20 @@ ${body}<script src="/ours.js"></script></body></html>`;
 		await writeFile(join(dir, file), html);
 		pages.set(peer.id, file);
 	}
+	await writeFile(join(dir, WARM_UP_PAGE), WARM_UP_HTML);
 	return pages;
 }
+
+/**
+ * A page each round opens first: it starts the fresh Chromium's GPU process and
+ * SwiftShader with one WebGL frame, so that the round's first engine does not
+ * pay for that in its load time.
+ */
+export const WARM_UP_PAGE = 'peer-warm-up.html';
+const WARM_UP_HTML = `<!doctype html><html><head><meta charset="utf-8"><link rel="icon" href="data:,"></head><body><script>
+const gl = document.body.appendChild(document.createElement('canvas')).getContext('webgl2');
+gl.clearColor(0.5, 0.5, 0.5, 1);
+gl.clear(gl.COLOR_BUFFER_BIT);
+gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+window.harnessReady = true;
+</script></body></html>`;

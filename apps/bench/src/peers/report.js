@@ -14,6 +14,11 @@ function setupText({ peer, setup }) {
 	if (setup.multisampling != null) parts.push(`Multisampling ${setup.multisampling}`);
 	if (setup.colorSpace) parts.push(`ColorSpace ${setup.colorSpace}`);
 	parts.push(`context antialias ${setup.antialias ? 'on' : 'off'}`);
+	if (setup.timings) {
+		parts.push(
+			`script ran at ${fixed(setup.timings.scriptStart, 0)} ms, scene built at ${fixed(setup.timings.built, 0)} ms`,
+		);
+	}
 	if (peer.antialias === false) parts.push('(AA turned off)');
 	return parts.join('; ');
 }

@@ -12,7 +12,7 @@ import { createImageError } from '../image-error.js';
 import { errorTimes, frameTimes } from '../sweep.js';
 import { median } from '../stats/descriptive.js';
 import { PEERS, roundOrder } from './engines.js';
-import { PAGE_SCRIPTS, writePeerPages } from './pages.js';
+import { PAGE_SCRIPTS, WARM_UP_PAGE, writePeerPages } from './pages.js';
 import { writePeerScenes } from './scene.js';
 
 const LOAD_TIMEOUT_MS = 300_000;
@@ -67,6 +67,7 @@ export async function runPeers({
 		for (const [round, times] of rounds.entries()) {
 			const launched = await launchBrowser({ uncapped: true });
 			try {
+				await (await openPage(launched.browser, server.url + WARM_UP_PAGE, options)).close();
 				for (const peer of roundOrder(peers, round)) {
 					const page = await openPage(launched.browser, server.url + pages.get(peer.id), options);
 					const call = (name, ...args) =>

@@ -8,6 +8,8 @@ import { getRenderer } from '../../../../../test/harness/page.js';
 import { cameraRig, fetchBinary, float32Points } from '../../page/objects.js';
 import { config, createDriver } from './driver.js';
 
+// Where the load time goes: the bundle parsed and run, the scene built, the first frame.
+const timings = { scriptStart: performance.now() };
 const driver = createDriver();
 
 async function loadX3D(url) {
@@ -55,6 +57,7 @@ async function start() {
 	renderer.setClearColor(0x000000, 1);
 	const view =
 		config.engine === 'three' ? await loadThree(config.cloud) : await loadX3D(config.url);
+	timings.built = performance.now();
 	const render = () => renderer.render(view.scene, view.camera);
 	render();
 	if (!driver.frameEnded(renderer.getContext())) {
@@ -64,7 +67,7 @@ async function start() {
 		gl: () => renderer.getContext(),
 		setTranslation: (translation) => view.transform.position.fromArray(translation),
 		render,
-		describe: () => ({ materials: view.materials, warnings: view.warnings }),
+		describe: () => ({ materials: view.materials, warnings: view.warnings, timings }),
 	});
 }
 
