@@ -208,11 +208,8 @@ describe('BinaryGeometry rendering', () => {
 		});
 		expect(out.warnings).toEqual([]);
 		expect(out.materials).toEqual(['MeshPhongMaterial']);
-		// X3D: diffuse · max(N·L, 0) with L = +z, then encoded to sRGB for the canvas.
-		const linear = Math.max(0, n[2]);
-		const srgb = Math.round(
-			255 * (linear <= 0.0031308 ? 12.92 * linear : 1.055 * linear ** (1 / 2.4) - 0.055),
-		);
+		// X3D: diffuse · max(N·L, 0) with L = +z, lit in sRGB (the default colour model), shown as it is.
+		const srgb = Math.round(255 * Math.max(0, n[2]));
 		const [r, g, b] = new Pixels(out.pixels).at(SIZE / 2, SIZE / 2);
 		expect(Math.abs(r - srgb)).toBeLessThanOrEqual(2);
 		expect([g, b]).toEqual([r, r]);

@@ -50,20 +50,18 @@ function project([x, y, z]) {
 	return [((ndcX + 1) / 2) * WIDTH, ((1 - ndcY) / 2) * HEIGHT];
 }
 
-const toLinear = (c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
-const toSRGB = (c) => (c <= 0.0031308 ? c * 12.92 : 1.055 * c ** (1 / 2.4) - 0.055);
 const byte = (c) => Math.round(Math.min(1, Math.max(0, c)) * 255);
 
 /**
  * X3D's lighting of a diffuse surface by one directional light, no ambient or
- * specular: I·max(N·L, 0)·diffuse, in linear RGB, written out as sRGB bytes.
- * (three.js: irradiance N·L·(π·I) times Lambert's diffuse/π: the same.)
+ * specular: I·max(N·L, 0)·diffuse, lit in sRGB as X3D browsers do (the loader's
+ * default colour model), written out as they are.
  */
 function litColor(diffuse, normal) {
 	const d = LIGHT.direction;
 	const length = Math.hypot(...d);
 	const nDotL = Math.max(0, -(normal[0] * d[0] + normal[1] * d[1] + normal[2] * d[2]) / length);
-	return diffuse.map((c) => byte(toSRGB(LIGHT.intensity * nDotL * toLinear(c))));
+	return diffuse.map((c) => byte(LIGHT.intensity * nDotL * c));
 }
 
 const near = (actual, expected, tolerance) =>

@@ -15,8 +15,6 @@ function seek(mixer, scene, t) {
 	scene.updateMatrixWorld(true);
 }
 
-const linear = (c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
-
 // The thesis's scene (Listing 3.3), as X3DOM HTML writes it: lower-case element names.
 const THESIS = `
 	<transform DEF="vp0Trans" id="vp0Trans">
@@ -219,7 +217,8 @@ describe('targets', () => {
 		expect(points.material.transparent).toBe(true);
 		expect(points.material.opacity).toBeCloseTo(0.75, 6);
 		const emissive = points.material.emissive ?? points.material.color;
-		expect(emissive.r).toBeCloseTo(linear(0.5), 6);
+		// The default colour model keeps the material in sRGB: the interpolated value as it is.
+		expect(emissive.r).toBeCloseTo(0.5, 6);
 		expect(lights[0].intensity).toBeCloseTo(0.25 * Math.PI, 6);
 		expect(cameras[0].position.z).toBeCloseTo(15, 6);
 	});

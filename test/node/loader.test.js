@@ -132,11 +132,32 @@ describe('X3DLoader', () => {
 		expect(result.stats.geometries).toBe(1);
 	});
 
-	it('converts X3D sRGB colours to three.js linear working colours', async () => {
-		const text = `<X3D><Scene><Shape><Appearance><Material emissiveColor='0.5 0.5 0.5'/></Appearance>
+	const colorScene = `<X3D><Scene><Shape><Appearance><Material emissiveColor='0.5 0.5 0.5'/></Appearance>
 <PointSet><Coordinate point='0 0 0'/></PointSet></Shape>
 <Shape><PointSet><Coordinate point='0 0 0 1 0 0'/><Color color='0.5 0 1 0.2 0.2 0.2'/></PointSet></Shape></Scene></X3D>`;
-		const result = await new X3DLoader().parse(text);
+
+	it('keeps X3D colours as sRGB numbers in the default colour model (as X3D browsers mix them)', async () => {
+		const result = await new X3DLoader().parse(colorScene);
+		const [plain, colored] = pointsIn(result.scene);
+		expect(plain.material.color.r).toBe(0.5);
+		expect(plain.material.userData.colorSpace).toBe('srgb');
+		// Per-point colours are uploaded as written (no CPU pass over big clouds) and used as they are.
+		expect(Array.from(colored.geometry.getAttribute('color').array)).toEqual(
+			[0.5, 0, 1, 0.2, 0.2, 0.2].map(Math.fround),
+		);
+		const shader = {
+			vertexShader: '#include <common>\n#include <color_vertex>',
+			fragmentShader: '#include <colorspace_fragment>',
+			outputColorSpace: 'srgb',
+			uniforms: {},
+		};
+		colored.material.onBeforeCompile(shader);
+		expect(shader.vertexShader).not.toMatch(/x3dSRGBToLinear/);
+		expect(shader.fragmentShader).not.toMatch(/colorspace_fragment/); // already display sRGB
+	});
+
+	it("converts X3D sRGB colours to three.js linear working colours with colorModel 'linear'", async () => {
+		const result = await new X3DLoader().setOptions({ colorModel: 'linear' }).parse(colorScene);
 		const [plain, colored] = pointsIn(result.scene);
 		const linearHalf = Math.pow((0.5 + 0.055) / 1.055, 2.4);
 		expect(plain.material.color.r).toBeCloseTo(linearHalf, 6);
@@ -145,9 +166,18 @@ describe('X3DLoader', () => {
 			[0.5, 0, 1, 0.2, 0.2, 0.2].map(Math.fround),
 		);
 		expect(colored.material.customProgramCacheKey()).toMatch(/srgb/);
-		const shader = { vertexShader: '#include <common>\n#include <color_vertex>' };
+		const shader = {
+			vertexShader: '#include <common>\n#include <color_vertex>',
+			fragmentShader: '',
+		};
 		colored.material.onBeforeCompile(shader);
 		expect(shader.vertexShader).toMatch(/vColor\.rgb = x3dSRGBToLinear\( vColor\.rgb \)/);
+	});
+
+	it('rejects an unknown colour model', () => {
+		expect(() => new X3DLoader().setOptions({ colorModel: 'LINEAR' })).toThrow(
+			/colorModel must be one of 'x3d', 'linear'/,
+		);
 	});
 
 	it('keeps CoordinateDouble precise: offset in the object matrix, small float32 positions', async () => {

@@ -7,30 +7,62 @@ const triangle = (solid = true) =>
 	`<IndexedTriangleSet solid='${solid}' index='0 1 2'><Coordinate point='0 0 0 1 0 0 0 1 0'/><TextureCoordinate point='0 0 1 0 0 1'/></IndexedTriangleSet>`;
 const pixel = (def, rgb) => `<PixelTexture DEF='${def}' image='1 1 3 ${rgb}'/>`;
 
-async function meshesOf(appearance, geometry = triangle()) {
-	const result = await new X3DLoader().parse(
-		`<X3D><Scene><Shape><Appearance>${appearance}</Appearance>${geometry}</Shape></Scene></X3D>`,
-		'',
-		'm.x3d',
-	);
+async function meshesOf(appearance, geometry = triangle(), options = {}) {
+	const result = await new X3DLoader()
+		.setOptions(options)
+		.parse(
+			`<X3D><Scene><Shape><Appearance>${appearance}</Appearance>${geometry}</Shape></Scene></X3D>`,
+			'',
+			'm.x3d',
+		);
 	const meshes = [];
 	result.scene.traverse((o) => o.isMesh && meshes.push(o));
 	return { meshes, result };
 }
 
 describe('Material', () => {
-	it("maps X3D's Phong fields: sRGB colours to linear, shininess × 128, 1 − transparency", async () => {
-		const { meshes } = await meshesOf(
-			`<Material diffuseColor='0.5 0.25 1' specularColor='0.2 0.2 0.2' emissiveColor='0.1 0 0' shininess='0.5' transparency='0.25'/>`,
+	it("maps X3D's Phong fields: sRGB colours as they are (default), shininess × 128, 1 − transparency", async () => {
+		const material = `<Material diffuseColor='0.5 0.25 1' specularColor='0.2 0.2 0.2' emissiveColor='0.1 0 0' shininess='0.5' transparency='0.25' ambientIntensity='0.3'/>`;
+		const [{ material: x3d }] = (await meshesOf(material)).meshes;
+		expect(x3d.type).toBe('MeshPhongMaterial');
+		expect(x3d.color.toArray()).toEqual([0.5, 0.25, 1]);
+		expect(x3d.specular.toArray()).toEqual([0.2, 0.2, 0.2]);
+		expect(x3d.userData.x3dShading).toEqual({ space: 'srgb', lit: true });
+		expect(x3d.userData.ambientIntensity).toBe(0.3);
+		expect(x3d.shininess).toBe(64);
+		expect(x3d.opacity).toBe(0.75);
+		expect(x3d.transparent).toBe(true);
+		expect(x3d.side).toBe(FrontSide);
+		// three.js's linear workflow: linear colours, still X3D's lighting equation.
+		const [{ material: linear }] = (await meshesOf(material, triangle(), { colorModel: 'linear' }))
+			.meshes;
+		expect(linear.color.toArray()).toEqual(colorFromX3D([0.5, 0.25, 1]).toArray());
+		expect(linear.color.r).toBeCloseTo(Math.pow((0.5 + 0.055) / 1.055, 2.4), 9);
+		expect(linear.userData.x3dShading).toEqual({ space: 'linear', lit: true });
+	});
+
+	it('replaces three.js’s Blinn-Phong accumulation with X3D’s equation', async () => {
+		const [{ material }] = (await meshesOf('<Material/>')).meshes;
+		const { ShaderLib } = await import('three');
+		const shader = {
+			vertexShader: ShaderLib.phong.vertexShader,
+			fragmentShader: ShaderLib.phong.fragmentShader,
+			outputColorSpace: SRGBColorSpace,
+			uniforms: {},
+		};
+		material.onBeforeCompile(shader);
+		expect(shader.fragmentShader).not.toMatch(/lights_fragment_begin|lights_phong_fragment/);
+		expect(shader.fragmentShader).toMatch(/reflectedLight\.indirectDiffuse = x3dLighting\(/);
+		expect(Object.keys(shader.uniforms).sort()).toEqual(
+			['x3dAmbientIntensity', 'x3dLightCount', 'x3dLights'].sort(),
 		);
-		const [{ material }] = meshes;
-		expect(material.type).toBe('MeshPhongMaterial');
-		expect(material.color.toArray()).toEqual(colorFromX3D([0.5, 0.25, 1]).toArray());
+	});
+
+	it('keeps PhysicalMaterial in linear RGB under the default colour model', async () => {
+		const [{ material }] = (await meshesOf(`<PhysicalMaterial baseColor='0.5 0.5 0.5'/>`)).meshes;
+		expect(material.type).toBe('MeshStandardMaterial');
 		expect(material.color.r).toBeCloseTo(Math.pow((0.5 + 0.055) / 1.055, 2.4), 9);
-		expect(material.shininess).toBe(64);
-		expect(material.opacity).toBe(0.75);
-		expect(material.transparent).toBe(true);
-		expect(material.side).toBe(FrontSide);
+		expect(material.userData.x3dShading).toBeUndefined(); // three's own shading
 	});
 
 	it("applies X3D 4's material textures as three.js maps; data maps are not sRGB", async () => {

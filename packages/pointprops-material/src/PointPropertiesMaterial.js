@@ -1,5 +1,6 @@
 import {
 	Color,
+	SRGBColorSpace,
 	ShaderMaterial,
 	UniformsLib,
 	UniformsUtils,
@@ -12,6 +13,7 @@ import fragmentShader from './shaders/pointprops.frag.glsl.js';
 import { MIN_DENOMINATOR } from './shaders/pointprops_common.glsl.js';
 import {
 	COLOR_MODES,
+	COLOR_SPACES,
 	DEPTH_MODES,
 	LIGHTING_MODES,
 	SHAPES,
@@ -83,6 +85,8 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 			depth: 'flat',
 			vertexColors: this.vertexColors,
 			vertexColorSpace: 'linear',
+			colorSpace: 'linear',
+			outputSRGB: true,
 		};
 		// X3D's defaults: unlit points show UnlitMaterial's white emissive colour, lit
 		// ones Material's black (diffuse 0.8, specular 0, shininess 0.2, ambient 0.2).
@@ -171,6 +175,18 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 		);
 	}
 
+	/**
+	 * The working space: 'linear' (three.js's: colour properties are linear, mixed and
+	 * lit in linear RGB) or 'srgb' (X3D browsers': colour properties hold sRGB values,
+	 * texels and vertex colours are mixed as sRGB, and the result is shown as it is).
+	 */
+	get colorSpace() {
+		return this._features.colorSpace;
+	}
+	set colorSpace(value) {
+		this._setFeature('colorSpace', checkChoice('colorSpace', value, COLOR_SPACES));
+	}
+
 	// Material's own property, made an accessor so a change recompiles. Material's
 	// constructor assigns it before this class has set anything up.
 	get vertexColors() {
@@ -192,6 +208,13 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 		this.uniforms.devicePointSizeRange.value.set(range[0], range[1]);
 		this.uniforms.pixelRatio.value = pixelRatio;
 		this.uniforms.alphaTest.value = this.alphaTest;
+		// Whether the sRGB working space's result goes to the canvas as it is (a define;
+		// switching between an sRGB canvas and a linear target swaps cached programs).
+		if (this._features.colorSpace === 'srgb')
+			this._setFeature(
+				'outputSRGB',
+				renderer.getRenderTarget() === null && renderer.outputColorSpace === SRGBColorSpace,
+			);
 		if (this._features.depth === 'sphere') {
 			this.uniforms.viewportHeight.value = renderer.getCurrentViewport(_viewport).w;
 		}

@@ -6,6 +6,8 @@ export const LIGHTING_MODES = Object.freeze(['unlit', 'sphere', 'normals']);
 export const SHAPES = Object.freeze(['square', 'round']);
 export const DEPTH_MODES = Object.freeze(['flat', 'sphere']);
 export const VERTEX_COLOR_SPACES = Object.freeze(['linear', 'srgb']);
+/** Working spaces: where colours are mixed and lit (three.js's linear, or X3D browsers' sRGB). */
+export const COLOR_SPACES = Object.freeze(['linear', 'srgb']);
 
 /** POINT_COLOR_MODE values; 3 is TEXTURE_AND_POINT_COLOR with the draft's additive rule. */
 export const COLOR_MODE_DEFINES = Object.freeze({
@@ -18,7 +20,9 @@ export const COLOR_MODES = Object.freeze(Object.keys(COLOR_MODE_DEFINES));
 
 /**
  * @param {{ hasMap: boolean, colorMode: string, additiveColorMode: boolean, shape: string,
- *   lighting: string, depth: string, vertexColors: boolean, vertexColorSpace: string }} features
+ *   lighting: string, depth: string, vertexColors: boolean, vertexColorSpace: string,
+ *   colorSpace: string, outputSRGB: boolean }} features
+ *   outputSRGB: the renderer draws to the sRGB canvas (not a linear render target).
  * @returns {Record<string, string>}
  */
 export function featureDefines(features) {
@@ -34,8 +38,16 @@ export function featureDefines(features) {
 	if (features.lighting === 'sphere') defines.USE_SPHERE_LIGHTING = '';
 	if (features.lighting === 'normals') defines.USE_NORMAL_LIGHTING = '';
 	if (features.depth === 'sphere') defines.USE_SPHERE_DEPTH = '';
-	if (features.vertexColors && features.vertexColorSpace === 'srgb') {
-		defines.USE_SRGB_VERTEX_COLORS = '';
+	const space = features.colorSpace ?? 'linear';
+	if (features.vertexColors && features.vertexColorSpace !== space) {
+		// Converted per vertex, so colours are interpolated in the working space.
+		if (space === 'linear') defines.USE_SRGB_VERTEX_COLORS = '';
+		else defines.USE_LINEAR_VERTEX_COLORS = '';
+	}
+	if (space === 'srgb') {
+		defines.USE_SRGB_WORKING_SPACE = '';
+		// The result is already what an sRGB canvas shows; a linear target gets it decoded.
+		if (features.outputSRGB !== false) defines.OUTPUT_IS_WORKING_SPACE = '';
 	}
 	return defines;
 }

@@ -1,7 +1,7 @@
 // X3D field values (as a loader has them) to PointPropertiesMaterial parameters.
 // Accepts the legacy inputs real files carry: the draft's pointSizeAttenuation,
 // lower-case HTML attribute names, and values still as attribute strings.
-import { Color, SRGBColorSpace } from 'three';
+import { Color, LinearSRGBColorSpace, SRGBColorSpace } from 'three';
 import { COLOR_MODES } from './features.js';
 
 /** PointProperties' fields and X3D defaults (X3D 4.0, 12.4.7; the draft's colorMode). */
@@ -35,7 +35,7 @@ const SPRITE_ALPHA_TEST = 0.5;
 /** Builds constructor parameters for PointPropertiesMaterial.fromX3D (see README.md). */
 export function x3dMaterialParameters(pointProperties, material, texture, options = {}) {
 	const points = fieldsOf(pointProperties);
-	const appearance = materialParameters(material, options);
+	const appearance = materialParameters(material, options, colorIn(options.colorSpace ?? 'linear'));
 	const transparent = appearance.opacity < 1 || !!options.vertexAlpha;
 	return {
 		pointSizeScaleFactor: readNumber(points, 'pointSizeScaleFactor', X3D_POINT_PROPERTIES),
@@ -47,6 +47,7 @@ export function x3dMaterialParameters(pointProperties, material, texture, option
 		map: texture ?? null,
 		vertexColors: !!options.vertexColors,
 		vertexColorSpace: options.vertexColorSpace ?? 'linear',
+		colorSpace: options.colorSpace ?? 'linear',
 		shape: options.shape ?? 'square',
 		depth: options.depth ?? 'flat',
 		...appearance,
@@ -55,25 +56,29 @@ export function x3dMaterialParameters(pointProperties, material, texture, option
 	};
 }
 
-function materialParameters(material, options) {
+/** X3D's sRGB numbers as a Color in the working space: linearised, or as they are for 'srgb'. */
+const colorIn = (space) => (rgb) =>
+	space === 'srgb' ? new Color().setRGB(rgb[0], rgb[1], rgb[2], LinearSRGBColorSpace) : srgb(rgb);
+
+function materialParameters(material, options, color) {
 	if (!material) {
 		// No Material: X3D turns lighting off and draws white (or the Color node's colours).
-		return { lighting: 'unlit', emissive: srgb([1, 1, 1]), opacity: 1 };
+		return { lighting: 'unlit', emissive: color([1, 1, 1]), opacity: 1 };
 	}
 	const fields = fieldsOf(material);
 	const type = String(material.type ?? 'Material').toLowerCase();
 	if (type === 'unlitmaterial') {
 		return {
 			lighting: 'unlit',
-			emissive: srgb(readVector(fields, 'emissiveColor', X3D_UNLIT_MATERIAL)),
+			emissive: color(readVector(fields, 'emissiveColor', X3D_UNLIT_MATERIAL)),
 			opacity: 1 - readNumber(fields, 'transparency', X3D_UNLIT_MATERIAL),
 		};
 	}
 	return {
 		lighting: chooseLighting(options),
-		color: srgb(readVector(fields, 'diffuseColor', X3D_MATERIAL)),
-		emissive: srgb(readVector(fields, 'emissiveColor', X3D_MATERIAL)),
-		specular: srgb(readVector(fields, 'specularColor', X3D_MATERIAL)),
+		color: color(readVector(fields, 'diffuseColor', X3D_MATERIAL)),
+		emissive: color(readVector(fields, 'emissiveColor', X3D_MATERIAL)),
+		specular: color(readVector(fields, 'specularColor', X3D_MATERIAL)),
 		shininess: readNumber(fields, 'shininess', X3D_MATERIAL),
 		ambientIntensity: readNumber(fields, 'ambientIntensity', X3D_MATERIAL),
 		opacity: 1 - readNumber(fields, 'transparency', X3D_MATERIAL),

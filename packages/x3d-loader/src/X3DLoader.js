@@ -7,6 +7,7 @@ import { NodeRegistry } from './core/registry.js';
 import { BuildContext, resolveAgainst } from './three/BuildContext.js';
 import { fetchResource } from './three/fetch.js';
 import { computeStats } from './three/stats.js';
+import { COLOR_MODELS } from './three/shading/color-model.js';
 
 /**
  * The loader without node handlers: register the components a scene needs
@@ -27,6 +28,12 @@ export class X3DLoaderBase extends Loader {
 		this.options = {
 			strict: false,
 			allScenes: false,
+			/**
+			 * 'x3d' (default): as X3D browsers draw (X_ITE's LINEAR_WHEN_PHYSICAL_MATERIAL):
+			 * Material, UnlitMaterial, lines and points mixed and lit in sRGB, PhysicalMaterial in
+			 * linear; 'linear': three.js's linear workflow for all. See three/shading/color-model.js.
+			 */
+			colorModel: 'x3d',
 			/** Lighting of points without PointProperties' own choice: 'unlit' (X3D), 'sphere' or 'normals'. */
 			pointLighting: undefined,
 			/** Keep CPU copies of binary buffers after upload (for raycasting). */
@@ -65,8 +72,12 @@ export class X3DLoaderBase extends Loader {
 		return this.handlers.get(typeName.toLowerCase());
 	}
 
-	/** Options: strict (warnings become errors), allScenes (every <x3d> of a page), pointLighting, keepBinaryData, onWarning. */
+	/** Options: strict (warnings become errors), allScenes (every <x3d> of a page), colorModel, pointLighting, keepBinaryData, onWarning. */
 	setOptions(options) {
+		if (options.colorModel !== undefined && !COLOR_MODELS.includes(options.colorModel))
+			throw new TypeError(
+				`THREE.X3DLoader: colorModel must be one of ${COLOR_MODELS.map((m) => `'${m}'`).join(', ')}, got ${JSON.stringify(options.colorModel)}`,
+			);
 		Object.assign(this.options, options);
 		return this;
 	}

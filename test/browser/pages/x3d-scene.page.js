@@ -6,8 +6,8 @@ import { applyViewpointAspect } from '../../../packages/x3d-loader/src/three/han
 import { playX3DAnimations } from '../../../packages/x3d-loader/src/three/animation/play.js';
 import { expose, getRenderer, readPixels } from '../../harness/page.js';
 
-async function load(text, size) {
-	const result = await new X3DLoader().parse(text, '', 'scene.x3d');
+async function load(text, size, options = {}) {
+	const result = await new X3DLoader().setOptions(options).parse(text, '', 'scene.x3d');
 	const renderer = getRenderer({ width: size, height: size });
 	renderer.setClearColor(0x000000, 1);
 	const camera = result.cameras[0];
@@ -17,8 +17,8 @@ async function load(text, size) {
 
 expose({
 	/** One frame; returns the pixels and the load's warnings. */
-	async renderStill(text, { size = 64 } = {}) {
-		const { result, renderer, camera } = await load(text, size);
+	async renderStill(text, { size = 64, options } = {}) {
+		const { result, renderer, camera } = await load(text, size, options);
 		renderer.render(result.scene, camera);
 		return { image: readPixels(renderer), warnings: result.warnings.map(String) };
 	},

@@ -81,6 +81,9 @@ void main() {
 		// The whole texture on every splat, upright: v = 1 (the image's top in
 		// three.js's flipY convention) at the splat's top.
 		vec4 texel = texture2D( map, vec2( gl_PointCoord.x, 1.0 - gl_PointCoord.y ) );
+		#ifdef USE_SRGB_WORKING_SPACE
+			texel = sRGBTransferOETF( texel ); // mixed as sRGB values, as X3D browsers do
+		#endif
 		#if POINT_COLOR_MODE == 0
 			// POINT_COLOR: RGB from the point, alpha from the texture.
 			vec4 diffuseColor = vec4( pointColor.rgb, pointColor.a * texel.a );
@@ -134,7 +137,13 @@ void main() {
 
 	#include <opaque_fragment>
 	#include <tonemapping_fragment>
-	#include <colorspace_fragment>
+	#if defined( OUTPUT_IS_WORKING_SPACE )
+		// sRGB working space on an sRGB canvas: already display values.
+	#elif defined( USE_SRGB_WORKING_SPACE )
+		gl_FragColor = linearToOutputTexel( sRGBTransferEOTF( gl_FragColor ) );
+	#else
+		#include <colorspace_fragment>
+	#endif
 	#include <fog_fragment>
 	#include <premultiplied_alpha_fragment>
 

@@ -20,6 +20,12 @@ uniform vec2 devicePointSizeRange;
 	}
 #endif
 
+#ifdef USE_LINEAR_VERTEX_COLORS
+	vec3 linearToSRGB( vec3 c ) {
+		return mix( pow( c, vec3( 0.4166666667 ) ) * 1.055 - vec3( 0.055 ), c * 12.92, vec3( lessThanEqual( c, vec3( 0.0031308 ) ) ) );
+	}
+#endif
+
 #ifdef USE_SPHERE_LIGHTING
 	flat varying vec3 vViewDirection;
 #endif
@@ -79,6 +85,9 @@ void main() {
 	#include <color_vertex>
 	#ifdef USE_SRGB_VERTEX_COLORS
 		vColor.rgb = sRGBToLinear( vColor.rgb );
+	#endif
+	#ifdef USE_LINEAR_VERTEX_COLORS
+		vColor.rgb = linearToSRGB( vColor.rgb );
 	#endif
 	#include <begin_vertex>
 	#include <project_vertex>

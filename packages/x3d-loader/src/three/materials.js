@@ -15,7 +15,8 @@ import {
 	NoColorSpace,
 	PointsMaterial,
 } from 'three';
-import { colorFromX3D } from './color.js';
+import { colorIn, materialSpace } from './shading/color-model.js';
+import { shadeAsX3D } from './shading/patch.js';
 
 /** The plain field values of a node (own and defaults), for modules that know no X3DNode. */
 export function fieldValues(node) {
@@ -64,9 +65,15 @@ async function createMaterial(appearance, part, context) {
 	else if (part.primitive === 'lines')
 		material = linesMaterial(materialNode, part, appearance, context);
 	else material = await facesMaterial(materialNode, texture, part, appearance, context);
-	if (part.vertexColors && part.colorSpace === 'srgb' && !material.isPointPropertiesMaterial) {
-		decodeSRGBVertexColors(material);
-		if (material.userData.backMaterial) decodeSRGBVertexColors(material.userData.backMaterial);
+	// The colour model's working space, vertex colours and X3D's lighting (./shading/).
+	for (const shaded of [material, material.userData.backMaterial]) {
+		if (!shaded || shaded.isPointPropertiesMaterial) continue;
+		shadeAsX3D(shaded, {
+			space: shaded.userData.colorSpace,
+			vertexColorSpace: part.colorSpace ?? 'linear',
+			lit: shaded.isMeshPhongMaterial,
+			ambientIntensity: shaded.userData.ambientIntensity,
+		});
 	}
 	if (materialNode?.def) material.name = materialNode.def;
 	material.userData.x3d = { type: materialNode?.type ?? 'default' };
@@ -81,7 +88,7 @@ async function facesMaterial(node, texture, part, appearance, context) {
 	let back = null;
 	if (type === 'TwoSidedMaterial') {
 		if (node.fields.separateBackColor)
-			back = phongMaterial(backFieldsOf(node.fields), texture, part);
+			back = phongMaterial(backFieldsOf(node.fields), texture, part, spaceOf(type, context));
 		else material.side = DoubleSide;
 	} else if (appearance?.fields.backMaterial && part.solid === false && lit) {
 		const backNode = appearance.fields.backMaterial;
@@ -109,6 +116,7 @@ async function facesMaterial(node, texture, part, appearance, context) {
 async function faceMaterialOf(node, type, texture, part, context, lit) {
 	if (node && !node.known) context.warn(node, `${node.type} is not supported; drawn unlit white`);
 	const maps = type ? await materialMaps(node, context) : {};
+	const space = spaceOf(type, context);
 	if (!type || type === 'UnlitMaterial' || !lit) {
 		const emissive =
 			type === 'UnlitMaterial'
@@ -120,9 +128,9 @@ async function faceMaterialOf(node, type, texture, part, context, lit) {
 		const material = new MeshBasicMaterial({
 			...sideAndColors(part),
 			map: maps.map ?? texture ?? null,
-			color: part.vertexColors ? 0xffffff : colorFromX3D(emissive),
+			color: part.vertexColors ? 0xffffff : colorIn(space, emissive),
 		});
-		return withTransparency(material, node?.fields.transparency ?? 0, part);
+		return withTransparency(material, node?.fields.transparency ?? 0, part, space);
 	}
 	if (type === 'PhysicalMaterial') {
 		const f = node.fields;
@@ -132,32 +140,33 @@ async function faceMaterialOf(node, type, texture, part, context, lit) {
 			...sideAndColors(part),
 			...maps,
 			map: maps.map ?? texture ?? null,
-			color: part.vertexColors ? 0xffffff : colorFromX3D(diffuseOf(node)),
-			emissive: colorFromX3D(x3dom('emissiveFactor', 'emissiveColor')),
+			color: part.vertexColors ? 0xffffff : colorIn(space, diffuseOf(node)),
+			emissive: colorIn(space, x3dom('emissiveFactor', 'emissiveColor')),
 			metalness: x3dom('metallicFactor', 'metallic'),
 			roughness: x3dom('roughnessFactor', 'roughness'),
 		});
 		applyMapStrengths(material, f);
 		const transparency = node.has('baseColorFactor') ? 1 - f.baseColorFactor[3] : f.transparency;
-		return withTransparency(material, transparency, part);
+		return withTransparency(material, transparency, part, space);
 	}
-	const material = phongMaterial(node.fields, maps.map ?? texture, part);
+	const material = phongMaterial(node.fields, maps.map ?? texture, part, space);
 	Object.assign(material, maps, { map: maps.map ?? texture ?? null });
 	applyMapStrengths(material, node.fields);
 	return material;
 }
 
-/** X3D's Phong material (Material, or the front or back of a TwoSidedMaterial) as MeshPhongMaterial. */
-function phongMaterial(f, map, part) {
+/** X3D's Phong material (Material, or the front or back of a TwoSidedMaterial) as MeshPhongMaterial, lit by X3D's equation. */
+function phongMaterial(f, map, part, space) {
 	const material = new MeshPhongMaterial({
 		...sideAndColors(part),
 		map: map ?? null,
-		color: part.vertexColors ? 0xffffff : colorFromX3D(f.diffuseColor),
-		specular: colorFromX3D(f.specularColor),
-		emissive: colorFromX3D(f.emissiveColor),
+		color: part.vertexColors ? 0xffffff : colorIn(space, f.diffuseColor),
+		specular: colorIn(space, f.specularColor),
+		emissive: colorIn(space, f.emissiveColor),
 		shininess: Math.max(0, f.shininess) * 128,
 	});
-	return withTransparency(material, f.transparency, part);
+	material.userData.ambientIntensity = f.ambientIntensity ?? 0.2;
+	return withTransparency(material, f.transparency, part, space);
 }
 
 /** TwoSidedMaterial's back* fields under the names of the front ones. */
@@ -168,6 +177,7 @@ function backFieldsOf(f) {
 		emissiveColor: f.backEmissiveColor,
 		shininess: f.backShininess,
 		transparency: f.backTransparency,
+		ambientIntensity: f.backAmbientIntensity,
 	};
 }
 
@@ -253,11 +263,12 @@ function linesMaterial(node, part, appearance, context) {
 			field: 'linewidthScaleFactor',
 		});
 	}
+	const space = spaceOf(node?.type, context);
 	const material = new LineBasicMaterial({
-		color: part.vertexColors ? 0xffffff : colorFromX3D(color),
+		color: part.vertexColors ? 0xffffff : colorIn(space, color),
 		vertexColors: Boolean(part.vertexColors),
 	});
-	return withTransparency(material, node?.fields?.transparency ?? 0, part);
+	return withTransparency(material, node?.fields?.transparency ?? 0, part, space);
 }
 
 async function pointsMaterial(appearance, materialNode, texture, part, context) {
@@ -274,6 +285,7 @@ async function pointsMaterial(appearance, materialNode, texture, part, context) 
 				vertexColors: Boolean(part.vertexColors),
 				vertexAlpha: Boolean(part.vertexAlpha),
 				vertexColorSpace: part.colorSpace ?? 'linear',
+				colorSpace: spaceOf(materialNode?.type, context),
 				normals: Boolean(part.normals),
 				lighting: part.lit === false ? 'unlit' : lighting,
 			},
@@ -281,16 +293,22 @@ async function pointsMaterial(appearance, materialNode, texture, part, context) 
 	}
 	// X3D points without normals are unlit: emissiveColor (or the Color node), 1 px.
 	const emissive = materialNode?.fields?.emissiveColor ?? [1, 1, 1];
+	const space = spaceOf(materialNode?.type, context);
 	const material = new PointsMaterial({
 		size: 1,
 		sizeAttenuation: false,
-		color: part.vertexColors ? 0xffffff : colorFromX3D(emissive),
+		color: part.vertexColors ? 0xffffff : colorIn(space, emissive),
 		vertexColors: Boolean(part.vertexColors),
 	});
-	return withTransparency(material, materialNode?.fields?.transparency ?? 0, part);
+	return withTransparency(material, materialNode?.fields?.transparency ?? 0, part, space);
 }
 
-function withTransparency(material, transparency, part) {
+/** The working space of a material of this X3D type under the loader's colour model. */
+const spaceOf = (type, context) => materialSpace(context.options.colorModel, type);
+
+/** Opacity from X3D's transparency; also records the material's working space. */
+function withTransparency(material, transparency, part, space) {
+	material.userData.colorSpace = space;
 	const opacity = 1 - Math.min(1, Math.max(0, transparency || 0));
 	material.opacity = opacity;
 	material.transparent = opacity < 1 || Boolean(part.vertexAlpha);
@@ -320,20 +338,4 @@ function transformedTexture(texture, transformNode) {
 		1,
 	);
 	return result;
-}
-
-/** Colours stored as sRGB bytes (BinaryGeometry, uploaded as they are) are decoded in the shader. */
-function decodeSRGBVertexColors(material) {
-	material.onBeforeCompile = (shader) => {
-		shader.vertexShader = shader.vertexShader
-			.replace(
-				'#include <common>',
-				'#include <common>\nvec3 x3dSRGBToLinear( vec3 c ) {\n\treturn mix( c * 0.0773993808, pow( c * 0.9478672986 + 0.0521327014, vec3( 2.4 ) ), step( vec3( 0.04045 ), c ) );\n}',
-			)
-			.replace(
-				'#include <color_vertex>',
-				'#include <color_vertex>\n#if defined( USE_COLOR ) || defined( USE_COLOR_ALPHA )\n\tvColor.rgb = x3dSRGBToLinear( vColor.rgb );\n#endif',
-			);
-	};
-	material.customProgramCacheKey = () => 'x3d-srgb-vertex-colors';
 }

@@ -83,19 +83,22 @@ const viewpoint = {
  */
 function materialProperty(material, materialType, field) {
 	const lit = 'emissive' in material;
+	// Colours in the material's working space (../shading/color-model.js): sRGB as written, or linear.
+	const toColor =
+		(material.userData.colorSpace ?? material.colorSpace) === 'srgb' ? same : toLinear;
 	switch (field) {
 		case 'diffuseColor':
 		case 'baseColor':
 			if (material.vertexColors) return null; // the Color node replaces it (X3D 4, 12.4.4)
 			if (lit || (material.isMeshBasicMaterial && materialType === 'Material'))
-				return ['color', toLinear];
+				return ['color', toColor];
 			return null;
 		case 'emissiveColor':
-			if (lit) return ['emissive', toLinear];
+			if (lit) return ['emissive', toColor];
 			if (material.isMeshBasicMaterial && materialType === 'Material') return null;
-			return material.vertexColors ? null : ['color', toLinear];
+			return material.vertexColors ? null : ['color', toColor];
 		case 'specularColor':
-			return 'specular' in material ? ['specular', toLinear] : null;
+			return 'specular' in material ? ['specular', toColor] : null;
 		case 'transparency':
 			return ['opacity', oneMinus, transparentWhenBelowOne(material)];
 		case 'shininess':

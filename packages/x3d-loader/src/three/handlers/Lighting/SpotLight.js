@@ -23,6 +23,9 @@ function build(node, context) {
 	}
 	light.angle = angle;
 	light.penumbra = spotPenumbra(angle, beamWidth);
+	// X3D's own cone, for X3D-lit materials (linear in the angle; ../../shading/).
+	light.userData.x3d.cutOffAngle = angle;
+	light.userData.x3d.beamWidth = Math.min(Math.max(beamWidth, 0), angle);
 	return light;
 }
 
