@@ -1,6 +1,7 @@
 // Compiled by `pnpm typecheck` (tsc): the loader's declarations describe the API as the README uses it.
 import { Camera, LoadingManager, PerspectiveCamera } from 'three';
 import {
+	X3DLOD,
 	X3DLoader,
 	X3DLoaderBase,
 	groupingHandlers,
@@ -35,3 +36,9 @@ const root: X3DNode = document.scenes[0].root;
 void minimal;
 void root;
 export default loadExample;
+
+// The colour model and X3D's LOD.
+new X3DLoader().setOptions({ colorModel: 'linear' });
+const lod: X3DLOD = new X3DLOD();
+const level: number = lod.levelForDistance(3);
+void level;

@@ -18,12 +18,15 @@ export type PointLighting = 'unlit' | 'sphere' | 'normals';
 export type PointShape = 'square' | 'round';
 export type PointDepth = 'flat' | 'sphere';
 export type VertexColorSpace = 'linear' | 'srgb';
+/** Where colours are mixed and lit: three.js's linear RGB, or sRGB as X3D browsers do (colour properties then hold sRGB values). */
+export type WorkingColorSpace = 'linear' | 'srgb';
 
 export declare const COLOR_MODES: readonly PointColorMode[];
 export declare const LIGHTING_MODES: readonly PointLighting[];
 export declare const SHAPES: readonly PointShape[];
 export declare const DEPTH_MODES: readonly PointDepth[];
 export declare const VERTEX_COLOR_SPACES: readonly VertexColorSpace[];
+export declare const COLOR_SPACES: readonly WorkingColorSpace[];
 
 /** X3D 4.0 PointProperties defaults (attenuation 1 0 0, sizes 1, the draft's colorMode). */
 export declare const X3D_POINT_PROPERTIES: Readonly<{
@@ -80,6 +83,8 @@ export interface PointPropertiesMaterialParameters extends Omit<
 	vertexColors?: boolean;
 	/** The `color` attribute's encoding, default 'linear' (three.js's convention). */
 	vertexColorSpace?: VertexColorSpace;
+	/** The working space, default 'linear'. */
+	colorSpace?: WorkingColorSpace;
 	/** Default 'unlit'. */
 	lighting?: PointLighting;
 	/** Default 'square'. */
@@ -128,6 +133,8 @@ export interface FromX3DOptions {
 	additiveColorMode?: boolean;
 	/** The `color` attribute's encoding, default 'linear'. */
 	vertexColorSpace?: VertexColorSpace;
+	/** The working space, default 'linear'. */
+	colorSpace?: WorkingColorSpace;
 	/** Default 'square'. */
 	shape?: PointShape;
 	/** Default 'flat'. */
@@ -172,6 +179,7 @@ export declare class PointPropertiesMaterial extends ShaderMaterial {
 	shininess: number;
 	ambientIntensity: number;
 	vertexColorSpace: VertexColorSpace;
+	colorSpace: WorkingColorSpace;
 	lighting: PointLighting;
 	shape: PointShape;
 	depth: PointDepth;

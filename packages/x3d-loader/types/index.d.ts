@@ -12,12 +12,14 @@ import {
 	FogExp2,
 	Group,
 	Light,
+	LOD,
 	Loader,
 	LoadingManager,
 	Matrix4,
 	Object3D,
 	Scene,
 	Texture,
+	Vector3,
 } from 'three';
 import type { Diagnostic, Diagnostics, NodeType, X3DDocument, X3DNode, X3DScene } from './core.js';
 
@@ -98,6 +100,12 @@ export interface X3DLoaderOptions {
 	strict: boolean;
 	/** Read every <x3d> element of a page, not only the first. */
 	allScenes: boolean;
+	/**
+	 * 'x3d' (default): colours mixed and lit as X3D browsers do (X_ITE's LINEAR_WHEN_PHYSICAL_MATERIAL):
+	 * Material, UnlitMaterial, lines and points in sRGB, PhysicalMaterial in linear RGB.
+	 * 'linear': three.js's linear workflow for every material. Material is lit by X3D's equation in both.
+	 */
+	colorModel?: 'x3d' | 'linear';
 	/** Lighting of points: 'unlit' (X3D's rule for points without normals), 'sphere' (lit splats) or 'normals'. */
 	pointLighting?: 'unlit' | 'sphere' | 'normals';
 	/** Keep CPU copies of binary buffers after upload (for raycasting, computeBoundingBox, clone). */
@@ -231,6 +239,22 @@ export function playX3DAnimations(
 ): AnimationAction[];
 
 export function computeStats(root: Object3D): X3DStats;
+
+/** X3D's LOD: a three.js LOD whose update(camera) picks the level by X3D's ranges, in local coordinates. */
+export class X3DLOD extends LOD {
+	readonly isX3DLOD: true;
+	/** X3D's center, local coordinates. */
+	center: Vector3;
+	/** X3D's range: increasing distances, local units. */
+	ranges: number[];
+	forceTransitions: boolean;
+	/** The level shown (X3D's level_changed), −1 before any. */
+	level: number;
+	setLevels(children: Object3D[], ranges: ArrayLike<number>): this;
+	levelForDistance(distance: number): number;
+	distanceTo(camera: Camera): number;
+	showLevel(level: number): void;
+}
 /** An X3D sRGB colour as a three.js Color in the linear working space. */
 export function colorFromX3D(rgb: ArrayLike<number>): Color;
 export function linearColors(colors: ArrayLike<number>, components: 3 | 4): Float32Array;
