@@ -24,6 +24,14 @@ import {
 } from './features.js';
 import { devicePointSizeRange } from './device-range.js';
 import { x3dMaterialParameters } from './x3d.js';
+import { attributeColors } from './attribute-colors.js';
+
+/**
+ * Feature modules that add properties, uniforms and defines of their own (kept
+ * apart so that each lives in one module): { uniforms(), init(material),
+ * defines(material), onBeforeRender(material, ...), copy(material, source), install(prototype) }.
+ */
+const MODULES = [attributeColors];
 
 /** Number-valued properties, each proxying the uniform of its name. */
 const NUMBER_UNIFORMS = [
@@ -73,7 +81,12 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 		super({ vertexShader, fragmentShader, fog: true, clipping: true });
 		this.isPointPropertiesMaterial = true;
 		this.type = 'PointPropertiesMaterial';
-		this.uniforms = UniformsUtils.merge([UniformsLib.lights, UniformsLib.fog, ownUniforms()]);
+		this.uniforms = UniformsUtils.merge([
+			UniformsLib.lights,
+			UniformsLib.fog,
+			ownUniforms(),
+			...MODULES.map((module) => module.uniforms()),
+		]);
 		this.clampedToDeviceRange = false;
 		this._warnedDeviceClamp = false;
 		this._features = {
@@ -88,6 +101,7 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 			colorSpace: 'linear',
 			outputSRGB: true,
 		};
+		for (const module of MODULES) module.init(this);
 		// X3D's defaults: unlit points show UnlitMaterial's white emissive colour, lit
 		// ones Material's black (diffuse 0.8, specular 0, shininess 0.2, ambient 0.2).
 		const lighting = parameters.lighting ?? 'unlit';
@@ -202,7 +216,9 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 	}
 
 	/** Feeds the per-renderer values: pixel ratio, device point-size range, viewport height. */
-	onBeforeRender(renderer) {
+	onBeforeRender(renderer, scene, camera, geometry, object) {
+		for (const module of MODULES)
+			module.onBeforeRender(this, renderer, scene, camera, geometry, object);
 		const range = devicePointSizeRange(renderer);
 		const pixelRatio = renderer.getPixelRatio();
 		this.uniforms.devicePointSizeRange.value.set(range[0], range[1]);
@@ -234,6 +250,7 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 	copy(source) {
 		super.copy(source);
 		this._features = { ...source._features };
+		for (const module of MODULES) module.copy(this, source);
 		this.clampedToDeviceRange = false;
 		this._warnedDeviceClamp = false;
 		this._updateFeatures();
@@ -264,6 +281,7 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 	// Recomputes the defines; recompiles (needsUpdate) only when they really change.
 	_updateFeatures() {
 		const defines = featureDefines(this._features);
+		for (const module of MODULES) Object.assign(defines, module.defines(this));
 		const lights = this._features.lighting !== 'unlit';
 		if (definesKey(defines) === definesKey(this.defines) && lights === this.lights) return;
 		this.defines = defines;
@@ -271,6 +289,8 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 		this.needsUpdate = true;
 	}
 }
+
+for (const module of MODULES) module.install(PointPropertiesMaterial.prototype);
 
 for (const uniform of NUMBER_UNIFORMS) {
 	Object.defineProperty(PointPropertiesMaterial.prototype, uniform, {

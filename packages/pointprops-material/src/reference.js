@@ -309,3 +309,61 @@ function normalizeOr(v, fallback) {
 	const length = Math.hypot(v[0], v[1], v[2]);
 	return length > 1e-19 && Number.isFinite(length) ? normalize(v) : fallback;
 }
+
+// Attribute colours (attribute-colors.js, shaders/attribute_colors.glsl.js).
+// Colours of palettes and gradients are sRGB in [0, 1]; the point colour is their
+// linear decode. The oracle of the attribute-colour browser tests.
+
+/**
+ * A gradient's sRGB colour at t: piecewise linear between stops [[t, [r, g, b]], …]
+ * (ascending), constant before the first and after the last.
+ */
+export function gradientColor(stops, t) {
+	if (t <= stops[0][0]) return [...stops[0][1]];
+	for (let i = 1; i < stops.length; i++) {
+		const [a, ca] = stops[i - 1];
+		const [b, cb] = stops[i];
+		if (t <= b) {
+			const f = b > a ? (t - a) / (b - a) : 1;
+			return ca.map((c, k) => c + (cb[k] - c) * f);
+		}
+	}
+	return [...stops[stops.length - 1][1]];
+}
+
+/**
+ * Where a value falls on a gradient: clamp((value − min) / (max − min), 0, 1)^gamma.
+ * max < min reverses the gradient; max = min is a step at min.
+ */
+export function scalarPosition(value, [min, max], gamma = 1) {
+	const span = max - min;
+	const t = Math.min(Math.max((value - min) * (span !== 0 ? 1 / span : 1e30), 0), 1);
+	return gamma === 1 ? t : Math.pow(t, Math.max(gamma, 1e-3));
+}
+
+/** Elevation: the world position (float64) along the world axis. */
+export function elevation(worldPosition, axis = [0, 1, 0]) {
+	return worldPosition[0] * axis[0] + worldPosition[1] * axis[1] + worldPosition[2] * axis[2];
+}
+
+/**
+ * The linear colour a point gets from an attribute: `srgb` (palette entry or
+ * gradient colour, sRGB 0–1) decoded, blended with the point's own linear colour by `weight`.
+ */
+export function attributeColor(srgb, pointColor = [0, 0, 0], weight = 1) {
+	return srgb.map((c, k) => pointColor[k] + (srgbToLinear(c) - pointColor[k]) * weight);
+}
+
+/** True when a point at a world position survives clipping planes (three's Plane: normal, constant). */
+export function keptByClipping(worldPosition, planes, mode = 'inside') {
+	if (planes.length === 0) return true;
+	const inside = planes.every(
+		({ normal, constant }) =>
+			normal[0] * worldPosition[0] +
+				normal[1] * worldPosition[1] +
+				normal[2] * worldPosition[2] +
+				constant >=
+			0,
+	);
+	return mode === 'inside' ? inside : !inside;
+}

@@ -148,3 +148,29 @@ export declare function splatEyeRadius(
 	projection: ArrayLike<number>,
 	viewportHeight: number,
 ): number;
+
+/** A gradient's sRGB colour at t: piecewise linear between ascending stops [[t, [r, g, b]], …]. */
+export declare function gradientColor(stops: Array<[number, Vec3]>, t: number): Vec3;
+/** clamp((value − min) / (max − min), 0, 1)^gamma. */
+export declare function scalarPosition(
+	value: number,
+	range: [number, number],
+	gamma?: number,
+): number;
+/** The world position along the world elevation axis (default +Y). */
+export declare function elevation(
+	worldPosition: ArrayLike<number>,
+	axis?: ArrayLike<number>,
+): number;
+/** An sRGB attribute colour decoded and blended with the linear point colour. */
+export declare function attributeColor(
+	srgb: number[],
+	pointColor?: number[],
+	weight?: number,
+): Vec3;
+/** Whether a world point survives clipping planes (positive side kept in 'inside' mode). */
+export declare function keptByClipping(
+	worldPosition: ArrayLike<number>,
+	planes: Array<{ normal: ArrayLike<number>; constant: number }>,
+	mode?: 'inside' | 'outside',
+): boolean;

@@ -1,6 +1,8 @@
 // Fragment stage: round splats, the sprite texture and colour mode, sphere
 // lighting, sphere depth. Each is compiled in only when its define is set.
 import lighting from './pointprops_lighting.glsl.js';
+import * as attributeColors from './attribute_colors.glsl.js';
+import * as picking from './picking.glsl.js';
 
 export default /* glsl */ `
 #if defined( USE_SPHERE_LIGHTING ) || defined( USE_NORMAL_LIGHTING )
@@ -54,6 +56,8 @@ uniform float opacity;
 #include <fog_pars_fragment>
 #include <logdepthbuf_pars_fragment>
 #include <clipping_planes_pars_fragment>
+${attributeColors.fragmentPars}
+${picking.fragmentPars}
 
 void main() {
 
@@ -76,6 +80,7 @@ void main() {
 	#else
 		vec4 pointColor = vec4( POINT_COLOR_UNIFORM, opacity );
 	#endif
+	${attributeColors.fragmentMain}
 
 	#ifdef USE_POINT_MAP
 		// The whole texture on every splat, upright: v = 1 (the image's top in
@@ -146,6 +151,7 @@ void main() {
 	#endif
 	#include <fog_fragment>
 	#include <premultiplied_alpha_fragment>
+	${picking.fragmentMain}
 
 }
 `;

@@ -3,6 +3,9 @@
 // lighting is exact for points and saves the per-fragment work).
 import common from './pointprops_common.glsl.js';
 import lighting from './pointprops_lighting.glsl.js';
+import * as attributeColors from './attribute_colors.glsl.js';
+import * as clipping from './clipping.glsl.js';
+import * as picking from './picking.glsl.js';
 
 export default /* glsl */ `
 ${common}
@@ -14,7 +17,7 @@ uniform vec3 attenuation;
 uniform float pixelRatio;
 uniform vec2 devicePointSizeRange;
 
-#ifdef USE_SRGB_VERTEX_COLORS
+#if defined( USE_SRGB_VERTEX_COLORS ) || defined( USE_ATTRIBUTE_COLOR )
 	vec3 sRGBToLinear( vec3 c ) {
 		return mix( pow( c * 0.9478672986 + vec3( 0.0521327014 ), vec3( 2.4 ) ), c * 0.0773993808, vec3( lessThanEqual( c, vec3( 0.04045 ) ) ) );
 	}
@@ -54,6 +57,9 @@ uniform vec2 devicePointSizeRange;
 #include <fog_pars_vertex>
 #include <logdepthbuf_pars_vertex>
 #include <clipping_planes_pars_vertex>
+${attributeColors.vertexPars}
+${clipping.vertexPars}
+${picking.vertexPars}
 
 // Non-finite positions (NaN, ±Inf, or huge ones that overflow) make every clip
 // coordinate suspect; test the bits, which fast-math cannot fold away like isnan().
@@ -98,6 +104,9 @@ void main() {
 		gl_PointSize = devicePointSizeRange.x;
 		return;
 	}
+	${clipping.vertexMain}
+	${attributeColors.vertexMain}
+	${picking.vertexMain}
 
 	float distanceToEye = min( length( mvPosition.xyz ), MAX_DISTANCE );
 	// GLES leaves sizes <= 0 undefined: clamp to the device's range ourselves.
