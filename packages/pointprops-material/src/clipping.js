@@ -7,7 +7,8 @@
 //
 // mode 'inside' keeps what lies inside every box and on the positive side of every
 // plane (three's default: a plane clips its negative side); 'outside' removes
-// exactly that region and keeps the rest (three's clipIntersection). Several boxes
+// exactly that region and keeps the rest (the planes negated, with three's
+// clipIntersection: clipped where on the negative side of all). Several boxes
 // intersect: the union of boxes is not expressible with three's planes.
 import { Matrix4, Plane, Vector3 } from 'three';
 
@@ -37,6 +38,8 @@ export class PointCloudClipping {
 	constructor({ mode = 'inside' } = {}) {
 		/** The planes every clipped material shares (three reads them each frame). */
 		this.planes = [];
+		/** The region's planes, normals inward (what 'inside' keeps). */
+		this.regionPlanes = [];
 		this.boxes = [];
 		this.userPlanes = [];
 		this._mode = 'inside';
@@ -54,6 +57,7 @@ export class PointCloudClipping {
 			);
 		this._mode = value;
 		for (const material of this._materials) material.clipIntersection = value === 'outside';
+		this._rebuild();
 	}
 
 	/** Adds a box: a Box3 in the frame `matrix` places in the world (rotation, georeferenced offset). */
@@ -79,8 +83,8 @@ export class PointCloudClipping {
 
 	/** Whether a world point (float64) survives the clipping, as the shaders decide. */
 	keeps(point) {
-		if (this.planes.length === 0) return true;
-		const inside = this.planes.every((plane) => plane.distanceToPoint(point) >= 0);
+		if (this.regionPlanes.length === 0) return true;
+		const inside = this.regionPlanes.every((plane) => plane.distanceToPoint(point) >= 0);
 		return this._mode === 'inside' ? inside : !inside;
 	}
 
@@ -110,9 +114,13 @@ export class PointCloudClipping {
 	}
 
 	_rebuild() {
+		this.regionPlanes = [
+			...this.boxes.flatMap(({ box, matrix }) => boxPlanes(box, matrix)),
+			...this.userPlanes,
+		];
 		// In place: the materials hold this array; three compares its length each frame.
 		this.planes.length = 0;
-		for (const { box, matrix } of this.boxes) this.planes.push(...boxPlanes(box, matrix));
-		this.planes.push(...this.userPlanes);
+		for (const plane of this.regionPlanes)
+			this.planes.push(this._mode === 'outside' ? plane.clone().negate() : plane);
 	}
 }
