@@ -64,3 +64,57 @@ export const referenceColor = fragmentColor(
 	[0.5, 0.5],
 );
 export const pointChecks = [lighting, clamped];
+
+// Point-cloud tools.
+import {
+	ClassificationPalette,
+	EDLPass,
+	EyeDomeLighting,
+	PointCloudClipping,
+	PointPicker,
+	type PickResult,
+} from '@pointprops/pointprops-material';
+import { Box3, PerspectiveCamera, Scene, Vector3, WebGLRenderer } from 'three';
+import {
+	gradientColor,
+	keptByClipping,
+	scalarPosition,
+} from '@pointprops/pointprops-material/reference';
+
+const palette = new ClassificationPalette().setVisible(7, false).setColor(2, 0xaa5500);
+const colored = new PointPropertiesMaterial({
+	colorBy: 'elevation',
+	elevationRange: [400, 500],
+	elevationAxis: [0, 0, 1],
+	gradient: [
+		[0, 0x0000ff],
+		[1, 'red'],
+	],
+	attributeColorWeight: 0.5,
+	classificationPalette: palette,
+});
+colored.colorBy = 'intensity';
+colored.intensityRange = [0, 4096];
+colored.intensityGamma = 0.5;
+colored.gradient = 'turbo';
+const rangeMax: number = colored.elevationRange.y;
+declare const renderer: WebGLRenderer;
+const scene = new Scene();
+const camera = new PerspectiveCamera();
+const clipping = new PointCloudClipping({ mode: 'outside' })
+	.addBox(new Box3(new Vector3(0, 0, 0), new Vector3(1, 1, 1)))
+	.apply(scene, renderer);
+const kept: boolean = clipping.keeps(new Vector3());
+const hit: PickResult | null = new PointPicker(renderer, { radius: 3 }).pick(scene, camera, 10, 10);
+const hitX: number | undefined = hit?.position.x;
+const edl = new EyeDomeLighting(renderer, { strength: 1, radius: 1.4 });
+edl.render(scene, camera);
+export const pass = new EDLPass(scene, camera, { strength: 0.5 });
+export const toolValues = [
+	rangeMax,
+	kept,
+	hitX,
+	gradientColor([[0, [0, 0, 0]]], 0.5),
+	scalarPosition(1, [0, 2]),
+	keptByClipping([0, 0, 0], []),
+];

@@ -210,3 +210,11 @@ export declare class PointPropertiesMaterial extends ShaderMaterial {
 		listener: EventListener<MaterialEventMap[T], T, this>,
 	): void;
 }
+
+// Point-cloud tools (types/tools.d.ts): attribute-colour options and properties of the material.
+import type { AttributeColorParameters, AttributeColorProperties } from './tools';
+export * from './tools';
+// eslint-disable-next-line @typescript-eslint/no-empty-object-type
+export interface PointPropertiesMaterialParameters extends AttributeColorParameters {}
+// eslint-disable-next-line @typescript-eslint/no-empty-object-type
+export interface PointPropertiesMaterial extends AttributeColorProperties {}
