@@ -6,6 +6,7 @@
 //
 //   node packages/pointprops-material/bench/material-bench.js [--points 200000] [--frames 20] [--size 4] [--width 256] [--height 256]
 //     [--only 'round,sphere depth']  (a comma-separated subset; the two baselines always run)
+// The eye-dome lighting target: --points 1000000 --width 1280 --height 720 --only 'EDL,pick (after the frame)'
 import { parseArgs } from 'node:util';
 // The workspace's browser harness (test/harness); this script is not published.
 import { openHarness } from '../../../test/harness/index.js';
@@ -75,6 +76,18 @@ try {
 	if (one !== undefined && four !== undefined) {
 		console.log(
 			`per extra directional light (sphere lighting, 1 → 4): ${signed((four - one) / 3)}`,
+		);
+	}
+	const edl = medians.get('EDL');
+	if (edl !== undefined) {
+		console.log(
+			`EDL / all features off: ${(edl / off).toFixed(3)}× (target ≤ 1.3× at 1280×720 on 1 M points)`,
+		);
+	}
+	const pick = medians.get('pick (after the frame)');
+	if (pick !== undefined) {
+		console.log(
+			`pick / frame (all features off): ${(pick / off).toFixed(3)} (a pick answers within one frame when < 1)`,
 		);
 	}
 	if (harness.errors.length) console.log(`page errors:\n${harness.errors.join('\n')}`);

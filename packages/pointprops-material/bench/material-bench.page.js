@@ -2,7 +2,12 @@
 // scene per configuration; frames are timed render + 1×1 readPixels (which
 // waits for the GPU, docs/design.md §5), interleaved across configurations.
 import * as THREE from 'three';
-import { PointPropertiesMaterial } from '../src/index.js';
+import {
+	EyeDomeLighting,
+	PointCloudClipping,
+	PointPicker,
+	PointPropertiesMaterial,
+} from '../src/index.js';
 import { expose, getRenderer } from '../../../test/harness/page.js';
 
 /** A deterministic cloud in the box [-1, 1]³ with colours and unit normals. */
@@ -12,6 +17,13 @@ function cloudGeometry(count) {
 	const positions = new Float32Array(count * 3);
 	const colors = new Float32Array(count * 3);
 	const normals = new Float32Array(count * 3);
+	// Survey attributes as x3d-pack writes them (non-normalized integers).
+	const classification = new Uint8Array(count);
+	const intensity = new Uint16Array(count);
+	for (let i = 0; i < count; i++) {
+		classification[i] = Math.floor((random() * 0.5 + 0.5) * 19);
+		intensity[i] = Math.floor((random() * 0.5 + 0.5) * 65535);
+	}
 	for (let i = 0; i < count * 3; i += 3) {
 		positions.set([random(), random(), random()], i);
 		colors.set([random() * 0.5 + 0.5, random() * 0.5 + 0.5, random() * 0.5 + 0.5], i);
@@ -22,6 +34,8 @@ function cloudGeometry(count) {
 	geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
 	geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
 	geometry.setAttribute('normal', new THREE.BufferAttribute(normals, 3));
+	geometry.setAttribute('classification', new THREE.BufferAttribute(classification, 1));
+	geometry.setAttribute('intensity', new THREE.BufferAttribute(intensity, 1));
 	geometry.computeBoundingSphere();
 	return geometry;
 }
@@ -67,6 +81,46 @@ function configurations(size) {
 		{ name: 'sphere lighting, 4 lights', material: new PointPropertiesMaterial(lit()), lights: 4 },
 		{ name: 'normal lighting, 1 light', material: points({ lighting: 'normals' }), lights: 1 },
 		{ name: 'sphere depth', material: points({ shape: 'round', depth: 'sphere' }) },
+		{ name: 'classification colours', material: points({ colorBy: 'classification' }) },
+		{
+			name: 'classification, 3 classes hidden',
+			material: hidden(points({ colorBy: 'classification' }), [2, 5, 9]),
+		},
+		{
+			name: 'intensity, gamma 0.5',
+			material: points({ colorBy: 'intensity', intensityGamma: 0.5 }),
+		},
+		{
+			name: 'elevation, viridis',
+			material: points({ colorBy: 'elevation', elevationRange: [-1, 1] }),
+		},
+		{
+			name: 'attribute, user stops (uneven)',
+			material: points({
+				colorBy: 'attribute',
+				colorAttribute: 'intensity',
+				attributeRange: [0, 65535],
+				gradient: [
+					[0, 0x0000ff],
+					[0.2, 0x00ff00],
+					[0.7, 0xffff00],
+					[1, 0xff0000],
+				],
+			}),
+		},
+		{
+			name: 'vertex colours + elevation, blend 0.5',
+			material: points({ vertexColors: true, colorBy: 'elevation', attributeColorWeight: 0.5 }),
+		},
+		{ name: 'clipping box (6 planes)', material: points({}), clip: 'inside' },
+		{ name: 'clipping box, outside', material: points({}), clip: 'outside' },
+		{ name: 'EDL', material: points({}), edl: true },
+		{
+			name: 'EDL, round + sphere depth',
+			material: points({ shape: 'round', depth: 'sphere' }),
+			edl: true,
+		},
+		{ name: 'pick (after the frame)', material: points({}), pick: true },
 		{
 			name: 'thesis: round + texture + sphere, 1 light',
 			material: new PointPropertiesMaterial(lit({ shape: 'round', map: spriteTexture() })),
@@ -75,10 +129,23 @@ function configurations(size) {
 	];
 }
 
-function buildScene(geometry, { material, lights = 0 }) {
+function hidden(material, classes) {
+	for (const c of classes) material.classificationPalette.setVisible(c, false);
+	return material;
+}
+
+function buildScene(geometry, { material, lights = 0, clip }) {
 	const scene = new THREE.Scene();
 	scene.add(new THREE.Points(geometry, material));
 	scene.add(new THREE.AmbientLight(0xffffff, 0.2));
+	if (clip) {
+		// A box holding about half the cloud.
+		const box = new THREE.Box3(
+			new THREE.Vector3(-0.8, -0.8, -0.8),
+			new THREE.Vector3(0.8, 0.8, 0.8),
+		);
+		new PointCloudClipping({ mode: clip }).addBox(box).apply(scene);
+	}
 	for (let i = 0; i < lights; i++) {
 		const light = new THREE.DirectionalLight(0xffffff, 1 / lights);
 		light.position.set(Math.cos(i), Math.sin(i), 1);
@@ -90,6 +157,9 @@ function buildScene(geometry, { material, lights = 0 }) {
 function run({ points, frames, size, width, height, only }) {
 	const renderer = getRenderer({ width, height });
 	renderer.setClearColor(0x000000, 1);
+	renderer.localClippingEnabled = true;
+	const edl = new EyeDomeLighting(renderer);
+	const picker = new PointPicker(renderer);
 	const gl = renderer.getContext();
 	const pixel = new Uint8Array(4);
 	const geometry = cloudGeometry(points);
@@ -103,9 +173,14 @@ function run({ points, frames, size, width, height, only }) {
 
 	const frame = (setup) => {
 		const start = performance.now();
-		renderer.render(setup.scene, camera);
+		if (setup.edl) edl.render(setup.scene, camera);
+		else renderer.render(setup.scene, camera);
 		gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-		return performance.now() - start;
+		if (!setup.pick) return performance.now() - start;
+		// The pick alone: an id pass around the canvas centre and its read-back.
+		const pickStart = performance.now();
+		picker.pick(setup.scene, camera, width / 2, height / 2);
+		return performance.now() - pickStart;
 	};
 	// The thesis's path: along the bounding box's diagonal, from outside to the far corner.
 	for (let i = 0; i < frames; i++) {
