@@ -59,27 +59,30 @@ async function render(description) {
 	return new Pixels(image);
 }
 
-/** The formula: exp(−Σ_nearer (log2 d − log2 d_n) / 8 · 300 · strength), on linear white. */
-const shaded = (nearer, ratio) =>
-	encodeSRGB8(Array(3).fill(Math.exp((-nearer * Math.log2(ratio) * 300 * STRENGTH) / 8)));
+/** The formula: exp(−Σ_nearer (log2 d − log2 d_n) / N · 300 · strength), on linear white. */
+const shaded = (nearer, ratio, neighbours) =>
+	encodeSRGB8(Array(3).fill(Math.exp((-nearer * Math.log2(ratio) * 300 * STRENGTH) / neighbours)));
+// Beside a straight edge, the nearer neighbours: the one across it (4), and its two diagonals (8).
+const ACROSS = { 4: 1, 8: 3 };
 
 describe('eye-dome lighting', () => {
-	it('darkens the far side of a depth edge by the formula, and nothing else', async () => {
-		const plain = await render(scene({}));
-		const lit = await render(scene({ edl: { strength: STRENGTH, radius: 1 } }));
-		for (let y = 4; y < SIZE - 4; y++) {
-			// x = 32: the far layer's first column, with 3 of 8 neighbours (left, up-left, down-left) twice as near.
-			expect(lit.at(32, y).slice(0, 3)).toEqual(shaded(3, 8 / 4));
-			for (const x of [4, 20, 31, 33, 40, 60]) expect(lit.at(x, y)).toEqual(plain.at(x, y));
-		}
-		expect(shaded(3, 2)[0]).toBeLessThan(230); // a visible edge
-	});
+	for (const neighbours of [4, 8])
+		it(`darkens the far side of a depth edge by the formula, and nothing else (${neighbours} neighbours)`, async () => {
+			const plain = await render(scene({}));
+			const lit = await render(scene({ edl: { strength: STRENGTH, radius: 1, neighbours } }));
+			for (let y = 4; y < SIZE - 4; y++) {
+				// x = 32: the far layer's first column; its neighbours across the edge are twice as near.
+				expect(lit.at(32, y).slice(0, 3)).toEqual(shaded(ACROSS[neighbours], 8 / 4, neighbours));
+				for (const x of [4, 20, 31, 33, 40, 60]) expect(lit.at(x, y)).toEqual(plain.at(x, y));
+			}
+			expect(shaded(ACROSS[neighbours], 2, neighbours)[0]).toBeLessThan(236); // a visible edge
+		});
 
 	it('never draws over a nearer mesh; the points behind its edge darken', async () => {
 		const mesh = { width: 32, height: 32, position: [48, -48, -2], color: 0xff0000 };
 		const plain = await render(scene({ meshes: [mesh], near: false }));
 		const lit = await render(
-			scene({ meshes: [mesh], near: false, edl: { strength: STRENGTH, radius: 1 } }),
+			scene({ meshes: [mesh], near: false, edl: { strength: STRENGTH, radius: 1, neighbours: 8 } }),
 		);
 		let meshPixels = 0;
 		for (const { x, y, rgba } of plain.where(([r, g, b]) => r === 255 && g === 0 && b === 0)) {
@@ -88,7 +91,7 @@ describe('eye-dome lighting', () => {
 		}
 		expect(meshPixels).toBe(32 * 32);
 		// The point just left of the mesh's left edge: 3 neighbours 4× nearer (log2 = 2).
-		expect(lit.at(31, 48).slice(0, 3)).toEqual(shaded(3, 8 / 2));
+		expect(lit.at(31, 48).slice(0, 3)).toEqual(shaded(3, 8 / 2, 8));
 	});
 
 	it('shades sphere-depth splats as balls (rim darker than centre), flat ones not at all', async () => {

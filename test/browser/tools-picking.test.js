@@ -174,8 +174,21 @@ describe('picked attributes', () => {
 					intensity: { type: 'Uint16', values: [0, 1234, 40000, 65535] },
 					classification: { type: 'Uint8', values: [2, 6, 9, 255] },
 					gpsTime: { type: 'Float32', values: [1.5, 2.25, 1e6, -3] },
+					// Raw sRGB bytes, as BinaryGeometry uploads them.
+					color: {
+						type: 'Uint8',
+						values: [255, 0, 0, 0, 255, 0, 0, 0, 255, 51, 102, 153],
+						itemSize: 3,
+						normalized: true,
+					},
 				},
-				material: { pointSizeScaleFactor: 6, pointSizeMinValue: 6, pointSizeMaxValue: 6 },
+				material: {
+					pointSizeScaleFactor: 6,
+					pointSizeMinValue: 6,
+					pointSizeMaxValue: 6,
+					vertexColors: true,
+					vertexColorSpace: 'srgb',
+				},
 				releaseArrays,
 			},
 		],
@@ -193,6 +206,8 @@ describe('picked attributes', () => {
 			expect(hits.map((h) => h.attributes.intensity)).toEqual([0, 1234, 40000, 65535]);
 			expect(hits.map((h) => h.attributes.classification)).toEqual([2, 6, 9, 255]);
 			expect(hits.map((h) => h.attributes.gpsTime)).toEqual([1.5, 2.25, 1e6, -3]);
+			// Normalized colours as getX gives them (float32 from the GPU).
+			hits[3].attributes.color.forEach((c, k) => expect(c).toBeCloseTo([51, 102, 153][k] / 255, 6));
 			expect(hits.map((h) => h.position)).toEqual([
 				[8, 8, 0],
 				[24, 8, 0],

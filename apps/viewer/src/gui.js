@@ -4,6 +4,7 @@ import GUI from 'lil-gui';
 import { Color } from 'three';
 import { addLightControls } from './light-controls.js';
 import { addPointControls, pointMaterials } from './point-controls.js';
+import { PointTools } from './tools/point-tools.js';
 
 export class ViewerGUI {
 	/**
@@ -19,6 +20,9 @@ export class ViewerGUI {
 		this.sampleMenu = this.gui.add(this.file, 'sample', options).name('sample').onChange(onSample);
 		/** @type {import('lil-gui').GUI[]} */
 		this.sceneFolders = [];
+		/** Attribute colours, clipping, eye-dome lighting, measuring and the legend. */
+		this.tools = new PointTools(view);
+		view.tools = this.tools;
 	}
 
 	/** Rebuilds the folders for the scene now shown; `sampleURL` names the sample it is, if one. */
@@ -32,6 +36,7 @@ export class ViewerGUI {
 			this.#addViewFolder(),
 			...addPointControls(this.gui, materials, view.bounds.radius),
 			addLightControls(this.gui, view),
+			...this.tools.showScene(this.gui, [...materials.keys()]),
 		];
 	}
 

@@ -46,6 +46,8 @@ export class SceneView {
 
 		/** @type {import('@pointprops/x3d-loader').X3DResult | null} */
 		this.result = null;
+		/** @type {import('./tools/point-tools.js').PointTools | null} draws instead of renderer.render when set */
+		this.tools = null;
 		/** @type {import('three').Camera | null} the bound X3D Viewpoint, or null when framing all */
 		this.viewpoint = null;
 		this.headlight = null;
@@ -128,10 +130,11 @@ export class SceneView {
 		applyViewpointAspect(this.camera, width / height);
 	}
 
-	/** Renders now (the animation loop also does, every frame). */
+	/** Renders now (the animation loop also does, every frame); through `tools` (EDL, labels) when set. */
 	render() {
 		this.#fitClippingPlanes();
-		this.renderer.render(this.scene, this.camera);
+		if (this.tools) this.tools.render(this.scene, this.camera);
+		else this.renderer.render(this.scene, this.camera);
 	}
 
 	frame(time) {

@@ -114,11 +114,12 @@ function configurations(size) {
 		},
 		{ name: 'clipping box (6 planes)', material: points({}), clip: 'inside' },
 		{ name: 'clipping box, outside', material: points({}), clip: 'outside' },
-		{ name: 'EDL', material: points({}), edl: true },
+		{ name: 'EDL', material: points({}), edl: 4 },
+		{ name: 'EDL 8 neighbours', material: points({}), edl: 8 },
 		{
-			name: 'EDL, round + sphere depth',
+			name: 'EDL round + sphere depth',
 			material: points({ shape: 'round', depth: 'sphere' }),
-			edl: true,
+			edl: 4,
 		},
 		{ name: 'pick (after the frame)', material: points({}), pick: true },
 		{
@@ -158,7 +159,10 @@ function run({ points, frames, size, width, height, only }) {
 	const renderer = getRenderer({ width, height });
 	renderer.setClearColor(0x000000, 1);
 	renderer.localClippingEnabled = true;
-	const edl = new EyeDomeLighting(renderer);
+	const edls = {
+		4: new EyeDomeLighting(renderer),
+		8: new EyeDomeLighting(renderer, { neighbours: 8 }),
+	};
 	const picker = new PointPicker(renderer);
 	const gl = renderer.getContext();
 	const pixel = new Uint8Array(4);
@@ -173,7 +177,7 @@ function run({ points, frames, size, width, height, only }) {
 
 	const frame = (setup) => {
 		const start = performance.now();
-		if (setup.edl) edl.render(setup.scene, camera);
+		if (setup.edl) edls[setup.edl].render(setup.scene, camera);
 		else renderer.render(setup.scene, camera);
 		gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
 		if (!setup.pick) return performance.now() - start;

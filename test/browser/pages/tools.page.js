@@ -96,7 +96,7 @@ function applyClipping(scene, renderer, spec) {
 	return clipping;
 }
 
-let edl = null;
+const edls = new Map(); // by neighbour count
 const warnings = [];
 const consoleWarn = console.warn.bind(console);
 console.warn = (...args) => {
@@ -115,7 +115,9 @@ function prepare(description) {
 
 function draw(renderer, scene, camera, edlOptions) {
 	if (edlOptions) {
-		edl ??= new EyeDomeLighting(renderer);
+		const neighbours = edlOptions.neighbours ?? 4;
+		if (!edls.has(neighbours)) edls.set(neighbours, new EyeDomeLighting(renderer, { neighbours }));
+		const edl = edls.get(neighbours);
 		edl.strength = edlOptions.strength ?? 1;
 		edl.radius = edlOptions.radius ?? 1.4;
 		edl.render(scene, camera);

@@ -5,11 +5,12 @@
 import {
 	DepthTexture,
 	FloatType,
-	HalfFloatType,
 	NearestFilter,
 	NoBlending,
 	RGBAFormat,
+	SRGBColorSpace,
 	ShaderMaterial,
+	UnsignedByteType,
 	Vector2,
 	WebGLRenderTarget,
 } from 'three';
@@ -21,15 +22,20 @@ const _size = /*@__PURE__*/ new Vector2();
 export class EyeDomeLighting {
 	/**
 	 * @param {import('three').WebGLRenderer} renderer
-	 * @param {{ strength?: number, radius?: number, samples?: number }} [options]
+	 * @param {{ strength?: number, radius?: number, neighbours?: 4 | 8, samples?: number }} [options]
 	 *   strength: how dark edges get (1: Potree's default look); radius: neighbour distance in device pixels;
-	 *   samples: MSAA samples of the scene target (0: none)
+	 *   neighbours: 4 (the axes, the faster) or 8 (also the diagonals); samples: MSAA samples of the scene target (0: none)
 	 */
-	constructor(renderer, { strength = 1, radius = 1.4, samples = 0 } = {}) {
+	constructor(renderer, { strength = 1, radius = 1.4, neighbours = 4, samples = 0 } = {}) {
+		if (neighbours !== 4 && neighbours !== 8)
+			throw new RangeError(`EyeDomeLighting: neighbours must be 4 or 8, got ${neighbours}`);
 		this.renderer = renderer;
 		this.enabled = true;
 		this.target = new WebGLRenderTarget(1, 1, {
-			type: HalfFloatType, // linear colour, as three's EffectComposer keeps it
+			// 8-bit sRGB: the GPU decodes on read, so dark tones keep their precision at a
+			// quarter of a float target's bandwidth (SwiftShader pays for every byte).
+			type: UnsignedByteType,
+			colorSpace: SRGBColorSpace,
 			format: RGBAFormat,
 			samples,
 			depthTexture: new DepthTexture(1, 1, FloatType),
@@ -47,6 +53,7 @@ export class EyeDomeLighting {
 				cameraNear: { value: 0.1 },
 				cameraFar: { value: 1000 },
 			},
+			defines: { EDL_NEIGHBOURS: String(neighbours) },
 			vertexShader,
 			fragmentShader,
 			blending: NoBlending,

@@ -44,23 +44,28 @@ float eyeDepth( vec2 uv ) {
 	#endif
 }
 
-const vec2 NEIGHBOURS[ 8 ] = vec2[ 8 ](
-	vec2( 1.0, 0.0 ), vec2( 0.70710678, 0.70710678 ), vec2( 0.0, 1.0 ), vec2( - 0.70710678, 0.70710678 ),
-	vec2( - 1.0, 0.0 ), vec2( - 0.70710678, - 0.70710678 ), vec2( 0.0, - 1.0 ), vec2( 0.70710678, - 0.70710678 )
-);
+// EDL_NEIGHBOURS 4: the axes; 8: the axes and the diagonals.
+#if EDL_NEIGHBOURS == 4
+	const vec2 NEIGHBOURS[ 4 ] = vec2[ 4 ]( vec2( 1.0, 0.0 ), vec2( 0.0, 1.0 ), vec2( - 1.0, 0.0 ), vec2( 0.0, - 1.0 ) );
+#else
+	const vec2 NEIGHBOURS[ 8 ] = vec2[ 8 ](
+		vec2( 1.0, 0.0 ), vec2( 0.70710678, 0.70710678 ), vec2( 0.0, 1.0 ), vec2( - 0.70710678, 0.70710678 ),
+		vec2( - 1.0, 0.0 ), vec2( - 0.70710678, - 0.70710678 ), vec2( 0.0, - 1.0 ), vec2( 0.70710678, - 0.70710678 )
+	);
+#endif
 
 void main() {
 	vec4 color = texture2D( tColor, vUv );
 	float depth = eyeDepth( vUv );
-	float logDepth = depth > 0.0 ? log2( depth ) : 0.0;
 	float response = 0.0;
-	for ( int i = 0; i < 8; i ++ ) {
+	for ( int i = 0; i < EDL_NEIGHBOURS; i ++ ) {
 		float neighbour = eyeDepth( vUv + NEIGHBOURS[ i ] * radius * texelSize );
 		if ( neighbour == 0.0 ) continue;
-		// Only nearer neighbours darken; a background pixel beside geometry goes dark.
-		response += depth > 0.0 ? max( 0.0, logDepth - log2( neighbour ) ) : 100.0;
+		// Only nearer neighbours darken (log2 d − log2 n = log2( d / n ) > 0); a background
+		// pixel beside geometry goes dark.
+		response += depth > 0.0 ? max( 0.0, log2( depth / neighbour ) ) : 100.0;
 	}
-	float shade = exp( - response / 8.0 * 300.0 * strength );
+	float shade = exp( - response / float( EDL_NEIGHBOURS ) * 300.0 * strength );
 	gl_FragColor = vec4( color.rgb * shade, color.a );
 	#include <tonemapping_fragment>
 	#include <colorspace_fragment>

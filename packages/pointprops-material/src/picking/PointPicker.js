@@ -261,6 +261,11 @@ function syncPointMaterial(pick, source) {
 		pick.userData.definesKey = key;
 		pick.needsUpdate = true;
 	}
+	// Material properties (not defines) that three turns into defines: USE_COLOR, …
+	if (pick.vertexColors !== source.vertexColors) {
+		pick.vertexColors = source.vertexColors;
+		pick.needsUpdate = true;
+	}
 	pick.fog = source.fog;
 	pick.clippingPlanes = source.clippingPlanes;
 	pick.clipIntersection = source.clipIntersection;
@@ -271,9 +276,16 @@ function syncPointMaterial(pick, source) {
 	pick.transparent = false;
 }
 
-/** The hit pixel nearest the cursor (window coordinates, y down), nearer depth on ties. */
+/**
+ * The hit pixel nearest the cursor (window coordinates, y down), nearer depth on
+ * ties; but where that is a mesh, a point in the window lying in front of it
+ * wins (points are small: the pixel under the cursor is often the surface they
+ * lie on, and a point the search radius reaches is what the user aims at). Points
+ * behind the mesh are hidden in the id buffer or lie deeper, so a nearer mesh stays the hit.
+ */
 function nearestHit(pixels, span, cursorX, cursorY) {
 	let best = null;
+	let bestPoint = null;
 	for (let row = 0; row < span; row++) {
 		for (let column = 0; column < span; column++) {
 			// readPixels rows run bottom-up.
@@ -281,10 +293,19 @@ function nearestHit(pixels, span, cursorX, cursorY) {
 			if (!(pixels[offset] > 0)) continue;
 			const d2 = (column + 0.5 - cursorX) ** 2 + (row + 0.5 - cursorY) ** 2;
 			const depth = pixels[offset + 3];
-			if (!best || d2 < best.d2 || (d2 === best.d2 && depth < best.depth))
-				best = { offset, row, column, d2, depth };
+			const hit = { offset, row, column, d2, depth };
+			const closer = (other) => !other || d2 < other.d2 || (d2 === other.d2 && depth < other.depth);
+			if (closer(best)) best = hit;
+			if (pixels[offset + 1] >= 0 && closer(bestPoint)) bestPoint = hit;
 		}
 	}
+	if (
+		best &&
+		pixels[best.offset + 1] < 0 &&
+		bestPoint &&
+		bestPoint.depth <= best.depth * (1 + 1e-3)
+	)
+		return bestPoint;
 	return best;
 }
 
