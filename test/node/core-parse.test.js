@@ -50,6 +50,22 @@ describe('parseX3D: XML encoding', () => {
 		expect(appearance.fields.pointProperties.type).toBe('PointProperties');
 	});
 
+	it('puts metadata nodes inside a MetadataSet in its value field (X3D 4), unless they say otherwise', () => {
+		const doc = parse(`<X3D version='4.0'><Scene><Group>
+<MetadataSet containerField='metadata' name='set'>
+<MetadataString name='a' value='"x"'/><MetadataDouble name='b' value='1.5 2'/>
+<MetadataInteger containerField='metadata' name='about'/>
+</MetadataSet></Group></Scene></X3D>`);
+		const set = children(doc)[0].fields.metadata;
+		expect(set.type).toBe('MetadataSet');
+		expect(set.nodes('value').map((n) => [n.fields.name, Array.from(n.fields.value)])).toEqual([
+			['a', ['x']],
+			['b', [1.5, 2]],
+		]);
+		expect(set.fields.metadata.fields.name).toBe('about');
+		expect(doc.diagnostics.list).toEqual([]);
+	});
+
 	it('shares the node for USE and keeps ROUTEs with their source position', () => {
 		const doc = parse(`<X3D><Scene>
 <Shape DEF='S'><Box/></Shape>

@@ -336,7 +336,11 @@ class TreeReader {
 
 	/** Puts `node` in the parent's field named by containerField (the element's, or the type's default). */
 	place(node, parent, explicitContainer, item) {
-		const fieldName = explicitContainer || node.nodeType?.containerField || 'children';
+		const fieldName =
+			explicitContainer ||
+			defaultContainer(node, parent) ||
+			node.nodeType?.containerField ||
+			'children';
 		const parentType = parent.nodeType;
 		const field = parentType ? parentType.field(fieldName) : undefined;
 		const where = this.where(item);
@@ -434,4 +438,13 @@ function lowerKeys(attributes = {}) {
 	const out = {};
 	for (const [key, value] of Object.entries(attributes)) out[key.toLowerCase()] = value;
 	return out;
+}
+
+/**
+ * X3D 4's default for metadata nodes inside a MetadataSet: they are its `value`s
+ * (elsewhere a metadata node is its parent's `metadata`). Files that wrote
+ * containerField='value' or 'metadata' keep what they wrote.
+ */
+function defaultContainer(node, parent) {
+	return parent.type === 'MetadataSet' && /^Metadata/.test(node.type) ? 'value' : '';
 }
