@@ -86,6 +86,7 @@ describe('X3DLoader', () => {
 				'lights',
 				'metadata',
 				'navigationInfo',
+				'pointClouds',
 				'scene',
 				'stats',
 				'warnings',

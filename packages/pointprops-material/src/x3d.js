@@ -50,6 +50,7 @@ export function x3dMaterialParameters(pointProperties, material, texture, option
 		colorSpace: options.colorSpace ?? 'linear',
 		shape: options.shape ?? 'square',
 		depth: options.depth ?? 'flat',
+		densitySize: !!options.densitySize,
 		...appearance,
 		transparent,
 		alphaTest: texture && !transparent ? SPRITE_ALPHA_TEST : 0,

@@ -40,8 +40,20 @@ export class X3DLoaderBase extends Loader {
 			keepBinaryData: false,
 			/** BinaryGeometry bounds: 'declared' (position ± size/2, no pass over the data) or 'data' (exact). */
 			binaryBounds: 'declared',
+			/** x3d-pack point octrees: 'stream' (under a point budget) or 'static' (the plain X3D scene graph). */
+			pointOctrees: 'stream',
+			/** Streaming clouds: points drawn per frame at most. */
+			pointBudget: 1_000_000,
+			/** Streaming clouds: GPU bytes of point buffers kept at most (least recently drawn evicted). */
+			pointMemoryBudget: 256 * 1024 * 1024,
+			/** Splat sizes that follow the density of the drawn level (streaming clouds). */
+			densitySize: false,
+			/** Streaming tuning: minNodePixels, maxRequests, maxBytesInFlight, maxUploadsPerFrame, attributes. */
+			streaming: {},
 			onWarning: undefined,
 		};
+		/** The shared state of loads under way (abort() disposes their streaming clouds). */
+		this.pending = new Set();
 		this.textureLoader = null;
 	}
 
@@ -136,6 +148,28 @@ export class X3DLoaderBase extends Loader {
 			onWarning: this.options.onWarning,
 		});
 		const shared = createShared();
+		this.pending.add(shared);
+		try {
+			return await this.#build(text, path, url, diagnostics, shared);
+		} finally {
+			this.pending.delete(shared);
+		}
+	}
+
+	/**
+	 * Stops loads under way: their streaming clouds stop fetching and free their
+	 * GPU buffers, and their promises reject with an AbortError. Clouds of loads
+	 * that have finished are the app's (see StreamingPointCloud.dispose).
+	 */
+	abort() {
+		for (const shared of this.pending) {
+			shared.aborted = true;
+			for (const cloud of shared.pointClouds) cloud.dispose();
+		}
+		return this;
+	}
+
+	async #build(text, path, url, diagnostics, shared) {
 		const document = this.parseDocument(text, url || path || '', diagnostics);
 		const scene = new Scene();
 		scene.name = document.meta.title ?? '';
@@ -171,6 +205,12 @@ export class X3DLoaderBase extends Loader {
 			scene.background = background.texture ?? background.color;
 		const fog = shared.fogs[0]?.fog ?? null;
 		if (fog) scene.fog = fog;
+		if (shared.aborted) {
+			for (const cloud of shared.pointClouds) cloud.dispose();
+			const error = new Error('THREE.X3DLoader: load aborted');
+			error.name = 'AbortError';
+			throw error;
+		}
 		return {
 			scene,
 			cameras: shared.cameras,
@@ -187,6 +227,8 @@ export class X3DLoaderBase extends Loader {
 				profile: document.profile,
 			},
 			stats: computeStats(scene),
+			/** x3d-pack point octrees streaming under a point budget: call update(camera, renderer) per frame. */
+			pointClouds: shared.pointClouds,
 			/** Adds X3D's headlight (NavigationInfo headlight, on by default) to a camera; returns it, or null when off. */
 			attachHeadlight: (camera) => (headlightOn ? attachHeadlight(camera) : null),
 		};
@@ -233,6 +275,7 @@ function createShared() {
 		fogs: [],
 		worldInfo: null,
 		inlines: new Map(),
+		pointClouds: [],
 	};
 }
 
@@ -289,4 +332,5 @@ async function gunzip(bytes) {
  * @property {object} metadata
  * @property {ReturnType<typeof computeStats>} stats
  * @property {(camera: import('three').Camera) => DirectionalLight | null} attachHeadlight
+ * @property {import('./three/octree/StreamingPointCloud.js').StreamingPointCloud[]} pointClouds
  */

@@ -52,3 +52,57 @@ async function fetchWithoutDOM(manager, url, responseType, headers, onProgress) 
 		manager.itemEnd(resolved);
 	}
 }
+
+/**
+ * A fetcher whose requests can all be aborted at once (a streaming cloud's,
+ * disposed while nodes are in flight). Every request still goes through the
+ * LoadingManager (URL modifier, itemStart/itemEnd).
+ * @param {import('three').LoadingManager} manager
+ * @param {{ requestHeader?: object, withCredentials?: boolean }} [options]
+ */
+export function createFetcher(manager, { requestHeader = {}, withCredentials = false } = {}) {
+	if (typeof ProgressEvent !== 'undefined') {
+		const loaders = {};
+		const loaderFor = (responseType) => {
+			if (!loaders[responseType]) {
+				const loader = new FileLoader(manager);
+				loader.setResponseType(responseType);
+				loader.setRequestHeader(requestHeader);
+				loader.setWithCredentials(withCredentials);
+				loaders[responseType] = loader;
+			}
+			return loaders[responseType];
+		};
+		return {
+			fetch: (url, responseType = 'arraybuffer') => loaderFor(responseType).loadAsync(url),
+			abort: () => Object.values(loaders).forEach((loader) => loader.abort()),
+		};
+	}
+	let controller = new AbortController();
+	return {
+		async fetch(url, responseType = 'arraybuffer') {
+			const resolved = manager.resolveURL(url);
+			manager.itemStart(resolved);
+			try {
+				const response = await fetch(resolved, {
+					headers: requestHeader,
+					signal: controller.signal,
+				});
+				if (!response.ok)
+					throw new Error(
+						`fetch for "${response.url}" responded with ${response.status}: ${response.statusText}`,
+					);
+				return responseType === 'text' ? await response.text() : await response.arrayBuffer();
+			} catch (error) {
+				manager.itemError(resolved);
+				throw error;
+			} finally {
+				manager.itemEnd(resolved);
+			}
+		},
+		abort() {
+			controller.abort();
+			controller = new AbortController();
+		},
+	};
+}

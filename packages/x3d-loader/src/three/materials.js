@@ -42,6 +42,7 @@ export function shapeMaterial(appearance, part, context) {
 		part.normals ? 'n' : '',
 		part.solid === false ? 'double' : '',
 		part.lit === false ? 'unlit' : '',
+		part.densitySize ? 'density' : '',
 	].join('|');
 	// Shared with the Inlines' contexts; a Shape without Appearance gets its context's defaults.
 	const cache = (context.shared.materialCache ??= new WeakMap());
@@ -274,7 +275,7 @@ function linesMaterial(node, part, appearance, context) {
 async function pointsMaterial(appearance, materialNode, texture, part, context) {
 	const pointProperties = appearance?.fields.pointProperties ?? null;
 	const lighting = context.options.pointLighting;
-	if (pointProperties || lighting || texture) {
+	if (pointProperties || lighting || texture || part.densitySize) {
 		// Loaded only for scenes that need it.
 		const { PointPropertiesMaterial } = await import('@pointprops/pointprops-material');
 		return PointPropertiesMaterial.fromX3D(
@@ -288,6 +289,7 @@ async function pointsMaterial(appearance, materialNode, texture, part, context) 
 				colorSpace: spaceOf(materialNode?.type, context),
 				normals: Boolean(part.normals),
 				lighting: part.lit === false ? 'unlit' : lighting,
+				densitySize: Boolean(part.densitySize),
 			},
 		);
 	}

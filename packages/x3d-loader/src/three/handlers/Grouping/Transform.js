@@ -5,6 +5,7 @@
 // scale, for animations routed to them.
 import { Group, Quaternion, Vector3 } from 'three';
 import TransformType from '../../../core/nodes/Grouping/Transform.js';
+import { addGroupChildren } from './children.js';
 
 const axis = new Vector3();
 
@@ -42,7 +43,7 @@ async function build(node, context) {
 		inner = back;
 		outer.userData.x3d = { targets: { rotation: pivot.uuid, scale: scaled.uuid } };
 	}
-	await context.addChildren(inner, node.nodes('children'));
+	await addGroupChildren(inner, node, context);
 	return outer;
 }
 

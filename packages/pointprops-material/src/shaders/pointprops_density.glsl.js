@@ -1,0 +1,43 @@
+// Vertex-stage code of densitySize (see density-tree.js): the spacing of the
+// finest level drawn at the point, projected to pixels.
+import { DENSITY_TREE_MAX_DEPTH } from '../density-tree.js';
+
+export default /* glsl */ `
+uniform highp usampler2D densityTree;
+uniform mat4 densityCubeFromView;
+uniform float densitySizeScale;
+#ifndef USE_SPHERE_DEPTH
+	uniform float viewportHeight;
+#endif
+
+uvec4 densityTreeEntry( uint index ) {
+	uint width = uint( textureSize( densityTree, 0 ).x );
+	return texelFetch( densityTree, ivec2( index % width, index / width ), 0 );
+}
+
+// Walks the drawn nodes from the root down the octants that hold the point.
+float drawnSpacing( vec3 viewPosition ) {
+	vec3 t = clamp( ( densityCubeFromView * vec4( viewPosition, 1.0 ) ).xyz, 0.0, 0.9999999 );
+	uvec4 entry = densityTreeEntry( 0u );
+	for ( int depth = 0; depth < ${DENSITY_TREE_MAX_DEPTH}; depth ++ ) {
+		if ( entry.x == 0u ) break;
+		t *= 2.0;
+		vec3 upper = step( 1.0, t );
+		t -= upper;
+		uint bit = 1u << ( uint( upper.x ) * 4u + uint( upper.y ) * 2u + uint( upper.z ) );
+		if ( ( entry.x & bit ) == 0u ) break;
+		// The child's index: the first child's plus the children of lower octants (a popcount).
+		uint below = entry.x & ( bit - 1u );
+		below = below - ( ( below >> 1u ) & 0x55u );
+		below = ( below & 0x33u ) + ( ( below >> 2u ) & 0x33u );
+		below = ( below + ( below >> 4u ) ) & 0x0fu;
+		entry = densityTreeEntry( entry.y + below );
+	}
+	return uintBitsToFloat( entry.z );
+}
+
+// densitySizeScale spacings at this point's depth, in device pixels (clipW is 1 for orthographic cameras).
+float densityPointSize( vec3 viewPosition, float clipW ) {
+	return densitySizeScale * drawnSpacing( viewPosition ) * projectionMatrix[ 1 ][ 1 ] * 0.5 * viewportHeight / clipW;
+}
+`;

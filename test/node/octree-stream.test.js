@@ -1,0 +1,85 @@
+// Streaming point octrees in Node: the hierarchy read from the X3D text, the
+// root node first, selection under the budget with a prefix, chunks on demand.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { PerspectiveCamera } from 'three';
+import { X3DLoader } from '@pointprops/x3d-loader';
+import { openSite } from '../support/binary-serve.js';
+import { planeOctree } from '../support/octree-clouds.js';
+
+let site;
+beforeAll(async () => {
+	site = await openSite();
+});
+afterAll(() => site?.close());
+
+const settle = async (cloud, camera, frames = 200) => {
+	let stats;
+	for (let i = 0; i < frames; i++) {
+		stats = cloud.update(camera, null);
+		if (!stats.loading && i > 2) break;
+		await new Promise((r) => setTimeout(r, 5));
+	}
+	return stats;
+};
+
+describe('streaming point octrees', () => {
+	it('loads the root first and streams the rest under the budget', async () => {
+		const octree = planeOctree(
+			20000,
+			{ center: [636500, 849100, 400] },
+			{ name: 'plane', maxDepth: 4 },
+		);
+		await site.write(
+			Object.fromEntries(Object.entries(octree.files).map(([k, v]) => [`a/${k}`, v])),
+		);
+		const result = await new X3DLoader()
+			.setOptions({ pointBudget: 5000 })
+			.loadAsync(`${site.url}a/plane.x3d`);
+		expect(result.warnings.map(String)).toEqual([]);
+		expect(result.pointClouds).toHaveLength(1);
+		const cloud = result.pointClouds[0];
+		expect(cloud.stats.nodesLoaded).toBe(1);
+		expect(cloud.stats.total).toBe(20000);
+		const camera = new PerspectiveCamera(45, 16 / 9, 1, 10000);
+		camera.position.set(636500, 849100, 400 + 150);
+		camera.lookAt(636500, 849100, 400);
+		const stats = await settle(cloud, camera);
+		expect(stats.shown).toBe(5000);
+		expect(stats.nodesLoaded).toBeGreaterThan(1);
+		cloud.dispose();
+	});
+});
+
+describe('point octrees, static and chunked', () => {
+	it("builds the plain X3D scene graph with pointOctrees: 'static'", async () => {
+		const octree = planeOctree(6000, {}, { name: 'plane', maxDepth: 3, hierarchyStep: 2 });
+		await site.write(
+			Object.fromEntries(Object.entries(octree.files).map(([k, v]) => [`b/${k}`, v])),
+		);
+		const result = await new X3DLoader()
+			.setOptions({ pointOctrees: 'static' })
+			.loadAsync(`${site.url}b/plane.x3d`);
+		expect(result.pointClouds).toEqual([]);
+		expect(result.stats.points).toBe(6000);
+	});
+
+	it('fetches hierarchy chunks on demand and resolves their URLs against the chunk', async () => {
+		const octree = planeOctree(6000, {}, { name: 'plane', maxDepth: 3, hierarchyStep: 2 });
+		await site.write(
+			Object.fromEntries(Object.entries(octree.files).map(([k, v]) => [`c/${k}`, v])),
+		);
+		const result = await new X3DLoader()
+			.setOptions({ pointBudget: 1e6, streaming: { minNodePixels: 0 } })
+			.loadAsync(`${site.url}c/plane.x3d`);
+		const cloud = result.pointClouds[0];
+		const camera = new PerspectiveCamera(45, 1, 0.1, 1000);
+		camera.position.set(0, 0, 120);
+		camera.lookAt(0, 0, 0);
+		const stats = await settle(cloud, camera);
+		expect(result.warnings.map(String)).toEqual([]);
+		expect(stats.shown).toBe(6000);
+		expect(stats.nodesLoaded).toBe(octree.nodes.size);
+		cloud.dispose();
+		expect(cloud.stats.nodesLoaded).toBe(0);
+	});
+});
