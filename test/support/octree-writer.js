@@ -15,6 +15,7 @@ const PRECISION = 32767;
  * @param {string} [options.name]  the root scene's file stem
  * @param {'octree' | 'single'} [options.layout]
  * @param {number} [options.maxDepth]  deepest level; its nodes take every point left
+ * @param {number} [options.leafPoints]  a node with no more points than this takes them all (a leaf)
  * @param {number} [options.cells]  cells per axis of a node's grid (root spacing = cube / cells)
  * @param {number} [options.subLevels]  sub-levels inside a node (coarsest = spacing · 2^(n−1))
  * @param {number} [options.hierarchyStep]  levels per hierarchy file
@@ -26,7 +27,8 @@ export function writeOctree(cloud, options = {}) {
 		name = 'cloud',
 		layout = 'octree',
 		maxDepth = 6,
-		cells = 16,
+		leafPoints = 2000,
+		cells = 32,
 		subLevels = 3,
 		hierarchyStep = 4,
 		appearance = "<PointProperties pointSizeScaleFactor='1' pointSizeMinValue='1' pointSizeMaxValue='1'/>",
@@ -46,7 +48,7 @@ export function writeOctree(cloud, options = {}) {
 
 	const writeNode = (nodeName, depth, cube, indices) => {
 		const spacing = rootSpacing / 2 ** depth;
-		const leaf = depth >= maxDepth || layout === 'single';
+		const leaf = depth >= maxDepth || layout === 'single' || indices.length <= leafPoints;
 		const own = leaf ? indices : gridSample(local, indices, cube.min, spacing);
 		const taken = new Set(own);
 		const rest = leaf ? [] : indices.filter((i) => !taken.has(i));

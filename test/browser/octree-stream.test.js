@@ -1,0 +1,222 @@
+// Streaming point octrees in a real browser, on clouds the test writes
+// (docs/point-octree.md): the point budget holds in every frame as the renderer
+// counts it, nodes arrive coarse to fine, the last node is drawn as a prefix,
+// a small memory budget evicts, broken nodes are skipped with a warning and
+// nothing stays "loading", dispose frees the GPU and stops fetching, and
+// density-following sizes leave no holes on a plane the full cloud covers.
+import { mkdtemp, mkdir, rm, truncate, unlink, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { dirname, join } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { openHarness, Pixels } from '@pointprops/test/harness';
+import { planeOctree } from '../support/octree-clouds.js';
+
+let harness;
+let root;
+beforeAll(async () => {
+	root = await mkdtemp(join(tmpdir(), 'octree-stream-'));
+	harness = await openHarness({ entry: new URL('./pages/octree.page.js', import.meta.url), root });
+});
+afterAll(async () => {
+	await harness?.close();
+	if (root) await rm(root, { recursive: true, force: true });
+});
+
+async function write(folder, files) {
+	for (const [name, data] of Object.entries(files)) {
+		const path = join(root, folder, name);
+		await mkdir(dirname(path), { recursive: true });
+		await writeFile(path, data);
+	}
+	return `${harness.url}${folder}/`;
+}
+
+// Above the middle of a 100 × 100 plane, looking down: the view lies inside the plane.
+const ABOVE = { position: [0, 0, 80], target: [0, 0, 0] };
+const STREAM = { minNodePixels: 0 };
+
+describe('streaming point octrees in the browser', () => {
+	it('draws the root first, then nodes coarse to fine, within the budget in every frame and to the point at the end', async () => {
+		const octree = planeOctree(40000, { seed: 3 }, { name: 'plane', maxDepth: 5 });
+		const base = await write('budget', octree.files);
+		const opened = await harness.call('open', {
+			url: `${base}plane.x3d`,
+			options: { pointBudget: 7000, streaming: STREAM },
+			camera: ABOVE,
+		});
+		expect(opened.warnings).toEqual([]);
+		expect(opened.first.drawn.map((d) => d.name)).toEqual(['r']);
+		expect(opened.first.rendered).toBe(octree.nodes.get('r').order.length);
+		const { frames, events } = await harness.call('frames');
+		for (const f of frames) {
+			expect(f.rendered).toBeLessThanOrEqual(7000);
+			expect(f.rendered).toBe(f.shown);
+		}
+		const last = frames.at(-1);
+		expect(last.loading).toBe(false);
+		expect(last.rendered).toBe(7000);
+		// The budget ends inside a node: a prefix of it, the nodes before it whole.
+		const prefix = last.drawn.at(-1);
+		expect(prefix.count).toBeLessThan(prefix.of);
+		for (const d of last.drawn.slice(0, -1)) expect(d.count).toBe(d.of);
+		// Coarse to fine: the root came with the load, every other node arrives after its parent.
+		const loaded = ['r', ...events.filter((e) => e.type === 'nodeload').map((e) => e.name)];
+		expect(loaded.length).toBeGreaterThan(5);
+		loaded.forEach((name, i) => {
+			if (name !== 'r') expect(loaded.indexOf(name.slice(0, -1))).toBeLessThan(i);
+		});
+		// A larger budget, with the whole plane in view, draws the whole cloud.
+		await harness.call('setBudget', { pointBudget: 1e9 });
+		const all = await harness.call('frames', {
+			camera: { position: [0, 0, 300], target: [0, 0, 0] },
+		});
+		expect(all.frames.at(-1).rendered).toBe(40000);
+		expect(all.frames.at(-1).total).toBe(40000);
+	});
+
+	it('draws a prefix of a single-layout cloud under the budget', async () => {
+		const octree = planeOctree(20000, { seed: 4 }, { name: 'single', layout: 'single' });
+		const base = await write('single', octree.files);
+		const opened = await harness.call('open', {
+			url: `${base}single.x3d`,
+			options: { pointBudget: 1234 },
+			camera: ABOVE,
+		});
+		expect(opened.warnings).toEqual([]);
+		expect(opened.first.drawn).toEqual([{ name: 'r', count: 1234, of: 20000 }]);
+		expect(opened.first.rendered).toBe(1234);
+	});
+
+	it('keeps GPU bytes under a small memory budget by evicting the least recently drawn nodes', async () => {
+		const octree = planeOctree(40000, { seed: 5 }, { name: 'plane', maxDepth: 5 });
+		const base = await write('evict', octree.files);
+		const memoryBudget = 60000; // 9 bytes a point: about a sixth of the cloud
+		await harness.call('open', {
+			url: `${base}plane.x3d`,
+			options: { pointBudget: 4000, pointMemoryBudget: memoryBudget, streaming: STREAM },
+			camera: { position: [-30, -30, 25], target: [-30, -30, 0] },
+		});
+		const corners = [
+			[-30, -30],
+			[30, -30],
+			[30, 30],
+			[-30, 30],
+		];
+		const frames = [];
+		let events = [];
+		for (const [x, y] of corners) {
+			const out = await harness.call('frames', {
+				camera: { position: [x, y, 25], target: [x, y, 0] },
+			});
+			frames.push(...out.frames);
+			events = out.events;
+		}
+		for (const f of frames) {
+			expect(f.gpuBytes).toBeLessThanOrEqual(memoryBudget);
+			expect(f.bytes).toBeLessThanOrEqual(memoryBudget);
+			expect(f.rendered).toBeLessThanOrEqual(4000);
+		}
+		expect(events.some((e) => e.type === 'nodeevict')).toBe(true);
+		// Each corner was drawn from its own nodes after the earlier ones were evicted.
+		expect(frames.at(-1).rendered).toBeGreaterThan(1000);
+		expect(frames.at(-1).loading).toBe(false);
+	});
+
+	it('skips a missing and a corrupt node with warnings; the rest streams and nothing stays loading', async () => {
+		const octree = planeOctree(20000, { seed: 6 }, { name: 'plane', maxDepth: 4 });
+		const base = await write('broken', octree.files);
+		const [missing, corrupt] = [...octree.nodes.values()].filter((n) => n.depth === 1);
+		await unlink(join(root, 'broken', `n/${missing.name}.pos.bin`));
+		await truncate(join(root, 'broken', `n/${corrupt.name}.rgb.bin`), 10);
+		await harness.call('open', {
+			url: `${base}plane.x3d`,
+			options: { pointBudget: 1e9, streaming: STREAM },
+			camera: ABOVE,
+		});
+		const { frames, warnings, events } = await harness.call('frames');
+		const last = frames.at(-1);
+		expect(last.loading).toBe(false);
+		expect(last.nodesFailed).toBe(2);
+		expect(
+			events
+				.filter((e) => e.type === 'nodeerror')
+				.map((e) => e.name)
+				.sort(),
+		).toEqual([missing.name, corrupt.name].sort());
+		expect(warnings).toHaveLength(2);
+		expect(warnings.find((w) => w.includes(`${missing.name}.pos.bin`))).toMatch(
+			new RegExp(`octree node ${missing.name} skipped: .*404`),
+		);
+		expect(warnings.find((w) => w.includes(`${corrupt.name}.rgb.bin`))).toMatch(
+			/has 10 bytes, not \d+/,
+		);
+		// Everything else is drawn, the broken nodes' descendants included.
+		const skipped = missing.order.length + corrupt.order.length;
+		expect(last.rendered).toBe(20000 - skipped);
+	});
+
+	it('frees the GPU buffers and stops fetching when disposed mid-stream', async () => {
+		const octree = planeOctree(40000, { seed: 7 }, { name: 'plane', maxDepth: 5 });
+		const base = await write('dispose', octree.files);
+		await harness.call('open', {
+			url: `${base}plane.x3d`,
+			options: { pointBudget: 1e9, streaming: { ...STREAM, maxUploadsPerFrame: 1 } },
+			camera: ABOVE,
+		});
+		const { frames } = await harness.call('frames', { max: 3, until: 'never' });
+		expect(frames.at(-1).loading).toBe(true);
+		const out = await harness.call('dispose');
+		expect(out.before).toBeGreaterThan(0);
+		expect(out.after).toBe(0);
+		expect(out.newRequests).toBe(0);
+		expect(out.children).toBe(0);
+		expect(out.stats).toMatchObject({ gpuBytes: 0, shown: 0, loading: false });
+	});
+});
+
+describe('density-following sizes', () => {
+	it('sizes a splat as densitySizeScale spacings projected to pixels', async () => {
+		// size = scale · spacing · P[1][1] · H/2 / w, in device pixels (w: the depth).
+		for (const [spacing, distance] of [
+			[0.5, 10],
+			[1, 10],
+			[0.25, 4],
+		]) {
+			const { lit, projection11 } = await harness.call('splatWidth', { spacing, distance });
+			const expected = (2 * spacing * projection11 * 32) / distance;
+			expect(Math.abs(lit - expected)).toBeLessThanOrEqual(1);
+		}
+	});
+
+	it('leaves no holes on a plane the full cloud covers, where fixed sizes do', async () => {
+		// Squares of 3 px over 100,000 points cover every pixel of this view at the full draw.
+		const appearance =
+			"<PointProperties pointSizeScaleFactor='3' pointSizeMinValue='3' pointSizeMaxValue='3'/>";
+		const octree = planeOctree(100000, { seed: 8 }, { name: 'plane', maxDepth: 6, appearance });
+		const base = await write('holes', octree.files);
+		const holes = async (pointBudget, densitySize) => {
+			await harness.call('setBudget', { pointBudget, densitySize });
+			const { frames } = await harness.call('frames');
+			const image = new Pixels(await harness.call('image'));
+			let black = 0;
+			for (let y = 0; y < image.height; y++)
+				for (let x = 0; x < image.width; x++)
+					if (Math.max(...image.at(x, y).slice(0, 3)) === 0) black++;
+			return { black, rendered: frames.at(-1).rendered };
+		};
+		await harness.call('open', {
+			url: `${base}plane.x3d`,
+			options: { pointBudget: 1e9, densitySize: true, streaming: STREAM },
+			camera: ABOVE,
+		});
+		const full = await holes(1e9, false);
+		expect(full.rendered).toBeGreaterThan(40000);
+		expect(full.black).toBe(0);
+		const sparse = await holes(3000, false);
+		expect(sparse.rendered).toBe(3000);
+		expect(sparse.black).toBeGreaterThan(1000);
+		const dense = await holes(3000, true);
+		expect(dense.rendered).toBe(3000);
+		expect(dense.black).toBe(0);
+	});
+});
