@@ -9,6 +9,7 @@ import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openHarness, Pixels } from '@pointprops/test/harness';
+import { densityPointSize, drawnSpacing } from '@pointprops/pointprops-material/reference';
 import { planeOctree } from '../support/octree-clouds.js';
 
 let harness;
@@ -175,17 +176,32 @@ describe('streaming point octrees in the browser', () => {
 });
 
 describe('density-following sizes', () => {
-	it('sizes a splat as densitySizeScale spacings projected to pixels', async () => {
-		// size = scale · spacing · P[1][1] · H/2 / w, in device pixels (w: the depth).
-		for (const [spacing, distance] of [
-			[0.5, 10],
-			[1, 10],
-			[0.25, 4],
-		]) {
-			const { lit, projection11 } = await harness.call('splatWidth', { spacing, distance });
-			const expected = (2 * spacing * projection11 * 32) / distance;
-			expect(Math.abs(lit - expected)).toBeLessThanOrEqual(1);
-		}
+	it('sizes each splat by the finest drawn level where it lies, as the float64 reference says', async () => {
+		// The root cube spans x, y ∈ [−4, 4], z ∈ [−12, −4]; its octant 0 (lower x, y, z) is drawn finer,
+		// and in there octant 7 finer still.
+		const tree = {
+			spacing: 0.5,
+			children: [{ octant: 0, spacing: 0.2, children: [{ octant: 7, spacing: 0.1 }] }],
+		};
+		const cubeFromWorld = [1 / 8, 0, 0, 0, 0, 1 / 8, 0, 0, 0, 0, 1 / 8, 0, 0.5, 0.5, 1.5, 1];
+		const points = [
+			[2, 2, -6], // octant 7 of the root: the root's spacing
+			[-3, -3, -11], // octant 0, then its octant 0: 0.2
+			[-1, -1, -9], // octant 0, then its octant 7: 0.1
+			[1, -2, -10], // octant 4 of the root
+		];
+		const { widths, projection } = await harness.call('splatWidths', {
+			tree,
+			cubeFromWorld,
+			points,
+		});
+		points.forEach((p, i) => {
+			const cube = [(p[0] + 4) / 8, (p[1] + 4) / 8, (p[2] + 12) / 8];
+			const spacing = drawnSpacing(tree, cube);
+			const expected = densityPointSize({ spacing, projection, viewportHeight: 64, clipW: -p[2] });
+			expect(spacing).toBe([0.5, 0.2, 0.1, 0.5][i]);
+			expect(Math.abs(widths[i] - expected)).toBeLessThanOrEqual(1);
+		});
 	});
 
 	it('leaves no holes on a plane the full cloud covers, where fixed sizes do', async () => {

@@ -1,5 +1,5 @@
 // Compiled by `pnpm typecheck` (tsc): the loader's declarations describe the API as the README uses it.
-import { Camera, LoadingManager, PerspectiveCamera } from 'three';
+import { Camera, LoadingManager, PerspectiveCamera, WebGLRenderer } from 'three';
 import {
 	X3DLOD,
 	X3DLoader,
@@ -8,6 +8,8 @@ import {
 	shapeHandlers,
 	renderingHandlers,
 	type X3DResult,
+	type StreamingPointCloud,
+	type StreamingPointCloudStats,
 } from '@pointprops/x3d-loader';
 import { parseX3D, NodeRegistry, allNodeTypes, type X3DNode } from '@pointprops/x3d-loader/core';
 
@@ -27,6 +29,27 @@ async function loadExample(): Promise<X3DResult> {
 	return result;
 }
 
+async function streamExample(renderer: WebGLRenderer, camera: PerspectiveCamera): Promise<number> {
+	const loader = new X3DLoader().setOptions({
+		pointOctrees: 'stream',
+		pointBudget: 2_000_000,
+		pointMemoryBudget: 512 * 1024 * 1024,
+		densitySize: true,
+		streaming: { maxRequests: 2, minNodePixels: 100 },
+	});
+	const result = await loader.loadAsync('survey.x3d');
+	const cloud: StreamingPointCloud | undefined = result.pointClouds[0];
+	if (!cloud) return 0;
+	cloud.pointBudget = 500_000;
+	cloud.addEventListener('nodeload', (event) => console.log(event.node.name, event.node.count));
+	cloud.addEventListener('nodeerror', (event) => console.warn(event.node.name, event.error));
+	const stats: StreamingPointCloudStats = cloud.update(camera, renderer);
+	const shown: number = stats.shown + stats.loaded + stats.total + stats.gpuBytes;
+	loader.abort();
+	cloud.dispose();
+	return shown + (stats.loading ? 1 : 0);
+}
+
 const minimal = new X3DLoaderBase().register(groupingHandlers, shapeHandlers, renderingHandlers);
 const document = parseX3D('<X3D><Scene/></X3D>', {
 	registry: new NodeRegistry(allNodeTypes),
@@ -34,6 +57,7 @@ const document = parseX3D('<X3D><Scene/></X3D>', {
 });
 const root: X3DNode = document.scenes[0].root;
 void minimal;
+void streamExample;
 void root;
 export default loadExample;
 

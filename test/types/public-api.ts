@@ -1,7 +1,7 @@
 // Compiled by `pnpm typecheck` (tsc): the packages' declarations must resolve and type-check.
 
 // @pointprops/pointprops-material: the constructor, properties, fromX3D contract and the reference.
-import { DataTexture, Points, BufferGeometry } from 'three';
+import { DataTexture, Matrix4, Points, BufferGeometry } from 'three';
 import {
 	PointPropertiesMaterial,
 	type ClampedToDeviceRangeEvent,
@@ -37,6 +37,12 @@ pointMaterial.addEventListener('clampedToDeviceRange', (event: ClampedToDeviceRa
 	return deviceMax;
 });
 pointMaterial.addEventListener('dispose', () => {});
+// Density-following sizes: a drawn octree of two levels, or one spacing for every point.
+const dense = new PointPropertiesMaterial({ densitySize: true, densitySizeScale: 2 });
+dense.setDensityTree({ spacing: 0.5, children: [{ octant: 3, spacing: 0.25 }] }, new Matrix4());
+dense.setDensityTree({ spacing: 1 });
+const densityOn: boolean = dense.densitySize;
+void densityOn;
 export const points = new Points(new BufferGeometry(), pointMaterial);
 export const fromX3D = PointPropertiesMaterial.fromX3D(
 	{ pointsizescalefactor: '100', pointSizeAttenuation: [1, 1] },

@@ -367,3 +367,36 @@ export function keptByClipping(worldPosition, planes, mode = 'inside') {
 	);
 	return mode === 'inside' ? inside : !inside;
 }
+
+/**
+ * densitySize: the spacing of the finest drawn level at a point, walking the
+ * drawn octree (`{ spacing, children: [{ octant, … }] }`) from its root cube down
+ * the octants that hold `cubePosition` (the point in the root cube, [0, 1]³).
+ */
+export function drawnSpacing(tree, cubePosition) {
+	let t = cubePosition.map((v) => Math.min(Math.max(v, 0), 1 - 1e-7));
+	let node = tree;
+	for (let depth = 0; depth < 24 && node.children?.length; depth++) {
+		t = t.map((v) => v * 2);
+		const upper = t.map((v) => (v >= 1 ? 1 : 0));
+		t = t.map((v, k) => v - upper[k]);
+		const octant = upper[0] * 4 + upper[1] * 2 + upper[2];
+		const child = node.children.find((c) => c.octant === octant);
+		if (!child) break;
+		node = child;
+	}
+	return node.spacing;
+}
+
+/**
+ * densitySize's splat in device pixels: max(PointProperties' size, scale ·
+ * spacing · P[1][1] · viewportHeight / 2 / clipW), clamped to the device range.
+ * `projection` is column-major (three.js's elements); clipW is 1 for orthographic cameras.
+ */
+export function densityPointSize(
+	{ spacing, scale = 2, projection, viewportHeight, clipW, attenuatedSize = 1 },
+	deviceRange = [1, Infinity],
+) {
+	const density = (scale * spacing * projection[5] * viewportHeight) / 2 / clipW;
+	return Math.min(Math.max(attenuatedSize, density, deviceRange[0]), deviceRange[1]);
+}

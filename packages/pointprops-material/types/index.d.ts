@@ -1,8 +1,10 @@
 import {
+	Camera,
 	Color,
 	ColorRepresentation,
 	EventListener,
 	MaterialEventMap,
+	Matrix4,
 	ShaderMaterial,
 	ShaderMaterialParameters,
 	Texture,
@@ -91,6 +93,18 @@ export interface PointPropertiesMaterialParameters extends Omit<
 	shape?: PointShape;
 	/** Default 'flat'. */
 	depth?: PointDepth;
+	/** Splat sizes that follow the drawn octree's density (see setDensityTree). Default false. */
+	densitySize?: boolean;
+	/** densitySize: splats of this many spacings. Default 2 (no holes for square splats). */
+	densitySizeScale?: number;
+}
+
+/** A node of the drawn octree for densitySize: its spacing in world units and its drawn children. */
+export interface DensityTreeNode {
+	spacing: number;
+	/** Index in the parent, (x << 2) | (y << 1) | z. */
+	octant?: number;
+	children?: DensityTreeNode[];
 }
 
 /** X3D PointProperties field values; names in any case, values as numbers, arrays or attribute strings. */
@@ -139,6 +153,8 @@ export interface FromX3DOptions {
 	shape?: PointShape;
 	/** Default 'flat'. */
 	depth?: PointDepth;
+	/** Density-following sizes (streaming octrees). */
+	densitySize?: boolean;
 }
 
 export interface ClampedToDeviceRangeEvent {
@@ -183,6 +199,13 @@ export declare class PointPropertiesMaterial extends ShaderMaterial {
 	lighting: PointLighting;
 	shape: PointShape;
 	depth: PointDepth;
+	/** Each splat at least densitySizeScale × the spacing of the finest level drawn where it lies. */
+	densitySize: boolean;
+	densitySizeScale: number;
+	/** densitySize: world coordinates to the octree's root cube [0, 1]³. */
+	readonly densityCubeFromWorld: Matrix4;
+	/** The drawn octree for densitySize; `{ spacing }` alone gives every point that spacing. */
+	setDensityTree(root: DensityTreeNode, cubeFromWorld?: Matrix4): this;
 
 	/** True while the largest possible size exceeds the GPU's ALIASED_POINT_SIZE_RANGE (updated per render). */
 	readonly clampedToDeviceRange: boolean;
@@ -190,8 +213,8 @@ export declare class PointPropertiesMaterial extends ShaderMaterial {
 	/** The largest size a point can get, in CSS pixels (the size at distance 0). */
 	largestPointSize(): number;
 
-	/** Feeds per-renderer uniforms; call it from an override. */
-	onBeforeRender(renderer: WebGLRenderer): void;
+	/** Feeds per-renderer uniforms (and densitySize's view transform); call it from an override. */
+	onBeforeRender(renderer: WebGLRenderer, scene?: unknown, camera?: Camera): void;
 
 	addEventListener(
 		type: 'clampedToDeviceRange',

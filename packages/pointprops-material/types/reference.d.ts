@@ -174,3 +174,26 @@ export declare function keptByClipping(
 	planes: Array<{ normal: ArrayLike<number>; constant: number }>,
 	mode?: 'inside' | 'outside',
 ): boolean;
+
+/** A node of the drawn octree (as PointPropertiesMaterial.setDensityTree takes it). */
+export interface DensityTreeNode {
+	spacing: number;
+	octant?: number;
+	children?: DensityTreeNode[];
+}
+
+/** densitySize: the spacing of the finest drawn level where a point lies (cubePosition in the root cube, [0, 1]³). */
+export function drawnSpacing(tree: DensityTreeNode, cubePosition: [number, number, number]): number;
+
+/** densitySize's splat in device pixels. */
+export function densityPointSize(
+	parameters: {
+		spacing: number;
+		scale?: number;
+		projection: ArrayLike<number>;
+		viewportHeight: number;
+		clipW: number;
+		attenuatedSize?: number;
+	},
+	deviceRange?: [number, number],
+): number;

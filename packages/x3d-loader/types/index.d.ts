@@ -15,10 +15,13 @@ import {
 	LOD,
 	Loader,
 	LoadingManager,
+	Material,
 	Matrix4,
 	Object3D,
+	Object3DEventMap,
 	Scene,
 	Texture,
+	Vector2,
 	Vector3,
 } from 'three';
 import type { Diagnostic, Diagnostics, NodeType, X3DDocument, X3DNode, X3DScene } from './core.js';
@@ -115,9 +118,119 @@ export interface X3DLoaderOptions {
 	 * step wider; no pass over the data) or 'data' (exact, one pass over the points).
 	 */
 	binaryBounds?: 'declared' | 'data';
+	/** x3d-pack point octrees (docs/point-octree.md): streamed under a point budget (default) or built as plain X3D. */
+	pointOctrees?: 'stream' | 'static';
+	/** Streaming clouds: points drawn per frame at most (default 1,000,000). */
+	pointBudget?: number;
+	/** Streaming clouds: GPU bytes of point buffers kept at most (default 256 MiB). */
+	pointMemoryBudget?: number;
+	/** Streaming clouds: splat sizes that follow the drawn level's density (default false). */
+	densitySize?: boolean;
+	/** Streaming clouds' tuning. */
+	streaming?: Partial<
+		Pick<
+			StreamingPointCloud,
+			'minNodePixels' | 'maxRequests' | 'maxBytesInFlight' | 'maxUploadsPerFrame' | 'attributes'
+		>
+	>;
 	/** Called for every warning as it happens. */
 	onWarning?: (diagnostic: Diagnostic) => void;
 	[option: string]: unknown;
+}
+
+/** One node of a point octree, as the streaming cloud knows it. */
+export interface OctreeNode {
+	/** Potree's name: r, r4, r47… */
+	name: string;
+	depth: number;
+	/** Index in its parent, (x << 2) | (y << 1) | z; −1 for the root. */
+	octant: number;
+	parent: OctreeNode | null;
+	children: OctreeNode[];
+	/** The tight box of the subtree, in the cloud's coordinates. */
+	box: { min: number[]; max: number[] };
+	/** The node's own points. */
+	count: number;
+	spacing: number;
+	levelSpacing: number[];
+	levelCounts: number[];
+}
+
+export interface StreamingPointCloudStats {
+	budget: number;
+	/** Points drawn by the last update. */
+	shown: number;
+	/** Points of the nodes fetched and kept. */
+	loaded: number;
+	/** Points of the whole cloud. */
+	total: number;
+	nodesShown: number;
+	nodesLoaded: number;
+	nodesFailed: number;
+	/** Bytes of node buffers on the GPU. */
+	gpuBytes: number;
+	/** Bytes of the nodes kept (on the GPU, or fetched and waiting for their upload). */
+	bytes: number;
+	memoryBudget: number;
+	/** Nodes being fetched. */
+	requests: number;
+	bytesInFlight: number;
+	/** Nodes the view wants are being fetched or wait for their upload. */
+	loading: boolean;
+	/** The memory budget stopped a fetch the view wants. */
+	memoryLimited: boolean;
+}
+
+export interface StreamingPointCloudEventMap extends Object3DEventMap {
+	nodeload: { node: OctreeNode };
+	nodeevict: { node: OctreeNode };
+	nodeerror: { node: OctreeNode; error: unknown };
+	dispose: object;
+}
+
+/**
+ * An x3d-pack point octree streamed under a point budget, in place of the
+ * Transform's or Group's children. Call `update(camera, renderer)` once per
+ * frame before rendering. (Built by the loader, in a chunk loaded only by scenes
+ * that have such a cloud: there is no class to import; test `isStreamingPointCloud`.)
+ */
+export interface StreamingPointCloud extends Group<StreamingPointCloudEventMap> {
+	readonly isStreamingPointCloud: true;
+	/** The x3d-pack MetadataSet's values: layout, points, spacing, depth, cube, attributes. */
+	readonly info: {
+		layout: 'octree' | 'single' | string;
+		version: number;
+		points: number;
+		spacing: number;
+		depth: number;
+		cube: { min: number[]; size: number } | null;
+		attributes: { name: string; type: string; components: number }[];
+	};
+	readonly root: OctreeNode;
+	/** The one material of every node. */
+	material: Material;
+	pointBudget: number;
+	memoryBudget: number;
+	/** Nodes whose bounding sphere projects to a smaller radius (CSS px) are not drawn; the root always is. */
+	minNodePixels: number;
+	maxRequests: number;
+	maxBytesInFlight: number;
+	maxUploadsPerFrame: number;
+	/** Density-following splat sizes (needs a PointPropertiesMaterial). */
+	densitySize: boolean;
+	/** Extra attribute buffers fetched, by name. */
+	attributes: string[];
+	/** What the last update drew. */
+	readonly drawn: { node: OctreeNode; count: number }[];
+	readonly stats: StreamingPointCloudStats;
+	readonly loading: boolean;
+	/** Chooses, shows and fetches nodes for this camera and viewport. */
+	update(
+		camera: Camera,
+		renderer: { getSize(target: Vector2): Vector2 } | null,
+	): StreamingPointCloudStats;
+	/** Stops fetching and frees every node's GPU buffers and the material. */
+	dispose(): void;
 }
 
 /** The bound Background (the first); the loader sets `scene.background` from it unless transparency is 1. */
@@ -175,6 +288,8 @@ export interface X3DResult {
 	stats: X3DStats;
 	/** Adds X3D's headlight to a camera (when NavigationInfo.headlight is on, the default); returns it or null. */
 	attachHeadlight(camera: Camera): DirectionalLight | null;
+	/** The x3d-pack point octrees of the scene, streaming: call `update(camera, renderer)` on each per frame. */
+	pointClouds: StreamingPointCloud[];
 }
 
 /** The loader without node handlers: register the components a scene needs. */
@@ -198,6 +313,8 @@ export class X3DLoaderBase extends Loader<X3DResult> {
 	parse(data: string | ArrayBuffer | Uint8Array, path?: string, url?: string): Promise<X3DResult>;
 	parseDocument(text: string, url: string, diagnostics: Diagnostics): X3DDocument;
 	buildScene(context: BuildContext): Promise<Group>;
+	/** Stops loads under way: their streaming clouds stop fetching and free the GPU; the loads reject (AbortError). */
+	abort(): this;
 }
 
 /** The loader with every supported node type registered. */

@@ -111,25 +111,34 @@ expose({
 		};
 	},
 
-	/** Width in pixels of one splat of a densitySize material whose tree gives every point `spacing`. */
-	splatWidth({ spacing, distance, scale = 2, size = 64 }) {
+	/**
+	 * Widths in pixels of single splats of a densitySize material with the drawn
+	 * tree `tree` over the cube that `cubeFromWorld` maps to [0, 1]³, each point
+	 * drawn alone, the camera at the origin looking down −z.
+	 */
+	splatWidths({ tree, cubeFromWorld, points, scale = 2, size = 64 }) {
 		const renderer = getRenderer({ width: size, height: size });
 		renderer.setClearColor(0x000000, 1);
 		const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 1000);
-		const geometry = new THREE.BufferGeometry();
-		geometry.setAttribute('position', new THREE.Float32BufferAttribute([0, 0, -distance], 3));
+		camera.updateMatrixWorld(true);
 		const material = new PointPropertiesMaterial({ densitySize: true, densitySizeScale: scale });
-		material.setDensityTree({ spacing });
-		const scene = new THREE.Scene();
-		scene.add(new THREE.Points(geometry, material));
-		renderer.render(scene, camera);
-		const { data, width } = readPixels(renderer);
-		const bytes = Uint8Array.from(atob(data), (c) => c.charCodeAt(0));
-		const row = size / 2;
-		let lit = 0;
-		for (let x = 0; x < width; x++) if (bytes[(row * width + x) * 4] > 128) lit++;
+		material.setDensityTree(tree, new THREE.Matrix4().fromArray(cubeFromWorld));
+		const widths = points.map((point) => {
+			const geometry = new THREE.BufferGeometry();
+			geometry.setAttribute('position', new THREE.Float32BufferAttribute(point, 3));
+			const scene = new THREE.Scene();
+			scene.add(new THREE.Points(geometry, material));
+			renderer.render(scene, camera);
+			const { data, width } = readPixels(renderer);
+			const bytes = Uint8Array.from(atob(data), (c) => c.charCodeAt(0));
+			const ndc = new THREE.Vector3().fromArray(point).project(camera);
+			const row = Math.min(size - 1, Math.floor(((1 - ndc.y) / 2) * size));
+			let lit = 0;
+			for (let x = 0; x < width; x++) if (bytes[(row * width + x) * 4] > 128) lit++;
+			geometry.dispose();
+			return lit;
+		});
 		material.dispose();
-		geometry.dispose();
-		return { lit, projection11: camera.projectionMatrix.elements[5] };
+		return { widths, projection: camera.projectionMatrix.toArray() };
 	},
 });
