@@ -3,13 +3,14 @@
 // scene file puts it, the GUI has the PointProperties controls and moving them
 // changes the picture, and dropped files with companions, warnings and errors
 // reach the page.
-import { mkdtemp, readFile, rm } from 'node:fs/promises';
+import { mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchBrowser, Pixels, startServer } from '@pointprops/test/harness';
+import { planeOctree } from '../support/octree-clouds.js';
 
 const VIEWER_DIR = fileURLToPath(new URL('../../apps/viewer/', import.meta.url));
 const WIDTH = 320;
@@ -277,6 +278,40 @@ describe('viewer app', () => {
 			};
 		});
 		expect(shown).toEqual({ overlay: true, overlayAfter: false, shapes: 1, warnings: 0 });
+	});
+
+	it('streams a point octree: a budget slider, and points shown / loaded / total in the status line', async () => {
+		const octree = planeOctree(30000, { seed: 9 }, { name: 'plane', maxDepth: 5 });
+		for (const [name, data] of Object.entries(octree.files)) {
+			await mkdir(dirname(join(outDir, 'stream', name)), { recursive: true });
+			await writeFile(join(outDir, 'stream', name), data);
+		}
+		await page.evaluate(() => window.viewer.openURL('stream/plane.x3d'));
+		const status = () => page.evaluate(() => document.getElementById('info').textContent);
+		await page.waitForFunction(
+			() => /loaded for this view/.test(document.getElementById('info').textContent),
+			{ timeout: 60_000 },
+		);
+		const [, shown, loaded] = (await status())
+			.match(/points ([\d,]+) shown \/ ([\d,]+) loaded \(\d+ %\) \/ 30,000 total/)
+			.map((n) => Number(String(n).replace(/,/g, '')));
+		expect(shown).toBeGreaterThan(1000);
+		expect(loaded).toBeGreaterThanOrEqual(shown);
+		const labels = await page.evaluate(() =>
+			[...document.querySelectorAll('.lil-controller .lil-name')].map((n) => n.textContent),
+		);
+		expect(labels).toEqual(expect.arrayContaining(['points (millions)', 'sizes follow density']));
+		await setControl('points (millions)', 0.001);
+		await page.waitForFunction(
+			() => /points 1,000 shown/.test(document.getElementById('info').textContent),
+			{ timeout: 20_000 },
+		);
+		const cloud = await page.evaluate(() => {
+			const [first] = window.viewer.result.pointClouds;
+			return { budget: first.pointBudget, density: first.densitySize };
+		});
+		expect(cloud).toEqual({ budget: 1000, density: true });
+		expect(pageErrors).toEqual([]);
 	});
 
 	it('shows an error and keeps the last scene when a file is not X3D', async () => {

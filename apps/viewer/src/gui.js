@@ -5,6 +5,7 @@ import { Color } from 'three';
 import { addLightControls } from './light-controls.js';
 import { addPointControls, pointMaterials } from './point-controls.js';
 import { PointTools } from './tools/point-tools.js';
+import { addStreamingControls } from './streaming-controls.js';
 
 export class ViewerGUI {
 	/**
@@ -34,6 +35,7 @@ export class ViewerGUI {
 		const materials = pointMaterials(view.scene);
 		this.sceneFolders = [
 			this.#addViewFolder(),
+			...addStreamingControls(this.gui, view.result.pointClouds ?? []),
 			...addPointControls(this.gui, materials, view.bounds.radius),
 			addLightControls(this.gui, view),
 			...this.tools.showScene(this.gui, [...materials.keys()]),

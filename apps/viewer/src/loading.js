@@ -16,8 +16,11 @@ const SCENE_FILE = /\.(x3d|x3dz|x3d\.gz|html?|xhtml)$/i;
  */
 
 /** @returns {Promise<LoadedScene>} */
+/** Streaming point clouds start with sizes that follow density (the budget slider then never opens holes). */
+const LOADER_OPTIONS = { densitySize: true };
+
 export async function loadURL(url) {
-	const result = await new X3DLoader().loadAsync(url);
+	const result = await new X3DLoader().setOptions(LOADER_OPTIONS).loadAsync(url);
 	return { result, name: url, dispose() {} };
 }
 
@@ -54,7 +57,7 @@ export async function loadFiles(files) {
 		for (const url of objectURLs.values()) if (url) URL.revokeObjectURL(url);
 	};
 	try {
-		const loader = new X3DLoader(manager);
+		const loader = new X3DLoader(manager).setOptions(LOADER_OPTIONS);
 		const result = await loader.parse(
 			await main.file.arrayBuffer(),
 			DROPPED_BASE + directoryOf(main.path),

@@ -7,6 +7,7 @@ import { droppedFiles, loadFiles, loadURL, pickedFiles } from './loading.js';
 import { StatusPanels } from './panels.js';
 import { DEFAULT_SAMPLE, SAMPLES } from './samples.js';
 import { SceneView } from './scene-view.js';
+import { streamingStatus } from './streaming-controls.js';
 
 const panels = new StatusPanels();
 // Anything that goes wrong outside a load (no WebGL, a control's setter) shows too.
@@ -14,6 +15,14 @@ addEventListener('error', (event) => panels.showError('', event.error ?? event.m
 addEventListener('unhandledrejection', (event) => panels.showError('', event.reason));
 
 const view = new SceneView(document.getElementById('view'));
+// The status line follows the streaming clouds, a few times a second.
+let lastStatus = 0;
+view.onRender = () => {
+	const now = performance.now();
+	if (now - lastStatus < 250 || !view.result?.pointClouds?.length) return;
+	lastStatus = now;
+	panels.showStreaming(streamingStatus(view.result.pointClouds));
+};
 const picker = document.getElementById('file-picker');
 const gui = new ViewerGUI(view, {
 	samples: SAMPLES,

@@ -12,6 +12,7 @@ export class StatusPanels {
 	}
 
 	loading(name) {
+		this.result = null;
 		this.info.textContent = `Loading ${name}…`;
 		this.error.hidden = true;
 	}
@@ -29,8 +30,21 @@ export class StatusPanels {
 		const title = result.scene.name
 			? `${result.scene.name} (${displayURL(name)})`
 			: displayURL(name);
-		this.info.textContent = `${title}: ${counts.join(' · ')}`;
+		this.baseInfo = `${title}: ${counts.join(' · ')}`;
+		this.info.textContent = this.baseInfo;
 		this.#showWarnings(result.warnings);
+		this.shownWarnings = result.warnings.length;
+		this.result = result;
+	}
+
+	/** The streaming clouds' line (points shown / loaded / total, loading); new warnings from streaming too. */
+	showStreaming(text) {
+		if (!this.result) return;
+		this.info.textContent = text ? `${this.result.scene.name || 'scene'}: ${text}` : this.baseInfo;
+		if (this.result.warnings.length !== this.shownWarnings) {
+			this.#showWarnings(this.result.warnings);
+			this.shownWarnings = this.result.warnings.length;
+		}
 	}
 
 	showError(name, error) {

@@ -130,11 +130,16 @@ export class SceneView {
 		applyViewpointAspect(this.camera, width / height);
 	}
 
-	/** Renders now (the animation loop also does, every frame); through `tools` (EDL, labels) when set. */
+	/**
+	 * Renders now (the animation loop also does, every frame); through `tools` (EDL, labels)
+	 * when set. Streaming clouds choose their nodes first.
+	 */
 	render() {
 		this.#fitClippingPlanes();
+		for (const cloud of this.result?.pointClouds ?? []) cloud.update(this.camera, this.renderer);
 		if (this.tools) this.tools.render(this.scene, this.camera);
 		else this.renderer.render(this.scene, this.camera);
+		this.onRender?.();
 	}
 
 	frame(time) {
@@ -149,6 +154,8 @@ export class SceneView {
 
 	/** Releases the GPU resources of the shown scene. */
 	clear() {
+		// Streaming clouds stop fetching and free their GPU buffers.
+		for (const cloud of this.result?.pointClouds ?? []) cloud.dispose();
 		this.mixer?.stopAllAction();
 		this.mixer = null;
 		this.actions = [];
