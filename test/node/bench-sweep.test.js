@@ -23,7 +23,7 @@ import {
 } from '../../apps/bench/src/cloud.js';
 import { cameraPath, benchScene } from '../../apps/bench/src/scene.js';
 import { crc32, encodePNG, greyCircle } from '../../apps/bench/src/png.js';
-import { createImageError } from '../../apps/bench/src/image-error.js';
+import { createImageError, psnr, ssim } from '../../apps/bench/src/image-error.js';
 import { fitModels, paretoFront } from '../../apps/bench/src/analysis.js';
 import { featureRatios, VARIANTS } from '../../apps/bench/src/baselines.js';
 
@@ -263,6 +263,33 @@ describe('PNG, image error, Pareto front, baseline ratios', () => {
 		expect(rmse).toBeCloseTo(Math.sqrt(29 / 6), 12);
 		expect(differing).toBe(0.5); // pixel 0 differs by 4; pixel 1 by 2 (not > 2)
 		expect(() => createImageError().add(image, reference.subarray(4))).toThrow();
+	});
+
+	it('image error: PSNR from the RMSE, and SSIM: 1 for equal frames, the closed form for a flat shift', () => {
+		expect(psnr(255)).toBe(0);
+		expect(psnr(2.55)).toBeCloseTo(40, 12);
+		expect(psnr(0)).toBe(Infinity);
+		const width = 16;
+		const noise = new Uint8Array(width * 16 * 4).map((_, i) =>
+			i % 4 === 3 ? 255 : (i * 37) % 256,
+		);
+		expect(ssim(noise, noise, width)).toBeCloseTo(1, 12);
+		// Two flat grey frames, 100 and 120: variances 0, so SSIM = (2·100·120 + C1) / (100² + 120² + C1).
+		const flat = (v) => new Uint8Array(width * 16 * 4).fill(v);
+		const c1 = (0.01 * 255) ** 2;
+		expect(ssim(flat(100), flat(120), width)).toBeCloseTo(
+			(2 * 100 * 120 + c1) / (100 ** 2 + 120 ** 2 + c1),
+			9,
+		);
+		// Noise against its inverse: structure anti-correlated, SSIM below 0.
+		const inverse = noise.map((v, i) => (i % 4 === 3 ? 255 : 255 - v));
+		expect(ssim(noise, inverse, width)).toBeLessThan(0);
+		const error = createImageError(2, { width })
+			.add(noise, noise)
+			.add(flat(100), flat(120))
+			.result();
+		expect(error.ssim).toBeCloseTo((1 + ssim(flat(100), flat(120), width)) / 2, 12);
+		expect(error.psnr).toBeCloseTo(psnr(error.rmse), 12);
 	});
 
 	it('the Pareto front keeps the conditions nothing beats on time and error', () => {

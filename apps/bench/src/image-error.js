@@ -1,14 +1,17 @@
 // Image error of a frame against the reference frame of the same condition, on
 // the 8-bit sRGB values the canvas shows: the root-mean-square difference over
-// the RGB channels (0–255), the PSNR that is (20·log10(255 / RMSE) dB, ∞ for
-// equal images), and the fraction of pixels where some channel differs
-// by more than `threshold` (2, i.e. 2/255, by default). Runs in the page and in Node.
+// the RGB channels (0–255), and the fraction of pixels where some channel differs
+// by more than `threshold` (2, i.e. 2/255, by default), PSNR from that RMSE, and
+// SSIM (Wang et al. 2004) on the luma, for frames of a known width. Runs in the
+// page and in Node.
 
 /**
  * Accumulates the error over several frame pairs (RGBA8, same size).
  * @param {number} [threshold] largest channel difference still counted as equal
  */
-export function createImageError(threshold = 2) {
+export function createImageError(threshold = 2, { width = 0 } = {}) {
+	let ssimSum = 0;
+	let ssimFrames = 0;
 	let squared = 0;
 	let channels = 0;
 	let differing = 0;
@@ -27,16 +30,83 @@ export function createImageError(threshold = 2) {
 			}
 			channels += (image.length / 4) * 3;
 			pixels += image.length / 4;
+			if (width > 0) {
+				ssimSum += ssim(image, reference, width);
+				ssimFrames++;
+			}
 			return this;
 		},
-		/** @returns {{ rmse: number, psnr: number, differing: number }} differing as a fraction of pixels */
+		/**
+		 * @returns {{ rmse: number, psnr: number, ssim: number, differing: number }} differing as a
+		 *   fraction of pixels; PSNR in dB (Infinity for equal images); SSIM the mean over frames (NaN without a width)
+		 */
 		result() {
 			const rmse = channels ? Math.sqrt(squared / channels) : NaN;
 			return {
 				rmse,
-				psnr: 20 * Math.log10(255 / rmse),
+				psnr: psnr(rmse),
+				ssim: ssimFrames ? ssimSum / ssimFrames : NaN,
 				differing: pixels ? differing / pixels : NaN,
 			};
 		},
 	};
+}
+
+/** PSNR of 8-bit images from their RMSE: 20 · log10(255 / RMSE) dB. */
+export function psnr(rmse) {
+	return rmse === 0 ? Infinity : 20 * Math.log10(255 / rmse);
+}
+
+/** SSIM's window edge and step in pixels, and its constants for 8-bit values (Wang et al.'s K1, K2). */
+const WINDOW = 8;
+const STEP = 4;
+const C1 = (0.01 * 255) ** 2;
+const C2 = (0.03 * 255) ** 2;
+
+/**
+ * Mean SSIM of two RGBA8 frames on their luma (Rec. 601 weights), over 8 × 8
+ * windows every 4 pixels with uniform weights (Wang et al. 2004; their Gaussian
+ * window smooths more, the structure term is the same).
+ */
+export function ssim(image, reference, width) {
+	const height = image.length / 4 / width;
+	const luma = (data) => {
+		const y = new Float64Array(width * height);
+		for (let i = 0; i < y.length; i++)
+			y[i] = 0.299 * data[i * 4] + 0.587 * data[i * 4 + 1] + 0.114 * data[i * 4 + 2];
+		return y;
+	};
+	const a = luma(image);
+	const b = luma(reference);
+	const n = WINDOW * WINDOW;
+	let sum = 0;
+	let windows = 0;
+	for (let y0 = 0; y0 + WINDOW <= height; y0 += STEP) {
+		for (let x0 = 0; x0 + WINDOW <= width; x0 += STEP) {
+			let sa = 0;
+			let sb = 0;
+			let saa = 0;
+			let sbb = 0;
+			let sab = 0;
+			for (let y = y0; y < y0 + WINDOW; y++) {
+				for (let x = x0; x < x0 + WINDOW; x++) {
+					const va = a[y * width + x];
+					const vb = b[y * width + x];
+					sa += va;
+					sb += vb;
+					saa += va * va;
+					sbb += vb * vb;
+					sab += va * vb;
+				}
+			}
+			const ma = sa / n;
+			const mb = sb / n;
+			const va = saa / n - ma * ma;
+			const vb = sbb / n - mb * mb;
+			const cov = sab / n - ma * mb;
+			sum += ((2 * ma * mb + C1) * (2 * cov + C2)) / ((ma * ma + mb * mb + C1) * (va + vb + C2));
+			windows++;
+		}
+	}
+	return windows ? sum / windows : NaN;
 }

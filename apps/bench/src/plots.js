@@ -51,8 +51,13 @@ function fpsFigure(
 	});
 }
 
-/** @param {ReturnType<typeof import('./analysis.js').conditionSummaries>} rows */
-export function sweepFigures(rows) {
+/**
+ * @param {ReturnType<typeof import('./analysis.js').conditionSummaries>} rows
+ * @param {ReturnType<typeof import('./budget.js').budgetSummary> | null} [budget]
+ */
+export function sweepFigures(rows, budget = null) {
+	if (rows.length === 0)
+		return budget ? { 'pareto-error-vs-time.svg': paretoFigure([], budget) } : {};
 	return {
 		'figure-4-1-fps-by-points.svg': fpsFigure(rows, {
 			title: 'Figure 4.1: FPS by number of points (by texture size and light)',
@@ -82,12 +87,33 @@ export function sweepFigures(rows) {
 			colorName: (s) => `scale ${s}`,
 			categories: textureName,
 		}),
-		'pareto-error-vs-time.svg': paretoFigure(rows),
+		'pareto-error-vs-time.svg': paretoFigure(rows, budget),
+	};
+}
+
+/** The budget sweep's panel: RMSE against median frame time, a line per density mode, the full draw alone. */
+function budgetPanel(budget) {
+	const line = (densitySize, name, color) => ({
+		name,
+		color,
+		dashed: densitySize,
+		points: budget.rows
+			.filter((r) => r.densitySize === densitySize)
+			.sort((a, b) => a.wall.median - b.wall.median)
+			.map((r) => [r.wall.median, r.rmse]),
+	});
+	return {
+		title: 'budget sweep: RMSE vs frame time, against the full draw',
+		series: [
+			line(false, 'budgets, fixed sizes', PALETTE[5 % PALETTE.length]),
+			line(true, 'budgets, density sizes', PALETTE[6 % PALETTE.length]),
+			{ name: 'full draw', color: '#000', line: false, points: [[budget.fullMedian, 0]] },
+		],
 	};
 }
 
 /** Image error against median frame time, a colour per point count, the front as a line. */
-function paretoFigure(rows) {
+function paretoFigure(rows, budget = null) {
 	const counts = unique(rows, 'points');
 	const metric = (field, title) => {
 		const points = rows.map((r) => ({ time: r.wall.median, error: r[field], row: r }));
@@ -108,19 +134,20 @@ function paretoFigure(rows) {
 			],
 		};
 	};
-	const panels = [
-		metric('rmse', 'RMSE (sRGB, 0–255) vs frame time'),
-		{
-			...metric('differing', 'pixels differing by > 2/255 vs frame time'),
-		},
-	];
+	const panels = rows.length
+		? [
+				metric('rmse', 'RMSE (sRGB, 0–255) vs frame time'),
+				metric('differing', 'pixels differing by > 2/255 vs frame time'),
+			]
+		: [];
+	if (budget) panels.push(budgetPanel(budget));
 	return chart({
 		title: 'Image error against run time: every condition vs its full-point-count reference',
 		panels,
 		columns: 2,
 		xLabel: 'median frame time (ms)',
 		yLabel: 'error',
-		legend: panels[0].series,
+		legend: panels.flatMap((panel, i) => (i === 1 && rows.length ? [] : panel.series)),
 		note: 'reference: the same scale, texture and light at the largest point count, same camera times; lower-left is better',
 	});
 }

@@ -10,6 +10,7 @@ import { summarize } from './stats/descriptive.js';
 import { sweepFigures } from './plots.js';
 import { peersFiles, peersSection } from './peers/report.js';
 import { csv, fixed, scientific, table } from './tables.js';
+import { budgetSummary } from './budget.js';
 
 /** Writes everything into `out`; returns the markdown summary. */
 export async function writeReport(out, run) {
@@ -20,6 +21,7 @@ export async function writeReport(out, run) {
 	const files = {
 		'run.json': JSON.stringify(run, (key, value) => (key === 'image' ? undefined : value), 1),
 	};
+	const budget = run.budget ? budgetSummary(run.budget) : null;
 	if (run.sweep) {
 		const rows = conditionSummaries(run.sweep);
 		const models = fitModels(run.sweep.samples);
@@ -29,7 +31,7 @@ export async function writeReport(out, run) {
 			modelSection(models),
 		);
 		sections.push(paretoSection(rows));
-		Object.assign(files, sweepFigures(rows));
+		Object.assign(files, sweepFigures(rows, budget));
 		files['frames.csv'] = framesCSV(run.sweep.samples);
 		files['conditions.csv'] = conditionsCSV(rows);
 		if (!models.skipped) files['anova.csv'] = anovaCSV(models);
@@ -41,6 +43,11 @@ export async function writeReport(out, run) {
 				] = encodePNG(image.width, image.height, Buffer.from(image.data, 'base64'));
 			}
 		}
+	}
+	if (budget) {
+		sections.push(budgetSection(budget, run.budget));
+		files['budget.csv'] = budgetCSV(budget);
+		if (!run.sweep) Object.assign(files, sweepFigures([], budget));
 	}
 	if (run.baselines) {
 		const summaries = baselineSummaries(run.baselines);
@@ -221,6 +228,67 @@ function paretoSection(rows) {
 		['points', 'scale', 'texture', 'light', 'median ms', 'RMSE', '% px > 2/255'],
 		body,
 	)}`;
+}
+
+const budgetName = (budget) => (Number.isFinite(budget) ? budget.toLocaleString('en-US') : 'none');
+
+function budgetSection(summary, sweep) {
+	const body = summary.rows.map((r) => [
+		budgetName(r.budget),
+		r.densitySize ? 'on' : 'off',
+		r.wall.n,
+		fixed(r.wall.median),
+		fixed(r.ratio, 3),
+		Math.round(r.shown).toLocaleString('en-US'),
+		fixed(r.gpuBytes / 2 ** 20, 1),
+		fixed(r.rmse),
+		fixed(r.psnr, 1),
+		fixed(r.ssim, 3),
+		fixed(r.differing * 100, 1),
+	]);
+	const targets = summary.targets.map((t) => `- ${t.met ? '✅' : '❌'} ${t.name}: ${t.value}`);
+	return `## Point budget (streaming octree, ${sweep.points.toLocaleString('en-US')} points, ${sweep.width}×${sweep.height})
+
+X3DLoader streams an x3d-pack octree (${sweep.nodes} nodes, written in ${(sweep.packMs / 1000).toFixed(1)} s) of the same points the full draw draws as one buffer, along the thesis's camera path at ${sweep.times.length} times. A frame is cloud.update + render + 1×1 readPixels, after the nodes the view wants are in and uploaded (the full draw: render + readPixels). Error against the full draw at the same times: RMSE and PSNR over the sRGB channels, SSIM on the luma (8×8 windows). PointProperties 1 px (min 1, max 1, attenuation 1 0 0.01), square splats; density sizes: each splat at least 2 spacings of the finest level drawn there. Budget none: every node the view's minimum size allows.
+
+Full draw: median ${fixed(summary.fullMedian)} ms (${sweep.full.wall.length} frames). First frame (load start → the root drawn): ${fixed(sweep.setup.firstFrameMs, 0)} ms.
+
+${table(['budget', 'density sizes', 'frames', 'median ms', '× full draw', 'points shown', 'GPU MiB', 'RMSE', 'PSNR dB', 'SSIM', '% px > 2/255'], body)}
+
+Targets (ratios within this run):
+
+${targets.join('\n')}`;
+}
+
+function budgetCSV(summary) {
+	return csv(
+		[
+			'budget',
+			'densitySize',
+			'frames',
+			'medianMs',
+			'ratioToFull',
+			'shown',
+			'gpuBytes',
+			'rmse',
+			'psnr',
+			'ssim',
+			'differing',
+		],
+		summary.rows.map((r) => [
+			Number.isFinite(r.budget) ? r.budget : 'none',
+			r.densitySize,
+			r.wall.n,
+			r.wall.median,
+			r.ratio,
+			r.shown,
+			r.gpuBytes,
+			r.rmse,
+			r.psnr,
+			r.ssim,
+			r.differing,
+		]),
+	);
 }
 
 function baselineSection(summaries, baselines) {

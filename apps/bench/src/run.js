@@ -11,6 +11,7 @@ import { REVISION } from 'three';
 import { MAX_LIGHTS, VARIANTS } from './baselines.js';
 import { openPage } from './browser.js';
 import { runPeers } from './peers/run.js';
+import { runBudgetSweep, writeBudgetCloud } from './budget.js';
 import { writeReport } from './report.js';
 import { cameraPath, LIGHT_DIRECTION } from './scene.js';
 import { prepareSurvey, readSurvey, writeRunFiles } from './survey.js';
@@ -112,6 +113,7 @@ async function main() {
 						log,
 					})
 				: null,
+			budget: options.budget ? await budgetRun(call, dir, survey, path, options) : null,
 			pageErrors: page.errors,
 		};
 		run.finished = new Date().toISOString();
@@ -210,6 +212,16 @@ async function runSweep(call, files, path, options) {
 	}
 	await call('dispose');
 	return { reference, frameTimes: rounds, errorTimes: comparedTimes, loads, samples, conditions };
+}
+
+async function budgetRun(call, dir, survey, path, options) {
+	log(`bench: writing the budget sweep's octree of ${options.budgetPoints} points`);
+	const files = await writeBudgetCloud(join(dir, 'budget'), survey, {
+		count: options.budgetPoints,
+		seed: options.seed,
+	});
+	log(`bench: ${files.nodes} octree nodes in ${(files.packMs / 1000).toFixed(1)} s`);
+	return runBudgetSweep(call, files, survey, path, options, log);
 }
 
 async function runBaselines(call, files, survey, path, options) {

@@ -2,6 +2,7 @@
 // conditions run in, and the animation times frames are rendered at.
 import { parseArgs } from 'node:util';
 import { PEER_OPTIONS, PEER_USAGE, peerOptions } from './peers/options.js';
+import { budgetsFor, FULL_BUDGET_POINTS } from './budget.js';
 
 /** Table 3.2: 10, 20, 50 and 100 % of the survey; textures by edge length, 0 = none. */
 export const FULL_GRID = Object.freeze({
@@ -36,6 +37,12 @@ const OPTIONS = {
 	'baseline-sizes': { type: 'string' },
 	'no-baselines': { type: 'boolean', default: false },
 	'no-sweep': { type: 'boolean', default: false },
+	'no-budget': { type: 'boolean', default: false },
+	'budget-points': { type: 'string' },
+	budgets: { type: 'string' },
+	'budget-frames': { type: 'string' },
+	'budget-repeats': { type: 'string' },
+	'budget-size': { type: 'string' },
 	cloud: { type: 'string' },
 	'metres-per-unit': { type: 'string' },
 	seed: { type: 'string' },
@@ -61,7 +68,13 @@ export const USAGE = `pnpm bench [-- options]
   --baseline-points n    points for the baselines (default: the grid's smallest count ≥ 100000)
   --baseline-sizes a,…   point sizes in px for the baselines (default 1,10)
   --no-baselines         skip the PointsMaterial / feature-cost comparison
-  --no-sweep             only the baselines
+  --no-sweep             only the baselines (and the budget sweep)
+  --no-budget            skip the budget sweep (streaming octree under point budgets)
+  --budget-points n      the budget sweep's cloud (default 400000; --full: 11462229, the thesis's largest)
+  --budgets a,b,…        point budgets (default 0.25, 0.5, 1, 2, 4 M, scaled to the cloud's share of 11.46 M)
+  --budget-frames n      camera times along the path (default 3; --full 5)
+  --budget-repeats n     timed frames per time (default 2)
+  --budget-size WxH      the budget sweep's canvas (default 1280x720)
   --cloud file.x3d       another survey: an X3D scene with a POINTS BinaryGeometry
                          (tools/ply-to-binarygeometry.js makes one from a PLY)
   --metres-per-unit k    its unit (default 1; the default Autzen survey is in feet)
@@ -103,6 +116,29 @@ function defaultBaselinePoints(points) {
 	return sorted.find((count) => count >= 100000) ?? sorted[sorted.length - 1];
 }
 
+/** The budget sweep's options (see budget.js). */
+function budgetOptions(values) {
+	const budgetPoints = positiveInteger(
+		values['budget-points'] ?? String(values.full ? FULL_BUDGET_POINTS : 400000),
+		'budget-points',
+	);
+	const [width, height] = (values['budget-size'] ?? '1280x720')
+		.split('x')
+		.map((v) => positiveInteger(v, 'budget-size'));
+	return {
+		budget: !values['no-budget'] && !values.peers,
+		budgetPoints,
+		budgets: values.budgets ? list(values.budgets) : budgetsFor(budgetPoints),
+		budgetFrames: positiveInteger(
+			values['budget-frames'] ?? (values.full ? '5' : '3'),
+			'budget-frames',
+		),
+		budgetRepeats: positiveInteger(values['budget-repeats'] ?? '2', 'budget-repeats'),
+		budgetWidth: width,
+		budgetHeight: height,
+	};
+}
+
 /** Command-line arguments to the run's options. pnpm passes a literal `--` through. */
 export function parseOptions(argv) {
 	const { values } = parseArgs({
@@ -137,6 +173,7 @@ export function parseOptions(argv) {
 		baselines: !values['no-baselines'] && !values.peers,
 		sweep: !values['no-sweep'] && !values.peers,
 		peers: peerOptions(values, { full: values.full, rounds, frames, number: positiveInteger }),
+		...budgetOptions(values),
 		baselinePoints: positiveInteger(
 			values['baseline-points'] ?? String(defaultBaselinePoints(grid.points)),
 			'baseline-points',

@@ -48,6 +48,7 @@ const NUMBER_UNIFORMS = [
 	'ambientIntensity',
 	'opacity',
 	'densitySizeScale',
+	'densitySizeMax',
 ];
 
 /** Colour properties (three.js names) and their uniforms, in the linear working space. */
@@ -75,6 +76,7 @@ function ownUniforms() {
 		densityTree: { value: null },
 		densityCubeFromView: { value: new Matrix4() },
 		densitySizeScale: { value: 2 },
+		densitySizeMax: { value: 64 },
 	};
 }
 

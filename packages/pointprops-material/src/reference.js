@@ -389,14 +389,26 @@ export function drawnSpacing(tree, cubePosition) {
 }
 
 /**
- * densitySize's splat in device pixels: max(PointProperties' size, scale ·
- * spacing · P[1][1] · viewportHeight / 2 / clipW), clamped to the device range.
+ * densitySize's splat in device pixels: max(PointProperties' size, min(scale ·
+ * spacing · P[1][1] · viewportHeight / 2 / clipW, max · pixelRatio)), clamped to the device range.
  * `projection` is column-major (three.js's elements); clipW is 1 for orthographic cameras.
  */
 export function densityPointSize(
-	{ spacing, scale = 2, projection, viewportHeight, clipW, attenuatedSize = 1 },
+	{
+		spacing,
+		scale = 2,
+		projection,
+		viewportHeight,
+		clipW,
+		attenuatedSize = 1,
+		max = 64,
+		pixelRatio = 1,
+	},
 	deviceRange = [1, Infinity],
 ) {
-	const density = (scale * spacing * projection[5] * viewportHeight) / 2 / clipW;
+	const density = Math.min(
+		(scale * spacing * projection[5] * viewportHeight) / 2 / clipW,
+		max * pixelRatio,
+	);
 	return Math.min(Math.max(attenuatedSize, density, deviceRange[0]), deviceRange[1]);
 }

@@ -97,6 +97,8 @@ export interface PointPropertiesMaterialParameters extends Omit<
 	densitySize?: boolean;
 	/** densitySize: splats of this many spacings. Default 2 (no holes for square splats). */
 	densitySizeScale?: number;
+	/** densitySize: the largest size it gives, CSS pixels. Default 64. */
+	densitySizeMax?: number;
 }
 
 /** A node of the drawn octree for densitySize: its spacing in world units and its drawn children. */
@@ -202,6 +204,7 @@ export declare class PointPropertiesMaterial extends ShaderMaterial {
 	/** Each splat at least densitySizeScale × the spacing of the finest level drawn where it lies. */
 	densitySize: boolean;
 	densitySizeScale: number;
+	densitySizeMax: number;
 	/** densitySize: world coordinates to the octree's root cube [0, 1]³. */
 	readonly densityCubeFromWorld: Matrix4;
 	/** The drawn octree for densitySize; `{ spacing }` alone gives every point that spacing. */

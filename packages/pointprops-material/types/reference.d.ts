@@ -194,6 +194,8 @@ export function densityPointSize(
 		viewportHeight: number;
 		clipW: number;
 		attenuatedSize?: number;
+		max?: number;
+		pixelRatio?: number;
 	},
 	deviceRange?: [number, number],
 ): number;

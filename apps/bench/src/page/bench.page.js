@@ -276,7 +276,153 @@ function variantError({ variant, size, ...options }) {
 	return compareFrames(state.baseline.view, options);
 }
 
+// ---------------------------------------------------------------- budget sweep
+
+const budget = { view: null, full: null, cloud: null, result: null, references: [] };
+const pause = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+
+/**
+ * The budget sweep's two drawings of the same points along the camera path: the
+ * full draw (one BinaryGeometry's worth of normalized Int16 + Uint8 buffers, as
+ * the loader uploads them) and the octree, loaded with X3DLoader and streaming.
+ * The first frame's time runs from the load's start to the root drawn.
+ */
+async function budgetSetup({ coord, color, octree, box, path, width, height }) {
+	disposeView();
+	const renderer = getRenderer({ width, height });
+	renderer.setClearColor(0x000000, 1);
+	const root = new Scene();
+	const rig = cameraRig(path, width / height);
+	root.add(rig.rig);
+	const mixer = new AnimationMixer(root);
+	mixer.clipAction(rig.clip).play();
+	budget.view = { root, camera: rig.camera, mixer };
+
+	const started = performance.now();
+	const result = await new X3DLoader()
+		.setOptions({ densitySize: true, pointMemoryBudget: 1024 * 2 ** 20 })
+		.loadAsync(octree);
+	const cloud = result.pointClouds[0];
+	if (!cloud) throw new Error(`bench: X3DLoader streamed no point cloud from ${octree}`);
+	budgetTime(0);
+	cloud.update(rig.camera, renderer);
+	renderer.render(result.scene, rig.camera);
+	state.frames.waitForFrame();
+	const firstFrameMs = performance.now() - started;
+	budget.cloud = cloud;
+	budget.result = result;
+
+	const codes = await fetchBinary(coord, Int16Array);
+	const colors = await fetchBinary(color, Uint8Array);
+	const part = quantizedPoints(codes, colors, box);
+	const material = PointPropertiesMaterial.fromX3D(
+		{
+			pointSizeScaleFactor: 1,
+			pointSizeMinValue: 1,
+			pointSizeMaxValue: 1,
+			attenuation: [1, 0, 0.01],
+		},
+		null,
+		null,
+		{ vertexColors: true, vertexColorSpace: 'srgb' },
+	);
+	const points = new Points(part.geometry, material);
+	points.matrixAutoUpdate = false;
+	points.matrix.copy(part.matrix);
+	const scene = new Scene();
+	scene.add(points);
+	budget.full = { scene, points };
+	return { firstFrameMs, total: cloud.stats.total, material: cloud.material.type };
+}
+
+function budgetTime(time) {
+	budget.view.mixer.setTime(time);
+	budget.view.root.updateMatrixWorld(true);
+}
+
+/** Streams until the cloud has what this view wants (no frames drawn meanwhile), then one untimed frame uploads it. */
+async function settle() {
+	const { cloud } = budget;
+	const camera = budget.view.camera;
+	for (let i = 0; i < 5000; i++) {
+		cloud.update(camera, state.renderer);
+		if (!cloud.loading) break;
+		await pause(2);
+	}
+	cloud.update(camera, state.renderer);
+	state.renderer.render(budget.result.scene, camera);
+	state.frames.waitForFrame();
+}
+
+function timedFrames(draw, repeats) {
+	const wall = [];
+	for (let r = 0; r < repeats; r++) {
+		const start = performance.now();
+		draw();
+		state.frames.waitForFrame();
+		wall.push(performance.now() - start);
+	}
+	return wall;
+}
+
+/** The full draw at every time: frame times, and the reference frames. */
+async function budgetFull({ times, repeats }) {
+	const { scene } = budget.full;
+	const camera = budget.view.camera;
+	budget.references = [];
+	const wall = [];
+	const draw = () => state.renderer.render(scene, camera);
+	times.forEach((time, i) => {
+		budgetTime(time);
+		if (i === 0) draw(); // uploads 9 bytes a point, compiles the shader
+		wall.push(...timedFrames(draw, repeats));
+		draw();
+		budget.references.push(state.frames.readFrame());
+	});
+	return { wall, shown: budget.full.points.geometry.attributes.position.count };
+}
+
+/** One budget × density size: frame times (update + render + readPixels), error against the full draw. */
+async function budgetMeasure({ budget: pointBudget, densitySize, times, repeats }) {
+	const { cloud } = budget;
+	const camera = budget.view.camera;
+	cloud.pointBudget = pointBudget;
+	cloud.densitySize = densitySize;
+	cloud.maxUploadsPerFrame = Infinity;
+	const gl = state.gl;
+	const error = createImageError(2, { width: gl.drawingBufferWidth });
+	const wall = [];
+	const shown = [];
+	const gpuBytes = [];
+	const draw = () => {
+		cloud.update(camera, state.renderer);
+		state.renderer.render(budget.result.scene, camera);
+	};
+	for (const [i, time] of times.entries()) {
+		budgetTime(time);
+		await settle();
+		wall.push(...timedFrames(draw, repeats));
+		shown.push(cloud.stats.shown);
+		gpuBytes.push(cloud.stats.gpuBytes);
+		draw();
+		error.add(state.frames.readFrame(), budget.references[i]);
+	}
+	return { wall, shown, gpuBytes, error: error.result() };
+}
+
+function budgetDispose() {
+	budget.cloud?.dispose();
+	budget.full?.points.geometry.dispose();
+	budget.full?.points.material.dispose();
+	Object.assign(budget, { view: null, full: null, cloud: null, result: null, references: [] });
+	state.renderer.renderLists.dispose();
+}
+
 expose({
+	budgetSetup,
+	budgetFull,
+	budgetMeasure,
+	budgetDispose,
 	setup,
 	environment,
 	loadScene,

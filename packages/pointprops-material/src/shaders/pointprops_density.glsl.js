@@ -6,6 +6,7 @@ export default /* glsl */ `
 uniform highp usampler2D densityTree;
 uniform mat4 densityCubeFromView;
 uniform float densitySizeScale;
+uniform float densitySizeMax;
 #ifndef USE_SPHERE_DEPTH
 	uniform float viewportHeight;
 #endif
@@ -36,8 +37,10 @@ float drawnSpacing( vec3 viewPosition ) {
 	return uintBitsToFloat( entry.z );
 }
 
-// densitySizeScale spacings at this point's depth, in device pixels (clipW is 1 for orthographic cameras).
+// densitySizeScale spacings at this point's depth, in device pixels (clipW is 1 for orthographic
+// cameras), at most densitySizeMax CSS pixels.
 float densityPointSize( vec3 viewPosition, float clipW ) {
-	return densitySizeScale * drawnSpacing( viewPosition ) * projectionMatrix[ 1 ][ 1 ] * 0.5 * viewportHeight / clipW;
+	float size = densitySizeScale * drawnSpacing( viewPosition ) * projectionMatrix[ 1 ][ 1 ] * 0.5 * viewportHeight / clipW;
+	return min( size, densitySizeMax * pixelRatio );
 }
 `;

@@ -1,0 +1,154 @@
+// The budget sweep: a point octree of the grid's largest count (grown from the
+// survey as the sweep grows it), streamed by X3DLoader under point budgets
+// along the thesis's camera path, each frame timed and compared with the full
+// draw (every point, one BinaryGeometry), with and without density-following
+// sizes. Prints the targets of the streaming issue.
+import { mkdir, writeFile } from 'node:fs/promises';
+import { dirname, join } from 'node:path';
+import { dequantize, INT16_PRECISION, meanSpacing, resampleSurvey } from './cloud.js';
+import { summarize } from './stats/descriptive.js';
+// Until x3d-pack's function API is on main, the octree comes from the tests' writer of the same format.
+import { writeOctree } from '../../../test/support/octree-writer.js';
+
+/** The thesis's largest grid count, and the issue's budgets for it. */
+export const FULL_BUDGET_POINTS = 11462229;
+export const FULL_BUDGETS = Object.freeze([250000, 500000, 1000000, 2000000, 4000000]);
+
+/** Budgets for another cloud size: the same fractions of the cloud. */
+export function budgetsFor(points) {
+	return FULL_BUDGETS.map((budget) => Math.round((budget * points) / FULL_BUDGET_POINTS));
+}
+
+/** Writes the plain full-draw buffers and the octree of `count` points; returns their names. */
+export async function writeBudgetCloud(dir, survey, { count, seed }) {
+	const spacing = meanSpacing(survey.box, survey.count);
+	const jitter = [0, 1]
+		.map((k) => ((spacing / 2) * INT16_PRECISION) / survey.box.size[k])
+		.concat(0);
+	const { codes, colors } = resampleSurvey(survey, count, { seed, jitter });
+	await mkdir(dir, { recursive: true });
+	await writeFile(join(dir, 'full-coord.bin'), codes);
+	await writeFile(join(dir, 'full-color.bin'), colors);
+	const started = performance.now();
+	const octree = writeOctree(
+		{ positions: dequantize(codes, survey.box), colors },
+		{
+			name: 'octree',
+			// Potree's root spacing (cube / 128) for the thesis's count; coarser for small clouds,
+			// so that the root stays below the smallest budget.
+			cells: Math.max(32, Math.round(128 * Math.sqrt(count / FULL_BUDGET_POINTS))),
+			leafPoints: 20000,
+			maxDepth: 12,
+			appearance:
+				"<PointProperties pointSizeScaleFactor='1' pointSizeMinValue='1' pointSizeMaxValue='1' attenuation='1 0 0.01'/>",
+		},
+	);
+	const packMs = performance.now() - started;
+	for (const [name, data] of Object.entries(octree.files)) {
+		await mkdir(dirname(join(dir, 'octree', name)), { recursive: true });
+		await writeFile(join(dir, 'octree', name), data);
+	}
+	return {
+		coord: 'budget/full-coord.bin',
+		color: 'budget/full-color.bin',
+		octree: 'budget/octree/octree.x3d',
+		nodes: octree.nodes.size,
+		packMs,
+	};
+}
+
+/**
+ * Runs the sweep in the page: the full draw first (the reference images and
+ * frame times), then every budget × density size.
+ */
+export async function runBudgetSweep(call, files, survey, path, options, log) {
+	const times = Array.from(
+		{ length: options.budgetFrames },
+		(_, i) => (path.cycleInterval * (i + 0.5)) / options.budgetFrames,
+	);
+	const setup = await call('budgetSetup', {
+		coord: files.coord,
+		color: files.color,
+		octree: files.octree,
+		box: survey.box,
+		path,
+		width: options.budgetWidth,
+		height: options.budgetHeight,
+	});
+	log(
+		`bench: budget sweep, ${options.budgetPoints} points, first frame ${setup.firstFrameMs.toFixed(0)} ms`,
+	);
+	const full = await call('budgetFull', { times, repeats: options.budgetRepeats });
+	log(`bench: full draw: median ${median(full.wall).toFixed(0)} ms`);
+	const conditions = [];
+	for (const densitySize of [false, true]) {
+		for (const budget of [...options.budgets, Infinity]) {
+			const measured = await call('budgetMeasure', {
+				budget: Number.isFinite(budget) ? budget : 1e12,
+				densitySize,
+				times,
+				repeats: options.budgetRepeats,
+			});
+			conditions.push({ budget, densitySize, ...measured });
+			log(
+				`bench: budget ${Number.isFinite(budget) ? budget : 'all'}, density ${densitySize ? 'on' : 'off'}: median ${median(measured.wall).toFixed(0)} ms, PSNR ${measured.error.psnr.toFixed(1)} dB`,
+			);
+		}
+	}
+	await call('budgetDispose');
+	return {
+		points: options.budgetPoints,
+		budgets: options.budgets,
+		width: options.budgetWidth,
+		height: options.budgetHeight,
+		times,
+		setup,
+		full,
+		conditions,
+		nodes: files.nodes,
+		packMs: files.packMs,
+	};
+}
+
+const median = (values) => summarize(values).median;
+
+/** Rows of the report, and the issue's targets checked on them (ratios within this run). */
+export function budgetSummary(sweep) {
+	const fullMedian = median(sweep.full.wall);
+	const rows = sweep.conditions.map((c) => {
+		const wall = summarize(c.wall);
+		return {
+			budget: c.budget,
+			densitySize: c.densitySize,
+			wall,
+			ratio: wall.median / fullMedian,
+			shown: summarize(c.shown).median,
+			gpuBytes: Math.max(...c.gpuBytes),
+			...c.error,
+		};
+	});
+	const at = (budget, density) =>
+		rows.find((r) => r.budget === budget && r.densitySize === density);
+	const [quarter, , million] = sweep.budgets ?? [];
+	const targets = [];
+	const one = at(million, true);
+	if (one)
+		targets.push({
+			name: `budget ${million.toLocaleString('en-US')}, density sizes: median frame ≤ 0.15 × full draw, PSNR ≥ 30 dB`,
+			value: `${one.ratio.toFixed(3)} ×, ${one.psnr.toFixed(1)} dB`,
+			met: one.ratio <= 0.15 && one.psnr >= 30,
+		});
+	targets.push({
+		name: 'first frame ≤ 1 s after the load starts',
+		value: `${sweep.setup.firstFrameMs.toFixed(0)} ms`,
+		met: sweep.setup.firstFrameMs <= 1000,
+	});
+	const low = at(quarter, true);
+	if (low)
+		targets.push({
+			name: `budget ${quarter.toLocaleString('en-US')}, density sizes: PSNR ≥ 25 dB`,
+			value: `${low.psnr.toFixed(1)} dB`,
+			met: low.psnr >= 25,
+		});
+	return { fullMedian, rows, targets };
+}
