@@ -1,4 +1,4 @@
-// Which octree nodes to draw this frame, as Potree chooses (DESIGN §7,
+// Which octree nodes to draw this frame, as Potree chooses (docs/design.md §7,
 // docs/point-octree.md): nodes in the view frustum by projected size, the
 // largest first (a priority queue), children only of nodes drawn whole, nodes
 // whose bounding sphere projects below a minimum skipped (never the root), and
