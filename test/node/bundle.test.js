@@ -47,6 +47,15 @@ describe('bundles', () => {
 		expect(entry.some((path) => path.endsWith('handlers/X3DOM/BinaryGeometry.js'))).toBe(true);
 	});
 
+	it('loads the streaming point cloud code lazily, only for scenes with x3d-pack octrees', async () => {
+		const { entry, lazy } = await bundledModules(
+			"import { X3DPointsLoader } from './points.js'; console.log(X3DPointsLoader);",
+		);
+		const streaming = (path) => /octree\/(StreamingPointCloud|select|build)\.js$/.test(path);
+		expect(entry.filter(streaming)).toEqual([]);
+		expect(lazy.filter(streaming)).toHaveLength(3);
+	});
+
 	it('loads the point material lazily, as its own chunk', async () => {
 		const { entry, lazy } = await bundledModules(
 			"import { X3DLoader } from './index.js'; console.log(X3DLoader);",
