@@ -83,3 +83,26 @@ describe('point octrees, static and chunked', () => {
 		expect(cloud.stats.nodesLoaded).toBe(0);
 	});
 });
+
+describe('cancelling', () => {
+	it('abort() stops a load under way (it rejects with an AbortError); the loader stays usable', async () => {
+		const octree = planeOctree(6000, {}, { name: 'plane', maxDepth: 3 });
+		await site.write(
+			Object.fromEntries(Object.entries(octree.files).map(([k, v]) => [`d/${k}`, v])),
+		);
+		const loader = new X3DLoader();
+		const clouds = [];
+		loader.setOptions({ onWarning: () => {} });
+		const text = octree.files['plane.x3d'];
+		const loading = loader
+			.parse(text, `${site.url}d/`, `${site.url}d/plane.x3d`)
+			.then((result) => clouds.push(...result.pointClouds));
+		loader.abort();
+		await expect(loading).rejects.toMatchObject({ name: 'AbortError' });
+		expect(clouds).toEqual([]);
+		// A later load with the same loader is not affected.
+		const result = await loader.parse(text, `${site.url}d/`, `${site.url}d/plane.x3d`);
+		expect(result.pointClouds[0].stats.nodesLoaded).toBe(1);
+		result.pointClouds[0].dispose();
+	});
+});

@@ -142,14 +142,14 @@ export class X3DLoaderBase extends Loader {
 	 * @returns {Promise<X3DResult>}
 	 */
 	async parse(data, path = '', url = '') {
-		const text = await decodeText(data);
-		const diagnostics = new Diagnostics({
-			strict: this.options.strict,
-			onWarning: this.options.onWarning,
-		});
 		const shared = createShared();
 		this.pending.add(shared);
 		try {
+			const text = await decodeText(data);
+			const diagnostics = new Diagnostics({
+				strict: this.options.strict,
+				onWarning: this.options.onWarning,
+			});
 			return await this.#build(text, path, url, diagnostics, shared);
 		} finally {
 			this.pending.delete(shared);
