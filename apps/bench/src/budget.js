@@ -74,6 +74,8 @@ export async function runBudgetSweep(call, files, survey, path, options, log) {
 		path,
 		width: options.budgetWidth,
 		height: options.budgetHeight,
+		densityScale: options.densityScale,
+		minNodePixels: options.minNodePixels,
 	});
 	log(
 		`bench: budget sweep, ${options.budgetPoints} points, first frame ${setup.firstFrameMs.toFixed(0)} ms`,
@@ -101,6 +103,8 @@ export async function runBudgetSweep(call, files, survey, path, options, log) {
 		budgets: options.budgets,
 		width: options.budgetWidth,
 		height: options.budgetHeight,
+		densityScale: options.densityScale,
+		minNodePixels: options.minNodePixels,
 		times,
 		setup,
 		full,

@@ -43,6 +43,8 @@ const OPTIONS = {
 	'budget-frames': { type: 'string' },
 	'budget-repeats': { type: 'string' },
 	'budget-size': { type: 'string' },
+	'density-scale': { type: 'string' },
+	'min-node-pixels': { type: 'string' },
 	cloud: { type: 'string' },
 	'metres-per-unit': { type: 'string' },
 	seed: { type: 'string' },
@@ -75,6 +77,8 @@ export const USAGE = `pnpm bench [-- options]
   --budget-frames n      camera times along the path (default 3; --full 5)
   --budget-repeats n     timed frames per time (default 2)
   --budget-size WxH      the budget sweep's canvas (default 1280x720)
+  --density-scale k      density sizes: splats of k spacings (default 2, the material's)
+  --min-node-pixels n    nodes projecting smaller are not drawn (default 50, the loader's)
   --cloud file.x3d       another survey: an X3D scene with a POINTS BinaryGeometry
                          (tools/ply-to-binarygeometry.js makes one from a PLY)
   --metres-per-unit k    its unit (default 1; the default Autzen survey is in feet)
@@ -136,6 +140,8 @@ function budgetOptions(values) {
 		budgetRepeats: positiveInteger(values['budget-repeats'] ?? '2', 'budget-repeats'),
 		budgetWidth: width,
 		budgetHeight: height,
+		densityScale: Number(values['density-scale'] ?? 2),
+		minNodePixels: Number(values['min-node-pixels'] ?? 50),
 	};
 }
 

@@ -287,7 +287,17 @@ const pause = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
  * the loader uploads them) and the octree, loaded with X3DLoader and streaming.
  * The first frame's time runs from the load's start to the root drawn.
  */
-async function budgetSetup({ coord, color, octree, box, path, width, height }) {
+async function budgetSetup({
+	coord,
+	color,
+	octree,
+	box,
+	path,
+	width,
+	height,
+	densityScale,
+	minNodePixels,
+}) {
 	disposeView();
 	const renderer = getRenderer({ width, height });
 	renderer.setClearColor(0x000000, 1);
@@ -304,6 +314,8 @@ async function budgetSetup({ coord, color, octree, box, path, width, height }) {
 		.loadAsync(octree);
 	const cloud = result.pointClouds[0];
 	if (!cloud) throw new Error(`bench: X3DLoader streamed no point cloud from ${octree}`);
+	cloud.minNodePixels = minNodePixels;
+	cloud.material.densitySizeScale = densityScale;
 	budgetTime(0);
 	cloud.update(rig.camera, renderer);
 	renderer.render(result.scene, rig.camera);
