@@ -9,6 +9,7 @@ export default [
 			'test/fixtures/**',
 			'test/output/**',
 			'apps/bench/results/**',
+			'packages/x3d-loader/src/three/text/fonts/*.js', // generated font data (tools/make-fonts.js)
 		],
 	},
 	js.configs.recommended,

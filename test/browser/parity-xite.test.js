@@ -41,7 +41,6 @@ const EXCLUDED = {
 		'animated: X_ITE runs its TimeSensors from load; the loader gives the scene at rest and clips for the app to play',
 	[`${cases}lines/inline.html`]:
 		'X_ITE does not load the Inline of an X3DOM page imported from the DOM in this harness (draws nothing); Inline URLs are tested in loader-urls.test.js',
-	'x3dom__x3dom/test/functional/LineSetComparison.html': 'its labels are Text, not supported yet',
 };
 
 /** Scenes compared and printed, but known to differ: open work, not asserted. */

@@ -18,7 +18,6 @@ export const conformanceScenes = readFileSync(`${conformanceRoot}MANIFEST.tsv`, 
  * draw is outside the importer's node set or in files the corpus lacks.
  */
 export const drawsNothing = {
-	'michaliskambi__x3d-tests/newlines_in_string/newlines_in_string.x3d': 'Text only',
 	'x3dom__x3dom/test/regression-suite/test/cases/geoTypes/binGeo.x3d':
 		'its .bin files are missing from the corpus',
 	'x3dom__x3dom/test/regression-suite/test/cases/geoTypes/binGeoi.x3d':
@@ -33,8 +32,6 @@ export const drawsNothing = {
 
 /** Nodes outside the importer's node set: warnings about them are expected. */
 const OUTSIDE = [
-	'Text',
-	'FontStyle',
 	'Script',
 	'TouchSensor',
 	'Texture',
@@ -97,5 +94,8 @@ export function expectedWarningKind(warning) {
 	if (/^ROUTE /.test(m) && new RegExp(OUTSIDE.join('|')).test(m))
 		return 'route from or to a node outside the set';
 	if (/Billboard is built as a plain group/.test(m)) return 'Billboard as a group';
+	// newlines_in_string.x3d tests a newline inside a Text string (invalid X3D: one string per line).
+	if (/a newline inside a string does not start a line/.test(m))
+		return 'newline inside a Text string';
 	return null;
 }

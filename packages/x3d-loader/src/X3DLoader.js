@@ -50,6 +50,13 @@ export class X3DLoaderBase extends Loader {
 			densitySize: false,
 			/** Streaming tuning: minNodePixels, maxRequests, maxBytesInFlight, maxUploadsPerFrame, attributes. */
 			streaming: {},
+			/**
+			 * Text's fonts by X3D family name (SERIF, SANS, TYPEWRITER or any name a FontStyle
+			 * lists): a three.js Font, typeface data or a typeface JSON URL, or an object of
+			 * them by style (PLAIN, BOLD, ITALIC, BOLDITALIC). Replaces the bundled faces of a
+			 * generic family. See three/text/fonts.js.
+			 */
+			fonts: undefined,
 			onWarning: undefined,
 		};
 		/** The shared state of loads under way (abort() disposes their streaming clouds). */
@@ -84,11 +91,15 @@ export class X3DLoaderBase extends Loader {
 		return this.handlers.get(typeName.toLowerCase());
 	}
 
-	/** Options: strict (warnings become errors), allScenes (every <x3d> of a page), colorModel, pointLighting, keepBinaryData, onWarning. */
+	/** Options: strict (warnings become errors), allScenes (every <x3d> of a page), colorModel, pointLighting, keepBinaryData, binaryBounds, fonts (Text), onWarning. */
 	setOptions(options) {
 		if (options.colorModel !== undefined && !COLOR_MODELS.includes(options.colorModel))
 			throw new TypeError(
 				`THREE.X3DLoader: colorModel must be one of ${COLOR_MODELS.map((m) => `'${m}'`).join(', ')}, got ${JSON.stringify(options.colorModel)}`,
+			);
+		if (options.fonts != null && typeof options.fonts !== 'object')
+			throw new TypeError(
+				'THREE.X3DLoader: fonts must be an object of fonts by family name, e.g. { SANS: font }',
 			);
 		Object.assign(this.options, options);
 		return this;

@@ -14,6 +14,7 @@ export {
 	triangleSetHandlers,
 } from './three/handlers/Rendering/index.js';
 export { geometry3DHandlers } from './three/handlers/Geometry3D/index.js';
+export { textHandlers } from './three/handlers/Text/index.js';
 export { x3domHandlers } from './three/handlers/X3DOM/index.js';
 export { navigationHandlers } from './three/handlers/Navigation/index.js';
 export { lightingHandlers } from './three/handlers/Lighting/index.js';

@@ -24,6 +24,7 @@ export const allHandlers = [...new Set(Object.values(handlers).flat())];
  * - Rendering: Coordinate, CoordinateDouble, Color, ColorRGBA, Normal, PointSet,
  *   IndexedLineSet, LineSet, (Indexed)TriangleSet, (Indexed)TriangleStripSet, (Indexed)TriangleFanSet
  * - Geometry3D: Box, Sphere, Cone, Cylinder, IndexedFaceSet, ElevationGrid
+ * - Text: Text, FontStyle (bundled fonts for SERIF, SANS, TYPEWRITER, loaded on demand; the `fonts` option for others)
  * - Lighting: DirectionalLight, PointLight, SpotLight; EnvironmentalEffects: Background, Fog
  * - Time and Interpolation: TimeSensor, Position/Position2D/Orientation/Scalar/Color/
  *   Coordinate/NormalInterpolator, and ROUTE

@@ -7,6 +7,7 @@ export * from './Shape/index.js';
 export * from './Texturing/index.js';
 export * from './Rendering/index.js';
 export * from './Geometry3D/index.js';
+export * from './Text/index.js';
 export * from './Lighting/index.js';
 export * from './EnvironmentalEffects/index.js';
 export * from './Time/index.js';
@@ -21,6 +22,7 @@ import { shapeNodes } from './Shape/index.js';
 import { texturingNodes } from './Texturing/index.js';
 import { renderingNodes } from './Rendering/index.js';
 import { geometry3DNodes } from './Geometry3D/index.js';
+import { textNodes } from './Text/index.js';
 import { lightingNodes } from './Lighting/index.js';
 import { environmentalEffectsNodes } from './EnvironmentalEffects/index.js';
 import { timeNodes } from './Time/index.js';
@@ -36,6 +38,7 @@ export const allNodeTypes = [
 	...texturingNodes,
 	...renderingNodes,
 	...geometry3DNodes,
+	...textNodes,
 	...lightingNodes,
 	...environmentalEffectsNodes,
 	...timeNodes,
