@@ -25,11 +25,10 @@ async function bundledModules(contents) {
 		Object.entries(output.inputs)
 			.filter(([, input]) => input.bytesInOutput > 0)
 			.map(([path]) => path.replace(/^.*?packages\//, 'packages/'));
-	const entry = outputs.find((output) => output.entryPoint);
-	return {
-		entry: modulesOf(entry),
-		lazy: outputs.filter((output) => output !== entry).flatMap(modulesOf),
-	};
+	// Lazy chunks are entry points too (of their dynamic imports): the entry is stdin's.
+	const entry = outputs.find((output) => output.entryPoint === '<stdin>');
+	const chunks = outputs.filter((output) => output !== entry).map(modulesOf);
+	return { entry: modulesOf(entry), lazy: chunks.flat(), chunks };
 }
 
 describe('bundles', () => {
@@ -54,6 +53,44 @@ describe('bundles', () => {
 		const streaming = (path) => /octree\/(StreamingPointCloud|select|build)\.js$/.test(path);
 		expect(entry.filter(streaming)).toEqual([]);
 		expect(lazy.filter(streaming)).toHaveLength(3);
+	});
+
+	it('the points entry has no Text handler, text layout or font', async () => {
+		const { entry, lazy } = await bundledModules(
+			"import { X3DPointsLoader } from './points.js'; console.log(X3DPointsLoader);",
+		);
+		expect(
+			[...entry, ...lazy].filter((path) =>
+				/handlers\/Text\/|three\/text\/|nodes\/Text\//.test(path),
+			),
+		).toEqual([]);
+	});
+
+	it('loads the Text layout and each font face lazily, one chunk per face', async () => {
+		const { entry, lazy, chunks } = await bundledModules(
+			"import { X3DLoader } from './index.js'; console.log(X3DLoader);",
+		);
+		// The entry has the Text handler (a few lines), not its layout, geometry or fonts.
+		expect(entry.some((path) => path.endsWith('handlers/Text/Text.js'))).toBe(true);
+		expect(entry.filter((path) => path.includes('three/text/'))).toEqual([]);
+		expect(lazy).toContain('packages/x3d-loader/src/three/text/build.js');
+		expect(lazy).toContain('packages/x3d-loader/src/three/text/layout.js');
+		const faces = chunks.map((modules) =>
+			modules.filter((path) => path.includes('three/text/fonts/')),
+		);
+		expect(faces.filter((f) => f.length > 1)).toEqual([]); // never two faces in one chunk
+		expect(faces.flat().sort()).toEqual(
+			[
+				'sans-bold',
+				'sans-plain',
+				'serif-bold',
+				'serif-bolditalic',
+				'serif-italic',
+				'serif-plain',
+				'typewriter-bold',
+				'typewriter-plain',
+			].map((face) => `packages/x3d-loader/src/three/text/fonts/${face}.js`),
+		);
 	});
 
 	it('loads the point material lazily, as its own chunk', async () => {
