@@ -7,6 +7,11 @@
 //   hidden (the background alone);
 // - mean colour difference ≤ 8/255: the mean over pixels drawn by both of the mean
 //   absolute RGB difference of the images as drawn (Background included).
+// Text: X_ITE is given its Text component up front (it reads only the nodes of a
+// file's profile and components, and the corpus's Text scenes are Interchange), and
+// both draw SERIF in Droid Serif; this project's own Text scenes
+// (test/fixtures/text/parity-*.x3d) are compared at 256×256, where strokes are
+// several pixels wide, against the same thresholds.
 // X_ITE's options: StraightenHorizon off (it would remove the authored roll of a
 // Viewpoint), no antialiasing or multisampling (this loader draws without), PHONG
 // shading (per-fragment lighting, as three.js; X_ITE's default is GOURAUD) and
@@ -24,6 +29,10 @@ import { openHarness, Pixels } from '@pointprops/test/harness';
 import { conformanceRoot, conformanceScenes, drawsNothing } from '../support/conformance.js';
 
 const SIZE = 128;
+/** Text parity scenes of this project (test/fixtures/text), drawn larger: glyph strokes several pixels wide. */
+const TEXT_SCENES = ['parity-begin.x3d', 'parity-middle.x3d'];
+const TEXT_SIZE = 256;
+const textFixtures = fileURLToPath(new URL('../fixtures/text/', import.meta.url));
 const MIN_IOU = 0.98;
 const MAX_MEAN_DIFFERENCE = 8;
 
@@ -49,6 +58,8 @@ const KNOWN_DIFFERENCES = {
 		'X_ITE draws dark geometry above the legs that the loader does not draw (its normal and occlusion textures are missing from the corpus); not yet understood',
 	'michaliskambi__x3d-tests/pbr/physical_material/occlusion_lizardman_normals_strength1.x3d':
 		"PhysicalMaterial: three.js's MeshStandardMaterial under three's lights is not X_ITE's glTF PBR (and as above)",
+	'michaliskambi__x3d-tests/newlines_in_string/newlines_in_string.x3d':
+		"a newline inside a Text string (invalid X3D): X_ITE draws its font's blank .notdef glyph, the loader a '?' (as Castle Game Engine does) and warns",
 	[`${cases}points/ArchimedesPointProperties.html`]:
 		"PointProperties sprites: X_ITE's splats are smaller than the point material's; not yet understood",
 };
@@ -60,6 +71,7 @@ beforeAll(async () => {
 	root = await mkdtemp(join(tmpdir(), 'x3d-parity-'));
 	const require = createRequire(new URL('../../packages/x3d-loader/package.json', import.meta.url));
 	await symlink(conformanceRoot, join(root, 'conformance'));
+	await symlink(textFixtures, join(root, 'text'));
 	await symlink(dirname(require.resolve('x_ite')), join(root, 'x_ite'));
 	await copyFile(
 		fileURLToPath(new URL('./pages/xite.html', import.meta.url)),
@@ -75,7 +87,7 @@ afterAll(async () => {
 	if (root) await rm(root, { recursive: true, force: true });
 });
 
-function compare(ours, theirs) {
+function compare(ours, theirs, size = SIZE) {
 	const fa = new Pixels(ours.full);
 	const fb = new Pixels(theirs.full);
 	const a = new Pixels(ours.background);
@@ -88,8 +100,8 @@ function compare(ours, theirs) {
 	let both = 0;
 	let either = 0;
 	let difference = 0;
-	for (let y = 0; y < SIZE; y++) {
-		for (let x = 0; x < SIZE; x++) {
+	for (let y = 0; y < size; y++) {
+		for (let x = 0; x < size; x++) {
 			const inA = drawn(fa, a, x, y);
 			const inB = drawn(fb, b, x, y);
 			if (inA || inB) either++;
@@ -153,6 +165,28 @@ describe('parity with X_ITE on the conformance scenes', () => {
 					`${scene}\tIoU ${iou.toFixed(4)}\tmean ΔRGB ${meanDifference.toFixed(2)}/255\t${drawn} px${known ? '\t(known difference, not asserted)' : ''}`,
 				);
 				if (known) return;
+				expect(drawn).toBeGreaterThan(0);
+				expect(iou).toBeGreaterThanOrEqual(MIN_IOU);
+				expect(meanDifference).toBeLessThanOrEqual(MAX_MEAN_DIFFERENCE);
+			},
+			60_000,
+		);
+	}
+});
+
+describe('parity with X_ITE on Text (Droid Serif in both)', () => {
+	for (const scene of TEXT_SCENES) {
+		it(
+			scene,
+			async () => {
+				const url = `${harness.url}text/${scene}`;
+				const ours = await harness.call('render', url, TEXT_SIZE, {});
+				const theirs = await xite.evaluate((u, s) => window.xite.render(u, s), url, TEXT_SIZE);
+				const { iou, meanDifference, drawn } = compare(ours, theirs, TEXT_SIZE);
+				if (process.env.PARITY_DUMP) dump(`text/${scene}`, { ours, theirs });
+				rows.push(
+					`text/${scene} (${TEXT_SIZE}×${TEXT_SIZE})\tIoU ${iou.toFixed(4)}\tmean ΔRGB ${meanDifference.toFixed(2)}/255\t${drawn} px`,
+				);
 				expect(drawn).toBeGreaterThan(0);
 				expect(iou).toBeGreaterThanOrEqual(MIN_IOU);
 				expect(meanDifference).toBeLessThanOrEqual(MAX_MEAN_DIFFERENCE);

@@ -1,6 +1,6 @@
 // Text in a real browser: the pixels drawn by the loader's Text geometry must
 // cover the box computed here in float64 from Droid Serif's numbers (advance
-// widths, kerning, ascent and descent, and the glyph's ink box), seen through an
+// widths, kerning, ascent and descent, and the glyph's outline), seen through an
 // OrthoViewpoint of 8 × 8 units at 128 × 128 pixels (16 pixels a unit), within a
 // pixel; in the Appearance's colour; and solid decides whether it shows from behind.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -16,7 +16,12 @@ beforeAll(async () => {
 });
 afterAll(() => harness?.close());
 
-const scene = ({ text, fontStyle = '', solid = false, behind = false }) => `<X3D version="4.0"><Scene>
+const scene = ({
+	text,
+	fontStyle = '',
+	solid = false,
+	behind = false,
+}) => `<X3D version="4.0"><Scene>
 <OrthoViewpoint fieldOfView="-4 -4 4 4" position="0 0 ${behind ? -10 : 10}" ${behind ? 'orientation="0 1 0 3.141592653589793"' : ''}/>
 <Shape><Appearance><UnlitMaterial emissiveColor="1 0.5 0"/></Appearance>
   <Text string='${text}' solid="${solid}"><FontStyle ${fontStyle}/></Text>
@@ -79,10 +84,10 @@ describe('Text drawn in the browser', () => {
 	it('draws "HH" justified MIDDLE MIDDLE centred on the origin, in the material’s colour', async () => {
 		const size = 2;
 		const k = size / font.resolution;
-		const width = (2 * H.ha + kernHH) * k; // the line's advance box, centred on x = 0
-		const baseline = (-(font.ascender + font.descender) / 2) * k; // the line box centred on y = 0
-		const x0 = -width / 2 + H.x_min * k;
-		const x1 = -width / 2 + (H.ha + kernHH + H.x_max) * k;
+		// MIDDLE MIDDLE centres the ink: H's from x_min to the second H's x_max, 0 to cap height.
+		const inkWidth = (H.ha + kernHH + H.x_max - H.x_min) * k;
+		const [x0, x1] = [-inkWidth / 2, inkWidth / 2];
+		const baseline = (-capHeight * k) / 2;
 		const { image, warnings } = await harness.call(
 			'renderStill',
 			scene({ text: '"HH"', fontStyle: `size="${size}" justify='"MIDDLE" "MIDDLE"'` }),
@@ -91,8 +96,9 @@ describe('Text drawn in the browser', () => {
 		expect(warnings).toEqual([]);
 		const box = drawn(image);
 		expectBox(box, pixelBox([x0, x1, baseline, baseline + capHeight * k]));
-		// H is symmetric: the ink is centred as the advance box is.
+		// Centred: the middle of the drawn pixels is the middle of the image.
 		expect(Math.abs((box.left + box.right) / 2 - SIZE / 2)).toBeLessThanOrEqual(1);
+		expect(Math.abs((box.top + box.bottom) / 2 - SIZE / 2)).toBeLessThanOrEqual(1);
 		// Unlit, in X3D's colour model: the file's sRGB numbers, no antialiasing.
 		expect([...box.colors.keys()]).toEqual(['255,128,0']);
 		expect(box.count).toBeGreaterThan(200);

@@ -47,33 +47,43 @@ describe('text layout (made-up font: A 600, B 400, space 250 units of 1000, AB k
 		}
 	});
 
-	it('justifies along the line: BEGIN and FIRST at the left edge, MIDDLE centred, END at the right edge', () => {
-		const width = 900 / 1000; // "AB": 600 − 100 + 400
+	it('justifies along the line: BEGIN and FIRST at the pen’s start, MIDDLE at the ink’s centre, END at its right edge', () => {
+		// "AB": A's ink [0.05, 0.55], B from the kerned 0.5: [0.55, 0.85].
 		const start = (major) =>
 			layoutText(['AB'], style({ justify: [major, 'FIRST'] }), boxes).lines[0].start[0];
 		close(start('BEGIN'), 0);
 		close(start('FIRST'), 0);
-		close(start('MIDDLE'), -width / 2);
-		close(start('END'), -width);
+		close(start('MIDDLE'), -(0.05 + 0.85) / 2);
+		close(start('END'), -0.85);
+		// A line without ink (spaces) uses its advances: [0, 0.5].
+		close(
+			layoutText(['  '], style({ justify: ['MIDDLE', 'FIRST'] }), boxes).lines[0].start[0],
+			-0.25,
+		);
 	});
 
-	it('justifies across the lines: FIRST at the first baseline, BEGIN at its top, END at the last bottom, MIDDLE centred', () => {
+	it('justifies across the lines: FIRST at the first baseline, BEGIN, MIDDLE and END at the top, centre and bottom of the ink', () => {
 		const baselines = (minor, topToBottom = true) =>
 			layoutText(
 				['A', 'A', 'A'],
 				style({ justify: ['BEGIN', minor], spacing: 2, topToBottom }),
 				boxes,
 			).glyphs.map((g) => g.y);
-		// Lines 2 apart, box [−0.2, 0.8] around each baseline.
+		// Baselines 2 apart, A's ink 0..0.7 above each.
 		expect(baselines('FIRST')).toEqual([0, -2, -4]);
-		baselines('BEGIN').forEach((y, i) => close(y, -0.8 - 2 * i));
-		baselines('END').forEach((y, i) => close(y, 4 + 0.2 - 2 * i));
-		// Block from 0.8 (top of the first) to −4.2 (bottom of the last): centre −1.7.
-		baselines('MIDDLE').forEach((y, i) => close(y, 1.7 - 2 * i));
-		// topToBottom FALSE: lines go up; BEGIN puts the first line's bottom at 0, END the last one's top.
+		baselines('BEGIN').forEach((y, i) => close(y, -0.7 - 2 * i));
+		baselines('END').forEach((y, i) => close(y, 4 - 2 * i));
+		// Ink from 0.7 (top of the first) to −4 (bottom of the last): centre −1.65.
+		baselines('MIDDLE').forEach((y, i) => close(y, 1.65 - 2 * i));
+		// topToBottom FALSE: lines go up; BEGIN puts the ink's bottom (the first line's) at 0, END its top.
 		expect(baselines('FIRST', false)).toEqual([0, 2, 4]);
-		baselines('BEGIN', false).forEach((y, i) => close(y, 0.2 + 2 * i));
-		baselines('END', false).forEach((y, i) => close(y, -4 - 0.8 + 2 * i));
+		baselines('BEGIN', false).forEach((y, i) => close(y, 2 * i));
+		baselines('END', false).forEach((y, i) => close(y, -4.7 + 2 * i));
+		// Empty lines only: their typographic boxes (descent −0.2 to ascent 0.8) are used.
+		close(
+			layoutText(['', ''], style({ justify: ['BEGIN', 'MIDDLE'] }), boxes).lines[0].start[1],
+			0.5 - 0.3,
+		);
 	});
 
 	it('leftToRight FALSE draws characters from right to left, BEGIN at the right edge', () => {
@@ -84,8 +94,9 @@ describe('text layout (made-up font: A 600, B 400, space 250 units of 1000, AB k
 		close(glyphs[1].x, -0.6);
 		close(lines[0].start[0], -1);
 		close(lines[0].end[0], 0);
+		// END: the ink's left edge (B's, 0.05 into its advance) at 0.
 		const end = layoutText(['AB'], style({ leftToRight: false, justify: ['END', 'FIRST'] }), boxes);
-		close(end.glyphs[0].x, 0);
+		close(end.glyphs[0].x, -0.05);
 	});
 
 	it('length scales each line along its direction to that length; 0 or missing keeps it', () => {
@@ -157,7 +168,12 @@ describe('text layout (made-up font: A 600, B 400, space 250 units of 1000, AB k
 	it('empty strings keep their line; an empty list lays out nothing', () => {
 		const { glyphs } = layoutText(['A', '', 'A'], style(), boxes);
 		expect(glyphs.map((g) => g.y)).toEqual([0, -2]);
-		expect(layoutText([], style(), boxes)).toEqual({ glyphs: [], lines: [], bounds: null });
+		expect(layoutText([], style(), boxes)).toEqual({
+			glyphs: [],
+			lines: [],
+			bounds: null,
+			ink: null,
+		});
 	});
 });
 
@@ -183,20 +199,17 @@ describe('text layout in Droid Serif (the bundled SERIF)', () => {
 		}
 	});
 
-	it('MIDDLE MIDDLE centres the line box: advance box on x = 0, ascent/descent box on y = 0', () => {
-		const { lines, bounds } = layoutText(
+	it('MIDDLE MIDDLE centres the ink on the origin', () => {
+		const { ink, lines } = layoutText(
 			['Hxg'],
 			style({ justify: ['MIDDLE', 'MIDDLE'], size: 3 }),
 			font,
 		);
-		close(lines[0].start[0], (-3 * advance('Hxg')) / 2, 6);
-		close(bounds.min[0] + bounds.max[0], 0, 6);
-		close(bounds.min[1] + bounds.max[1], 0, 6);
-		close(
-			bounds.max[1] - bounds.min[1],
-			(3 * (font.ascender - font.descender)) / font.resolution,
-			6,
-		);
+		close(ink.min[0] + ink.max[0], 0, 6);
+		close(ink.min[1] + ink.max[1], 0, 6);
+		// The ink's left edge is H's x_min from the pen's start; 'g' goes below the baseline.
+		close(ink.min[0] - lines[0].start[0], 3 * font.glyphs.H.x_min * k, 6);
+		expect(ink.min[1]).toBeLessThan(lines[0].start[1]);
 	});
 });
 
@@ -243,12 +256,12 @@ describe('Text in the loader', () => {
 		const H = droidSerif.glyphs.H;
 		const k = 2 / droidSerif.resolution;
 		const capHeight = Math.max(...outlinePoints(H.o).map(([, y]) => y));
-		const width = (2 * H.ha + (droidSerif.kerning.HH ?? 0)) * k;
-		const baseline = (-(droidSerif.ascender + droidSerif.descender) / 2) * k;
-		close(box.min.x, -width / 2 + H.x_min * k, 4);
-		close(box.max.x, -width / 2 + (H.ha + (droidSerif.kerning.HH ?? 0)) * k + H.x_max * k, 4);
-		close(box.min.y, baseline, 4);
-		close(box.max.y, baseline + capHeight * k, 4);
+		// MIDDLE MIDDLE: the ink box centred on the origin.
+		const inkWidth = (H.ha + (droidSerif.kerning.HH ?? 0) + H.x_max - H.x_min) * k;
+		close(box.min.x, -inkWidth / 2, 4);
+		close(box.max.x, inkWidth / 2, 4);
+		close(box.min.y, (-capHeight * k) / 2, 4);
+		close(box.max.y, (capHeight * k) / 2, 4);
 		expect(geometry.getAttribute('normal').getZ(0)).toBe(1);
 		expect(material.type).toBe('MeshPhongMaterial'); // lit by Material, as other meshes
 		expect(material.side).toBe(DoubleSide);

@@ -53,7 +53,7 @@ export async function buildText(node, context) {
 
 /** X3D's output fields of Text (origin, textBounds, lineBounds) and the face drawn. */
 function textOutputs(layout, style, face) {
-	const { min, max } = layout.bounds;
+	const { min, max } = layout.ink ?? layout.bounds; // as X_ITE: the ink of horizontal text
 	const k = style.size / face.data.resolution;
 	const thickness = style.horizontal ? (face.data.ascender - face.data.descender) * k : style.size;
 	return {
