@@ -66,3 +66,26 @@ new X3DLoader().setOptions({ colorModel: 'linear' });
 const lod: X3DLOD = new X3DLOD();
 const level: number = lod.levelForDistance(3);
 void level;
+
+// Text: the app's fonts by family and style, and what a Text geometry tells.
+import { Font } from 'three/examples/jsm/loaders/FontLoader.js';
+import type { X3DTextInfo } from '@pointprops/x3d-loader';
+declare const helvetiker: Font;
+const withFonts = new X3DLoader().setOptions({
+	fonts: {
+		SANS: helvetiker,
+		Roboto: {
+			PLAIN: 'fonts/roboto_regular.typeface.json',
+			BOLD: 'fonts/roboto_bold.typeface.json',
+		},
+	},
+});
+void withFonts;
+export function textInfo(result: X3DResult): X3DTextInfo | undefined {
+	let info: X3DTextInfo | undefined;
+	result.scene.traverse((object) => {
+		const geometry = (object as { geometry?: { userData: { text?: X3DTextInfo } } }).geometry;
+		if (geometry?.userData.text) info = geometry.userData.text;
+	});
+	return info;
+}

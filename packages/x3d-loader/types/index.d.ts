@@ -133,6 +133,12 @@ export interface X3DLoaderOptions {
 			'minNodePixels' | 'maxRequests' | 'maxBytesInFlight' | 'maxUploadsPerFrame' | 'attributes'
 		>
 	>;
+	/**
+	 * Text's fonts by X3D family name: SERIF, SANS, TYPEWRITER (replacing the bundled
+	 * Droid Serif, Arimo, Cousine) or any name a FontStyle's family lists (matched in
+	 * any case). A font for every style, or one per style.
+	 */
+	fonts?: Record<string, X3DFont | Partial<Record<X3DFontStyleName, X3DFont>>>;
 	/** Called for every warning as it happens. */
 	onWarning?: (diagnostic: Diagnostic) => void;
 	[option: string]: unknown;
@@ -231,6 +237,39 @@ export interface StreamingPointCloud extends Group<StreamingPointCloudEventMap> 
 	): StreamingPointCloudStats;
 	/** Stops fetching and frees every node's GPU buffers and the material. */
 	dispose(): void;
+/** three.js typeface data: what three's FontLoader reads (`kerning` is optional: pairs of characters → font units). */
+export interface TypefaceData {
+	resolution: number;
+	glyphs: Record<string, { ha: number; x_min?: number; x_max?: number; o?: string }>;
+	ascender?: number;
+	descender?: number;
+	boundingBox?: { xMin: number; yMin: number; xMax: number; yMax: number };
+	familyName?: string;
+	kerning?: Record<string, number>;
+	[key: string]: unknown;
+}
+
+/** A font for Text: a three.js `Font` (three/examples/jsm/loaders/FontLoader.js), typeface data, or the URL of a typeface JSON file. */
+export type X3DFont = { isFont: true; data: object } | TypefaceData | string;
+
+/** FontStyle's styles. */
+export type X3DFontStyleName = 'PLAIN' | 'BOLD' | 'ITALIC' | 'BOLDITALIC';
+
+/** `geometry.userData.text` of a Text geometry: X3D's output fields and the face drawn. */
+export interface X3DTextInfo {
+	/** The upper left corner of textBounds (local coordinates, z = 0). */
+	origin: [number, number, number];
+	/** Width and height of the ink of the text (of the line boxes for vertical text). */
+	textBounds: [number, number];
+	/** Per line: its length and thickness (horizontal), or thickness and length (vertical). */
+	lineBounds: [number, number][];
+	/** The X3D family drawn (SERIF, SANS, TYPEWRITER or an app font's name). */
+	family: string;
+	style: X3DFontStyleName;
+	/** The font's own family name, e.g. 'Droid Serif'. */
+	fontName: string;
+	/** ITALIC drawn as a sheared upright face (no italic face in the family). */
+	synthesizedItalic: boolean;
 }
 
 /** The bound Background (the first); the loader sets `scene.background` from it unless transparency is 1. */
@@ -330,6 +369,7 @@ export const texturingHandlers: NodeHandler[];
 export const renderingHandlers: NodeHandler[];
 export const renderingPropertyHandlers: NodeHandler[];
 export const geometry3DHandlers: NodeHandler[];
+export const textHandlers: NodeHandler[];
 export const pointSetHandlers: NodeHandler[];
 export const lineSetHandlers: NodeHandler[];
 export const triangleSetHandlers: NodeHandler[];
