@@ -237,6 +237,8 @@ export interface StreamingPointCloud extends Group<StreamingPointCloudEventMap> 
 	): StreamingPointCloudStats;
 	/** Stops fetching and frees every node's GPU buffers and the material. */
 	dispose(): void;
+}
+
 /** three.js typeface data: what three's FontLoader reads (`kerning` is optional: pairs of characters → font units). */
 export interface TypefaceData {
 	resolution: number;
