@@ -57,6 +57,8 @@ export class X3DLoaderBase extends Loader {
 			 * generic family. See three/text/fonts.js.
 			 */
 			fonts: undefined,
+			/** x3d-pack's extra BinaryGeometry attributes (x3d-pack:attributes): 'all', 'none' or a list of names. */
+			binaryAttributes: 'all',
 			onWarning: undefined,
 		};
 		/** The shared state of loads under way (abort() disposes their streaming clouds). */

@@ -139,6 +139,12 @@ export interface X3DLoaderOptions {
 	 * any case). A font for every style, or one per style.
 	 */
 	fonts?: Record<string, X3DFont | Partial<Record<X3DFontStyleName, X3DFont>>>;
+	/**
+	 * Extra per-point buffers that x3d-pack declares on BinaryGeometry (MetadataSet
+	 * `x3d-pack:attributes`), as non-normalized BufferAttributes of their names:
+	 * 'all' (default), 'none', or the names to load.
+	 */
+	binaryAttributes?: 'all' | 'none' | string[];
 	/** Called for every warning as it happens. */
 	onWarning?: (diagnostic: Diagnostic) => void;
 	[option: string]: unknown;

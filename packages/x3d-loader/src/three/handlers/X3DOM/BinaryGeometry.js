@@ -16,6 +16,7 @@ import {
 	vertexCountOf,
 	withZeroComponent,
 } from './binary/decode.js';
+import { extraAttributeStreams } from './binary/attributes.js';
 import { BinaryDataError } from './binary/errors.js';
 import { gunzip, isGzip } from './binary/inflate.js';
 import { quantizedSpaceNormals } from './binary/normals.js';
@@ -123,6 +124,7 @@ function readLayout(node, context) {
 			);
 		streams[field] = { field, url, type, used, layout: { offset, stride }, what };
 	}
+	for (const stream of extraAttributeStreams(node, context)) streams[stream.field] = stream;
 	let index = null;
 	const indexURL = parseBinaryURL(f.index);
 	if (indexURL) {
@@ -210,6 +212,8 @@ function buildParts(layout, buffers, node, context) {
 	const position = positionAttribute(coord, quantisation, node, context.options, factory, needed);
 	const attributes = { position: position.attribute };
 	if (streams.color) attributes.color = valueAttribute(streams.color, factory, streams.color.used);
+	for (const stream of Object.values(streams))
+		if (stream.attribute) attributes[stream.attribute] = extraAttribute(stream, factory);
 	let vertexIds = null;
 	if (streams.texCoord) {
 		if (f.idsPerVertex) vertexIds = idsOf(streams.texCoord, streams.texCoord.count);
@@ -421,6 +425,13 @@ function valueAttribute(stream, factory, itemSize) {
 		floatCopy(array, layout, count, itemSize, 1 / type.precisionMax),
 		itemSize,
 	);
+}
+
+/** An x3d-pack attribute: the values as they are; Float32 where the GPU cannot read the type (see types.js). */
+function extraAttribute(stream, factory) {
+	const { type, array, layout, count, used } = stream;
+	if (type.uploadable) return factory.attribute(array, layout, used, false);
+	return new BufferAttribute(floatCopy(array, layout, count, used), used);
 }
 
 /** idsPerVertex: X3DOM's vertex ids `t[2i+1]·65536 + t[2i]`, kept on the CPU (three.js draws no ids). */

@@ -1,0 +1,67 @@
+// Point data as columns of typed arrays (never one object per point): the
+// layout every reader produces, the spill files hold and the octree builder
+// consumes. A schema names the columns: positions (Float64 × 3, the input's
+// own coordinates), colours (Uint16 × 3: the raw values, 8 or 16 bit, mapped
+// to sRGB bytes once the whole input has been seen), normals (Float32 × 3)
+// and the extra attributes.
+
+export const ARRAY_TYPES = {
+	Int8: Int8Array,
+	Uint8: Uint8Array,
+	Int16: Int16Array,
+	Uint16: Uint16Array,
+	Int32: Int32Array,
+	Uint32: Uint32Array,
+	Float32: Float32Array,
+	Float64: Float64Array,
+};
+
+/**
+ * @typedef {{ name: string, type: keyof typeof ARRAY_TYPES, components: number }} AttributeSpec
+ * @typedef {{ color: boolean, normal: boolean, attributes: AttributeSpec[] }} Schema
+ * @typedef {{ key: string, ArrayType: any, components: number }} ColumnSpec
+ * @typedef {{ count: number, arrays: Record<string, any> }} Columns  arrays keyed by column key
+ */
+
+/** @param {Schema} schema @returns {ColumnSpec[]} */
+export function columnSpecs(schema) {
+	const specs = [{ key: 'position', ArrayType: Float64Array, components: 3 }];
+	if (schema.color) specs.push({ key: 'color', ArrayType: Uint16Array, components: 3 });
+	if (schema.normal) specs.push({ key: 'normal', ArrayType: Float32Array, components: 3 });
+	for (const a of schema.attributes)
+		specs.push({ key: `a:${a.name}`, ArrayType: ARRAY_TYPES[a.type], components: a.components });
+	return specs;
+}
+
+/** @returns {Columns} */
+export function allocateColumns(specs, count) {
+	const arrays = {};
+	for (const s of specs) arrays[s.key] = new s.ArrayType(count * s.components);
+	return { count, arrays };
+}
+
+/** Copies point `from` of `source` to point `to` of `target`, every column. */
+export function copyPoints(specs, source, indices, target, targetStart = 0) {
+	for (const s of specs) {
+		const from = source.arrays[s.key];
+		const to = target.arrays[s.key];
+		const c = s.components;
+		if (c === 1) for (let i = 0; i < indices.length; i++) to[targetStart + i] = from[indices[i]];
+		else if (c === 3)
+			for (let i = 0; i < indices.length; i++) {
+				const a = indices[i] * 3;
+				const b = (targetStart + i) * 3;
+				to[b] = from[a];
+				to[b + 1] = from[a + 1];
+				to[b + 2] = from[a + 2];
+			}
+		else
+			for (let i = 0; i < indices.length; i++)
+				for (let k = 0; k < c; k++) to[(targetStart + i) * c + k] = from[indices[i] * c + k];
+	}
+}
+
+/** Bytes per point of a schema's columns. */
+export function pointBytes(specs) {
+	return specs.reduce((sum, s) => sum + s.ArrayType.BYTES_PER_ELEMENT * s.components, 0);
+}

@@ -1,0 +1,4 @@
+export function openPLY() {
+	throw new Error('todo');
+}
+export function decodePLYChunk() {}

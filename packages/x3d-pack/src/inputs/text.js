@@ -1,0 +1,4 @@
+export function openText() {
+	throw new Error('todo');
+}
+export function decodeTextChunk() {}

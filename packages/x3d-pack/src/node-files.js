@@ -1,0 +1,113 @@
+// One octree node's files: Int16 positions quantised over the node's own
+// box as X3DOM decodes them (docs/point-octree.md), sRGB bytes, Int8 normals
+// and one file per extra attribute.
+import { writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+
+/** How 16-bit colour fields map to sRGB bytes, decided once over the whole input (see README). */
+export const COLOR_RULES = {
+	/** every value ≤ 255: 8-bit values stored in 16-bit fields */
+	byte: (v) => v,
+	/** every low byte 0: v = byte · 256 */
+	high: (v) => v >>> 8,
+	/** true 16-bit: the nearest byte, 65535 → 255 */
+	scale: (v) => Math.round((v * 255) / 65535),
+};
+
+/** The colour rule from the input's statistics: the largest value, and whether any low byte is set. */
+export function colorRuleOf({ max, lowBits }) {
+	if (max <= 255) return 'byte';
+	if (!lowBits) return 'high';
+	return 'scale';
+}
+
+/** A file-name-safe form of an attribute name. */
+export function fileNameOf(name) {
+	return name.replace(/[^A-Za-z0-9_-]/g, '_');
+}
+
+/**
+ * Writes the node's files under `dir/n/` and returns its summary.
+ * @param {object} job  { outDir, origin, colorRule, schema, specs }
+ * @param {string} name
+ * @param {import('./columns.js').Columns} columns
+ * @param {Uint32Array} order  the node's points in level order
+ * @param {number[]} levelCounts
+ */
+export function writeNode(job, name, columns, order, levelCounts) {
+	const n = order.length;
+	const position = columns.arrays.position;
+	const [ox, oy, oz] = job.origin;
+	const local = new Float64Array(n * 3);
+	const min = [Infinity, Infinity, Infinity];
+	const max = [-Infinity, -Infinity, -Infinity];
+	for (let j = 0; j < n; j++) {
+		const i = order[j];
+		const p = [position[i * 3] - ox, position[i * 3 + 1] - oy, position[i * 3 + 2] - oz];
+		for (let k = 0; k < 3; k++) {
+			local[j * 3 + k] = p[k];
+			if (p[k] < min[k]) min[k] = p[k];
+			if (p[k] > max[k]) max[k] = p[k];
+		}
+	}
+	const center = min.map((m, k) => (m + max[k]) / 2);
+	const size = min.map((m, k) => max[k] - m);
+	const coords = new Int16Array(n * 3);
+	let error = 0;
+	for (let k = 0; k < 3; k++) {
+		const s = size[k];
+		const c = center[k];
+		if (!(s > 0)) {
+			for (let j = 0; j < n; j++) error = Math.max(error, Math.abs(local[j * 3 + k] - c));
+			continue;
+		}
+		const f = 32767 / s;
+		for (let j = 0; j < n; j++) {
+			const p = local[j * 3 + k];
+			const v = Math.round((p - c) * f);
+			coords[j * 3 + k] = v;
+			const e = Math.abs(c + (s * v) / 32767 - p);
+			if (e > error) error = e;
+		}
+	}
+	const base = join(job.outDir, 'n', name);
+	writeFileSync(`${base}.pos.bin`, coords);
+	const files = { pos: `n/${name}.pos.bin` };
+	if (columns.arrays.color) {
+		const rule = COLOR_RULES[job.colorRule];
+		const from = columns.arrays.color;
+		const rgb = new Uint8Array(n * 3);
+		for (let j = 0; j < n; j++) {
+			const i = order[j] * 3;
+			rgb[j * 3] = rule(from[i]);
+			rgb[j * 3 + 1] = rule(from[i + 1]);
+			rgb[j * 3 + 2] = rule(from[i + 2]);
+		}
+		writeFileSync(`${base}.rgb.bin`, rgb);
+		files.rgb = `n/${name}.rgb.bin`;
+	}
+	if (columns.arrays.normal) {
+		const from = columns.arrays.normal;
+		const out = new Int8Array(n * 3);
+		for (let j = 0; j < n; j++) {
+			const i = order[j] * 3;
+			const length = Math.hypot(from[i], from[i + 1], from[i + 2]) || 1;
+			for (let k = 0; k < 3; k++) out[j * 3 + k] = Math.round((from[i + k] / length) * 127);
+		}
+		writeFileSync(`${base}.nrm.bin`, out);
+		files.nrm = `n/${name}.nrm.bin`;
+	}
+	for (const spec of job.specs) {
+		if (!spec.key.startsWith('a:')) continue;
+		const attribute = spec.key.slice(2);
+		const from = columns.arrays[spec.key];
+		const c = spec.components;
+		const out = new spec.ArrayType(n * c);
+		for (let j = 0; j < n; j++) {
+			const i = order[j] * c;
+			for (let k = 0; k < c; k++) out[j * c + k] = from[i + k];
+		}
+		writeFileSync(`${base}.${job.attributeFiles[attribute]}.bin`, out);
+	}
+	return { name, count: n, levelCounts, min, max, error, files };
+}

@@ -1,0 +1,277 @@
+// The octree's sampling, on columns (no per-point objects).
+//
+// A node at depth d has the spacing s_d = cube / (GRID · 2^d) and holds one
+// point in each occupied cell of its s_d grid (the point nearest the cell's
+// centre); the other points go to its children. Because the grids of all
+// depths nest (a cell of depth d is 8 cells of depth d + 1), a region of the
+// root cube (a "bucket": one node's subtree) can be sampled on its own, for
+// its own nodes and for its share of its ancestors' cells: this is what makes
+// the build out-of-core (see ../README.md, "Design").
+//
+// Keys are Morton codes of KEY_BITS bits per axis (x the most significant bit
+// of each triple, so that a key's leading 3-bit digits are Potree's child
+// indices (x << 2) | (y << 1) | z), held exactly in float64 (51 bits).
+
+export const GRID_BITS = 7;
+export const GRID = 1 << GRID_BITS; // cells per axis of a node's grid: spacing = size / 128
+export const KEY_BITS = 17;
+
+const SPREAD_LOW = new Float64Array(1024);
+const SPREAD_HIGH = new Float64Array(128);
+for (let v = 0; v < 1024; v++) {
+	let s = 0;
+	for (let i = 0; i < 10; i++) if (v & (1 << i)) s += 8 ** i;
+	SPREAD_LOW[v] = s;
+}
+for (let v = 0; v < 128; v++) {
+	let s = 0;
+	for (let i = 0; i < 7; i++) if (v & (1 << i)) s += 8 ** (i + 10);
+	SPREAD_HIGH[v] = s;
+}
+const spread = (v) => SPREAD_LOW[v & 1023] + SPREAD_HIGH[v >>> 10];
+
+/**
+ * Morton keys of `count` points (or of `indices`) in the box [min, min + size)³, `bits` bits per axis.
+ * @returns {Float64Array}
+ */
+export function mortonKeys(position, indices, count, min, size, bits = KEY_BITS) {
+	const keys = new Float64Array(count);
+	const cells = 2 ** bits;
+	const f = cells / size;
+	const top = cells - 1;
+	const [x0, y0, z0] = min;
+	for (let n = 0; n < count; n++) {
+		const i = indices ? indices[n] : n;
+		let ix = Math.floor((position[i * 3] - x0) * f);
+		let iy = Math.floor((position[i * 3 + 1] - y0) * f);
+		let iz = Math.floor((position[i * 3 + 2] - z0) * f);
+		ix = ix < 0 ? 0 : ix > top ? top : ix;
+		iy = iy < 0 ? 0 : iy > top ? top : iy;
+		iz = iz < 0 ? 0 : iz > top ? top : iz;
+		keys[n] = spread(ix) * 4 + spread(iy) * 2 + spread(iz);
+	}
+	return keys;
+}
+
+/**
+ * LSD radix sort of integer keys below 2⁵⁵ held in float64: 11-bit digits,
+ * passes whose digit is the same for every key skipped.
+ * @param {Float64Array} keys  sorted in place
+ * @param {Uint32Array} values  permuted with the keys
+ */
+export function radixSort(keys, values) {
+	const n = keys.length;
+	let k = keys;
+	let v = values;
+	let k2 = new Float64Array(n);
+	let v2 = new Uint32Array(n);
+	const counts = new Uint32Array(2048);
+	for (let shift = 0; shift < 55; shift += 11) {
+		const scale = 2 ** -shift;
+		counts.fill(0);
+		for (let i = 0; i < n; i++) counts[(k[i] * scale) & 2047]++;
+		if (n === 0 || counts[(k[0] * scale) & 2047] === n) continue;
+		let sum = 0;
+		for (let d = 0; d < 2048; d++) {
+			const c = counts[d];
+			counts[d] = sum;
+			sum += c;
+		}
+		for (let i = 0; i < n; i++) {
+			const d = (k[i] * scale) & 2047;
+			const at = counts[d]++;
+			k2[at] = k[i];
+			v2[at] = v[i];
+		}
+		[k, k2] = [k2, k];
+		[v, v2] = [v2, v];
+	}
+	if (k !== keys) {
+		keys.set(k);
+		values.set(v);
+	}
+}
+
+/** Squared distance of point i from the centre of its cell on a grid of `cells` per axis over [min, min + size). */
+function cellDistance(position, i, min, size, cells) {
+	const f = cells / size;
+	const u = (position[i * 3] - min[0]) * f;
+	const v = (position[i * 3 + 1] - min[1]) * f;
+	const w = (position[i * 3 + 2] - min[2]) * f;
+	const a = u - Math.floor(u) - 0.5;
+	const b = v - Math.floor(v) - 0.5;
+	const c = w - Math.floor(w) - 0.5;
+	return a * a + b * b + c * c;
+}
+
+/** The box of a node of the root cube from its name ('r', 'r4', 'r47', …). */
+export function nodeBox(cube, name) {
+	const min = [cube.min[0], cube.min[1], cube.min[2]];
+	let size = cube.size;
+	for (let i = 1; i < name.length; i++) {
+		size /= 2;
+		const digit = name.charCodeAt(i) - 48;
+		if (digit & 4) min[0] += size;
+		if (digit & 2) min[1] += size;
+		if (digit & 1) min[2] += size;
+	}
+	return { min, size };
+}
+
+/**
+ * Samples the points of one bucket (the subtree of node `bucket`) into the
+ * nodes of every depth: `emit(depth, name, indices, leaf)` is called once per
+ * node and depth, with the indices of its points in Morton order; for depths
+ * above the bucket, `name` is the ancestor's and the points are this
+ * bucket's share of it. A node whose box holds at most `leafPoints` points
+ * left (or at `maxDepth`, or where the keys run out of bits) takes all of
+ * them and is a leaf.
+ * @param {Float64Array} position
+ * @param {number} count
+ * @param {{ min: number[], size: number }} cube  the root cube
+ * @param {string} bucket
+ * @param {{ maxDepth: number, leafPoints: number }} limits
+ * @param {(depth: number, name: string, indices: Uint32Array, leaf: boolean) => void} emit
+ */
+export function sampleBucket(position, count, cube, bucket, { maxDepth, leafPoints }, emit) {
+	const P = bucket.length - 1;
+	const box = nodeBox(cube, bucket);
+	const keys = mortonKeys(position, null, count, box.min, box.size);
+	const alive = new Uint32Array(count);
+	for (let i = 0; i < count; i++) alive[i] = i;
+	radixSort(keys, alive);
+	const aliveKeys = keys;
+	let n = count;
+	const taken = new Uint8Array(count);
+	const selected = new Uint32Array(count);
+	for (let d = 0; n > 0; d++) {
+		const bits = GRID_BITS + d - P; // bits per axis of this depth's cells, relative to the bucket
+		const last = d >= maxDepth || bits >= KEY_BITS;
+		const scale = 2 ** -(3 * (KEY_BITS - bits));
+		const cells = 2 ** bits;
+		// One point per occupied cell of [start, end) into selected[m…]; returns the new m.
+		const sample = (start, end, m) => {
+			while (start < end) {
+				const cell = Math.floor(aliveKeys[start] * scale);
+				let best = start;
+				let bestDistance = cellDistance(position, alive[start], box.min, box.size, cells);
+				let j = start + 1;
+				for (; j < end && Math.floor(aliveKeys[j] * scale) === cell; j++) {
+					const distance = cellDistance(position, alive[j], box.min, box.size, cells);
+					if (distance < bestDistance) {
+						bestDistance = distance;
+						best = j;
+					}
+				}
+				selected[m++] = best;
+				start = j;
+			}
+			return m;
+		};
+		const indicesOf = (from, to) => {
+			const indices = new Uint32Array(to - from);
+			for (let j = from; j < to; j++) indices[j - from] = alive[selected[j]];
+			return indices;
+		};
+		let m = 0;
+		if (d < P) {
+			m = sample(0, n, 0);
+			emit(d, bucket.slice(0, d + 1), indicesOf(0, m), false);
+		} else {
+			const nodeScale = 2 ** -(3 * (KEY_BITS - (d - P)));
+			for (let start = 0; start < n;) {
+				const prefix = Math.floor(aliveKeys[start] * nodeScale);
+				let end = start + 1;
+				while (end < n && Math.floor(aliveKeys[end] * nodeScale) === prefix) end++;
+				const from = m;
+				const leaf = last || end - start <= leafPoints;
+				if (leaf) for (let j = start; j < end; j++) selected[m++] = j;
+				else m = sample(start, end, m);
+				emit(d, bucket + digits(prefix, d - P), indicesOf(from, m), leaf);
+				start = end;
+			}
+		}
+		for (let j = 0; j < m; j++) taken[selected[j]] = 1;
+		let kept = 0;
+		for (let j = 0; j < n; j++) {
+			if (taken[j]) {
+				taken[j] = 0;
+				continue;
+			}
+			alive[kept] = alive[j];
+			aliveKeys[kept] = aliveKeys[j];
+			kept++;
+		}
+		n = kept;
+	}
+}
+
+/** The base-8 digits of a node prefix, most significant first. */
+function digits(prefix, length) {
+	let s = '';
+	for (let i = length - 1; i >= 0; i--) s += Math.floor(prefix / 8 ** i) % 8;
+	return s;
+}
+
+/**
+ * Level order of a node's points: sub-level k keeps one point in each
+ * occupied cell of a grid of 2^(k+1) cells per axis over the node's box (the
+ * one nearest the cell's centre, unless the cell already has one from a
+ * coarser sub-level), for k = 0 … levels − 1. Points left after the last
+ * sub-level (closer together than its cells) join the last; sub-levels
+ * after the last that holds a point are left out.
+ * @param {Float64Array} position
+ * @param {Uint32Array} indices  the node's points
+ * @param {{ min: number[], size: number }} box
+ * @param {number} levels  ≤ KEY_BITS
+ * @returns {{ order: Uint32Array, levelCounts: number[] }}  point indices in level order; cumulative counts
+ */
+export function levelOrder(position, indices, box, levels) {
+	const m = indices.length;
+	const keys = mortonKeys(position, indices, m, box.min, box.size, levels);
+	const sorted = indices.slice();
+	radixSort(keys, sorted);
+	const level = new Uint8Array(m).fill(255);
+	for (let k = 0; k < levels; k++) {
+		const bits = k + 1;
+		const scale = 2 ** -(3 * (levels - bits));
+		const cells = 2 ** bits;
+		for (let start = 0; start < m;) {
+			const cell = Math.floor(keys[start] * scale);
+			let end = start;
+			let covered = false;
+			let best = -1;
+			let bestDistance = Infinity;
+			for (; end < m && Math.floor(keys[end] * scale) === cell; end++) {
+				if (level[end] < k) covered = true;
+				else if (!covered && level[end] === 255) {
+					const distance = cellDistance(position, sorted[end], box.min, box.size, cells);
+					if (distance < bestDistance) {
+						bestDistance = distance;
+						best = end;
+					}
+				}
+			}
+			if (!covered && best >= 0) level[best] = k;
+			start = end;
+		}
+	}
+	let used = 0; // sub-levels that hold points: the last is the finest needed
+	const counts = new Array(levels).fill(0);
+	for (let j = 0; j < m; j++) {
+		if (level[j] === 255) level[j] = levels - 1;
+		counts[level[j]]++;
+		if (level[j] + 1 > used) used = level[j] + 1;
+	}
+	const starts = [];
+	let sum = 0;
+	const levelCounts = [];
+	for (let k = 0; k < used; k++) {
+		starts.push(sum);
+		sum += counts[k];
+		levelCounts.push(sum);
+	}
+	const order = new Uint32Array(m);
+	for (let j = 0; j < m; j++) order[starts[level[j]]++] = sorted[j];
+	return { order, levelCounts };
+}

@@ -1,0 +1,418 @@
+// x3d-pack's passes (see ../README.md, "Design"):
+//  1. decode: workers decode the input's chunks and append the points to
+//     spill files, one per bucket (node of the partition depth) and worker;
+//  2. build: buckets too large for one worker are split into their
+//     children's buckets; every other bucket is loaded by one worker, which
+//     samples its subtree (writing the node files) and its share of its
+//     ancestors (to more spill files);
+//  3. finish: the ancestors are level-ordered and written;
+//  4. the X3D files are written, and everything is moved into place with
+//     the root scene last.
+// Memory: a worker holds one chunk, or one bucket of at most maxBucketPoints;
+// the main thread holds one summary per node, never per point.
+import {
+	mkdirSync,
+	mkdtempSync,
+	readdirSync,
+	renameSync,
+	rmSync,
+	writeFileSync,
+	existsSync,
+	statSync,
+} from 'node:fs';
+import { availableParallelism, tmpdir } from 'node:os';
+import { basename, extname, join, resolve } from 'node:path';
+import { openInput } from './inputs/open.js';
+import { openMemory } from './inputs/memory.js';
+import { WorkerPool } from './pool.js';
+import { ProgressBar } from './progress.js';
+import { colorRuleOf, fileNameOf } from './node-files.js';
+import { GRID, GRID_BITS, KEY_BITS } from './octree.js';
+import { htmlPage, sceneFiles } from './x3d.js';
+
+const MAX_BUCKET_DEPTH = 7; // buckets deeper than this would cut their ancestors' cells (see octree.js)
+const SINGLE_LIMIT = 40_000_000;
+
+/**
+ * @param {string | object} input  a file path, or points in memory (see README)
+ * @param {object} options  see types/index.d.ts
+ */
+export async function pack(input, options = {}) {
+	const started = performance.now();
+	const o = {
+		layout: 'octree',
+		hierarchyStep: 4,
+		workers: Math.max(1, availableParallelism()),
+		maxBucketPoints: 3_000_000,
+		bucketPoints: 1_000_000,
+		leafPoints: 8192,
+		html: false,
+		attributes: undefined,
+		...Object.fromEntries(Object.entries(options).filter(([, v]) => v !== undefined)),
+	};
+	if (!o.output) throw new TypeError('x3d-pack: options.output (a folder) is required');
+	if (o.layout !== 'octree' && o.layout !== 'single')
+		throw new TypeError(`x3d-pack: layout '${o.layout}' is not 'octree' or 'single'`);
+	const info =
+		typeof input === 'string'
+			? await openInput(input, o)
+			: openMemory(input, { chunkPoints: o.chunkPoints });
+	const name = o.name ?? (typeof input === 'string' ? basename(input, extname(input)) : 'cloud');
+	if (!/^[A-Za-z0-9._-]+$/.test(name))
+		throw new TypeError(`x3d-pack: name '${name}' must be letters, digits, . _ -`);
+	if (o.layout === 'single' && info.pointCount > SINGLE_LIMIT)
+		throw new Error(
+			`x3d-pack: ${info.pointCount} points are too many for one buffer per attribute (single layout holds up to ${SINGLE_LIMIT}); use the octree layout`,
+		);
+	const schema = selectAttributes(info.schema, o.attributes);
+	const attributeFiles = attributeFileNames(schema);
+	const out = resolve(o.output);
+	checkOutput(out, name);
+	const staging = mkdtempSync(join(out, '.x3d-pack-partial-'));
+	const temp = mkdtempSync(join(o.tempDir ?? tmpdir(), 'x3d-pack-'));
+	const spillDir = join(temp, 'spill');
+	const ancestorDir = join(temp, 'ancestors');
+	for (const dir of [join(staging, 'n'), join(staging, 'h'), spillDir, ancestorDir])
+		mkdirSync(dir, { recursive: true });
+	const bar = progressOf(o);
+	const report = (phase, done, total) => o.onProgress?.({ phase, done, total });
+	const pool = new WorkerPool(o.workers);
+	const abort = () => {
+		if (o.signal?.aborted)
+			throw Object.assign(new Error('x3d-pack: stopped'), { name: 'AbortError' });
+	};
+	try {
+		const origin0 = [0, 0, 0];
+		await pool.broadcast('init', {
+			source: info.source,
+			schema,
+			attributeFiles,
+			spillDir,
+			ancestorDir,
+			outDir: staging,
+			origin: origin0,
+			spillBudget: o.spillBudget ?? 16 << 20,
+		});
+
+		// 1. decode, into buckets of the header's cube when it has one.
+		const total = info.pointCount;
+		let cube = info.bounds ? cubeOf(info.bounds) : null;
+		const depth0 = cube && o.layout === 'octree' ? partitionDepth(total, o.bucketPoints) : 0;
+		const partition = cube && depth0 > 0 ? { cube, depth: depth0 } : null;
+		const buckets = new Map();
+		const bounds = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
+		const color = { max: 0, lowBits: false };
+		let decoded = 0;
+		bar?.start('decode', total);
+		const decodeStarted = performance.now();
+		await Promise.all(
+			info.chunks.map((chunk) =>
+				pool.run('decode', { chunk, partition }).then((r) => {
+					abort();
+					decoded += r.count;
+					for (let k = 0; k < 3; k++) {
+						bounds.min[k] = Math.min(bounds.min[k], r.min[k]);
+						bounds.max[k] = Math.max(bounds.max[k], r.max[k]);
+					}
+					color.max = Math.max(color.max, r.color.max);
+					color.lowBits ||= r.color.lowBits;
+					for (const [bucket, { count, file }] of Object.entries(r.buckets))
+						addBucket(buckets, bucket, count, file);
+					bar?.update(decoded);
+					report('decode', decoded, total);
+				}),
+			),
+		);
+		await pool.broadcast('flush');
+		bar?.end();
+		const decodeSeconds = (performance.now() - decodeStarted) / 1000;
+		if (decoded !== total)
+			throw new Error(`x3d-pack: ${info.file}: ${decoded} points decoded, the input says ${total}`);
+
+		// The root cube: the header's, if every point lies in it; else the points' own (and one bucket).
+		if (!cube || !inside(bounds, cube)) {
+			if (cube)
+				info.notes.push("points lie outside the header's bounds: the cube is made from the points");
+			cube = cubeOf(bounds);
+			if (buckets.size > 1 || !buckets.has('r')) {
+				const files = [...buckets.values()].flatMap((b) => b.files);
+				buckets.clear();
+				buckets.set('r', { name: 'r', count: total, files });
+			}
+		}
+		const origin = bounds.min.map((m, k) => Math.round((m + bounds.max[k]) / 2));
+		const colorRule = colorRuleOf(color);
+		const resolution = info.resolution ?? cube.size * 2 ** -40;
+		const maxDepth = Math.max(0, Math.min(30, Math.ceil(Math.log2(cube.size / GRID / resolution))));
+		await pool.broadcast('init', {
+			source: info.source,
+			schema,
+			attributeFiles,
+			spillDir,
+			ancestorDir,
+			outDir: staging,
+			origin,
+			colorRule,
+			spillBudget: o.spillBudget ?? 16 << 20,
+		});
+
+		// 2. build
+		const nodes = [];
+		const ancestors = new Map();
+		let built = 0;
+		let tag = 0;
+		bar?.start('build', total);
+		const buildStarted = performance.now();
+		const removeFiles = (files) => files.forEach((f) => rmSync(f, { force: true }));
+		if (o.layout === 'single') {
+			const bucket = mergeAll(buckets, total);
+			const r = await pool.run('finish', {
+				name: 'r',
+				files: bucket.files,
+				count: total,
+				cube,
+				levels: KEY_BITS,
+			});
+			nodes.push(...r.nodes);
+			removeFiles(bucket.files);
+			built = total;
+		} else {
+			const handle = async (bucket) => {
+				abort();
+				const depth = bucket.name.length - 1;
+				if (bucket.count > o.maxBucketPoints && depth < MAX_BUCKET_DEPTH) {
+					const levels = Math.min(
+						MAX_BUCKET_DEPTH - depth,
+						Math.max(1, Math.ceil(Math.log(bucket.count / o.bucketPoints) / Math.log(4))),
+					);
+					const r = await pool.run('split', {
+						bucket: bucket.name,
+						files: bucket.files,
+						levels,
+						cube,
+						tag: `s${tag++}`,
+					});
+					removeFiles(bucket.files);
+					const children = new Map();
+					for (const [child, { count, file }] of Object.entries(r.buckets))
+						addBucket(children, child, count, file);
+					await Promise.all([...children.values()].sort((a, b) => b.count - a.count).map(handle));
+					return;
+				}
+				const r = await pool.run('build', {
+					bucket: bucket.name,
+					files: bucket.files,
+					count: bucket.count,
+					cube,
+					maxDepth,
+					leafPoints: o.leafPoints,
+					tag: `b${tag++}`,
+				});
+				removeFiles(bucket.files);
+				nodes.push(...r.nodes);
+				for (const [ancestor, { count, file }] of Object.entries(r.ancestors))
+					addBucket(ancestors, ancestor, count, file);
+				built += bucket.count;
+				bar?.update(built);
+				report('build', built, total);
+			};
+			await Promise.all([...buckets.values()].sort((a, b) => b.count - a.count).map(handle));
+			// 3. finish the ancestors of the buckets.
+			await Promise.all(
+				[...ancestors.values()].map(async (a) => {
+					const r = await pool.run('finish', {
+						name: a.name,
+						files: a.files,
+						count: a.count,
+						cube,
+						levels: GRID_BITS,
+					});
+					removeFiles(a.files);
+					nodes.push(...r.nodes);
+				}),
+			);
+		}
+		bar?.end();
+		const buildSeconds = (performance.now() - buildStarted) / 1000;
+
+		// 4. the X3D files, then everything into place.
+		const tree = assembleTree(nodes);
+		const placed = tree.root.subtreePoints;
+		if (placed !== total)
+			throw new Error(`x3d-pack: internal error: ${placed} of ${total} points placed`);
+		const quantizationError = nodes.reduce((e, n) => Math.max(e, n.error), 0);
+		const treeInfo = {
+			root: tree.root,
+			layout: o.layout,
+			spacing:
+				o.layout === 'single' ? cube.size / 2 ** tree.root.levelCounts.length : cube.size / GRID,
+			depth: tree.depth,
+			cube: { min: cube.min.map((m, k) => m - origin[k]), size: cube.size },
+			origin,
+			points: total,
+			attributes: schema.attributes.map((a) => ({ ...a, file: attributeFiles[a.name] })),
+			quantizationError,
+			crs: info.crs ?? {},
+			source: info.file,
+			title: o.title ?? name,
+		};
+		const { root, chunks } = sceneFiles(treeInfo, Math.max(1, o.hierarchyStep));
+		for (const [chunk, text] of chunks) writeFileSync(join(staging, 'h', `${chunk}.x3d`), text);
+		writeFileSync(join(staging, `${name}.x3d`), root);
+		if (o.html)
+			writeFileSync(join(staging, `${name}.html`), htmlPage(o.title ?? name, `${name}.x3d`));
+		commit(staging, out, name, o.html);
+		return {
+			scene: join(out, `${name}.x3d`),
+			html: o.html ? join(out, `${name}.html`) : undefined,
+			points: total,
+			nodes: nodes.length,
+			chunks: chunks.size,
+			depth: tree.depth,
+			spacing: treeInfo.spacing,
+			origin,
+			cube: treeInfo.cube,
+			quantizationError,
+			colorRule: schema.color ? colorRule : undefined,
+			attributes: treeInfo.attributes.map(({ name: n, type, components }) => ({
+				name: n,
+				type,
+				components,
+			})),
+			crs: info.crs ?? {},
+			notes: info.notes,
+			seconds: {
+				decode: decodeSeconds,
+				build: buildSeconds,
+				total: (performance.now() - started) / 1000,
+			},
+		};
+	} catch (error) {
+		bar?.stream.write('\n');
+		rmSync(staging, { recursive: true, force: true });
+		throw error;
+	} finally {
+		await pool.close();
+		rmSync(temp, { recursive: true, force: true });
+	}
+}
+
+function progressOf(o) {
+	if (o.progress === false || o.progress === undefined) return null;
+	const stream = o.progress === true ? process.stderr : o.progress;
+	return new ProgressBar(stream);
+}
+
+function addBucket(map, name, count, file) {
+	let b = map.get(name);
+	if (!b) map.set(name, (b = { name, count: 0, files: [] }));
+	b.count += count;
+	if (!b.files.includes(file)) b.files.push(file);
+}
+
+function mergeAll(buckets, total) {
+	return { name: 'r', count: total, files: [...buckets.values()].flatMap((b) => b.files) };
+}
+
+/** Depth of the first partition: about `bucketPoints` per bucket for a surface (4 children per level). */
+function partitionDepth(count, bucketPoints) {
+	return Math.max(0, Math.min(4, Math.ceil(Math.log(count / bucketPoints) / Math.log(4))));
+}
+
+function cubeOf({ min, max }) {
+	const extent = Math.max(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
+	// A little larger than the points, so that the largest lies inside (keys are clamped anyway).
+	const size = extent > 0 ? extent * (1 + 2 ** -20) : 1;
+	return { min: [...min], size };
+}
+
+function inside(bounds, cube) {
+	return [0, 1, 2].every(
+		(k) => bounds.min[k] >= cube.min[k] && bounds.max[k] <= cube.min[k] + cube.size,
+	);
+}
+
+function selectAttributes(schema, wanted) {
+	if (wanted === undefined || wanted === 'all') return schema;
+	const list = wanted === 'none' ? [] : wanted;
+	const known = new Set(schema.attributes.map((a) => a.name));
+	const missing = list.filter((n) => !known.has(n));
+	if (missing.length)
+		throw new TypeError(
+			`x3d-pack: the input has no attribute ${missing.map((n) => `'${n}'`).join(', ')} (it has ${[...known].join(', ') || 'none'})`,
+		);
+	return { ...schema, attributes: schema.attributes.filter((a) => list.includes(a.name)) };
+}
+
+/** File names of the attributes: safe, unique, and not pos/rgb/nrm. */
+function attributeFileNames(schema) {
+	const used = new Set(['pos', 'rgb', 'nrm']);
+	const out = {};
+	for (const a of schema.attributes) {
+		let file = fileNameOf(a.name);
+		for (let n = 2; used.has(file); n++) file = `${fileNameOf(a.name)}_${n}`;
+		used.add(file);
+		out[a.name] = file;
+	}
+	return out;
+}
+
+function checkOutput(out, name) {
+	if (existsSync(out) && !statSync(out).isDirectory())
+		throw new Error(`x3d-pack: the output ${out} is a file, not a folder`);
+	mkdirSync(out, { recursive: true });
+	const ours = new Set(['n', 'h', `${name}.x3d`, `${name}.html`]);
+	const other = readdirSync(out).filter((f) => !ours.has(f) && !f.startsWith('.x3d-pack-partial-'));
+	if (other.length)
+		throw new Error(
+			`x3d-pack: the output folder ${out} holds other files (${other.slice(0, 3).join(', ')}${other.length > 3 ? ', …' : ''}); x3d-pack writes ${name}.x3d, n/ and h/ there and replaces them: give it an empty folder`,
+		);
+}
+
+/** Moves the finished output into place: the old root scene goes first, the new one comes last. */
+function commit(staging, out, name, html) {
+	const old = join(staging, 'old');
+	mkdirSync(old);
+	for (const f of [`${name}.x3d`, `${name}.html`]) rmSync(join(out, f), { force: true });
+	for (const dir of ['n', 'h'])
+		if (existsSync(join(out, dir))) renameSync(join(out, dir), join(old, dir));
+	for (const dir of ['n', 'h']) renameSync(join(staging, dir), join(out, dir));
+	if (html) renameSync(join(staging, `${name}.html`), join(out, `${name}.html`));
+	renameSync(join(staging, `${name}.x3d`), join(out, `${name}.x3d`));
+	rmSync(staging, { recursive: true, force: true });
+}
+
+/** Node summaries → a tree with subtree boxes and counts. */
+function assembleTree(nodes) {
+	const byName = new Map();
+	for (const n of nodes)
+		byName.set(n.name, {
+			...n,
+			children: [],
+			subtreeMin: [...n.min],
+			subtreeMax: [...n.max],
+			subtreePoints: n.count,
+		});
+	const names = [...byName.keys()].sort((a, b) => b.length - a.length || (a < b ? -1 : 1));
+	let depth = 0;
+	for (const name of names) {
+		const node = byName.get(name);
+		depth = Math.max(depth, name.length - 1);
+		if (name === 'r') continue;
+		const parentName = name.slice(0, -1);
+		const parent = byName.get(parentName);
+		if (!parent) {
+			throw new Error(`x3d-pack: internal error: node ${name} has no parent ${parentName}`);
+		}
+		parent.children.push(node);
+		parent.subtreePoints += node.subtreePoints;
+		for (let k = 0; k < 3; k++) {
+			parent.subtreeMin[k] = Math.min(parent.subtreeMin[k], node.subtreeMin[k]);
+			parent.subtreeMax[k] = Math.max(parent.subtreeMax[k], node.subtreeMax[k]);
+		}
+	}
+	for (const node of byName.values()) node.children.sort((a, b) => (a.name < b.name ? -1 : 1));
+	const root = byName.get('r');
+	if (!root) throw new Error('x3d-pack: internal error: no root node');
+	return { root, depth };
+}

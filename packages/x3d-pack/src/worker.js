@@ -1,0 +1,181 @@
+// A worker thread of x3d-pack: decodes chunks into spill buckets, splits
+// buckets, builds the subtrees of buckets and finishes nodes. Every task's
+// state is in its message and in files; see pack.js for the passes.
+import { parentPort, workerData } from 'node:worker_threads';
+import { columnSpecs } from './columns.js';
+import { decodeChunk, decodeRecords } from './inputs/decode.js';
+import {
+	levelOrder,
+	mortonKeys,
+	nodeBox,
+	radixSort,
+	sampleBucket,
+	GRID_BITS,
+	KEY_BITS,
+} from './octree.js';
+import { forEachBlock, readSpill, SpillWriter } from './spill.js';
+import { writeNode } from './node-files.js';
+
+const { index } = workerData;
+let job = null;
+let decodeWriter = null;
+
+const handlers = {
+	init(message) {
+		job = { ...message, specs: columnSpecs(message.schema) };
+		decodeWriter = new SpillWriter(job.spillDir, `w${index}`, job.specs, job.spillBudget);
+		return {};
+	},
+
+	async decode({ chunk, partition }) {
+		const columns = await decodeChunk(job.source, chunk, job.specs);
+		const stats = columnStats(columns, job.source.file, chunk);
+		bucketize(columns, partition, decodeWriter);
+		return { count: columns.count, ...stats, buckets: decodeWriter.take() };
+	},
+
+	async decodeOnly({ chunk }) {
+		if (job.source.kind === 'las') await decodeRecords(job.source, chunk);
+		else await decodeChunk(job.source, chunk, job.specs);
+		return { count: chunk.count };
+	},
+
+	flush() {
+		decodeWriter.flush();
+		return {};
+	},
+
+	split({ bucket, files, levels, cube, tag }) {
+		const writer = new SpillWriter(job.spillDir, tag, job.specs, job.spillBudget);
+		forEachBlock(files, job.specs, (columns) =>
+			bucketize(columns, { cube, depth: bucket.length - 1 + levels, within: bucket }, writer),
+		);
+		writer.flush();
+		return { buckets: writer.take() };
+	},
+
+	build({ bucket, files, count, cube, maxDepth, leafPoints, tag }) {
+		const columns = readSpill(files, job.specs, count);
+		const nodes = [];
+		const ancestors = {};
+		const writer = new SpillWriter(job.ancestorDir, tag, job.specs, job.spillBudget);
+		const limits = { maxDepth, leafPoints };
+		sampleBucket(
+			columns.arrays.position,
+			count,
+			cube,
+			bucket,
+			limits,
+			(depth, name, indices, leaf) => {
+				if (depth < bucket.length - 1) {
+					writer.append(name, columns, indices);
+					return;
+				}
+				// A leaf holds every point left: its sub-levels go on below the node's spacing.
+				const levels = leaf ? KEY_BITS : GRID_BITS;
+				const { order, levelCounts } = levelOrder(
+					columns.arrays.position,
+					indices,
+					nodeBox(cube, name),
+					levels,
+				);
+				nodes.push(writeNode(job, name, columns, order, levelCounts));
+			},
+		);
+		writer.flush();
+		for (const [name, { count: n, file }] of Object.entries(writer.take()))
+			ancestors[name] = { count: n, file };
+		return { nodes, ancestors };
+	},
+
+	finish({ name, files, count, cube, levels }) {
+		const columns = readSpill(files, job.specs, count);
+		const all = new Uint32Array(count);
+		for (let i = 0; i < count; i++) all[i] = i;
+		const { order, levelCounts } = levelOrder(
+			columns.arrays.position,
+			all,
+			nodeBox(cube, name),
+			levels,
+		);
+		return { nodes: [writeNode(job, name, columns, order, levelCounts)] };
+	},
+};
+
+/** Bounds, colour statistics, and a check that every position is a finite number. */
+function columnStats(columns, file, chunk) {
+	const p = columns.arrays.position;
+	const min = [Infinity, Infinity, Infinity];
+	const max = [-Infinity, -Infinity, -Infinity];
+	for (let i = 0; i < columns.count; i++)
+		for (let k = 0; k < 3; k++) {
+			const v = p[i * 3 + k];
+			if (!Number.isFinite(v)) {
+				const error = new Error(
+					`x3d-pack: ${file}: point ${chunk.first + i} has a non-finite coordinate (${v})`,
+				);
+				error.name = 'InputError';
+				throw error;
+			}
+			if (v < min[k]) min[k] = v;
+			if (v > max[k]) max[k] = v;
+		}
+	let colorMax = 0;
+	let lowBits = false;
+	const c = columns.arrays.color;
+	if (c)
+		for (let i = 0; i < c.length; i++) {
+			const v = c[i];
+			if (v > colorMax) colorMax = v;
+			if (v & 255) lowBits = true;
+		}
+	return { min, max, color: { max: colorMax, lowBits } };
+}
+
+/**
+ * Sends each point to the bucket (node of depth `partition.depth`) it lies in;
+ * without a partition (the root cube not known yet) everything goes to 'r'.
+ */
+function bucketize(columns, partition, writer) {
+	const n = columns.count;
+	if (!partition || partition.depth === 0) {
+		const all = new Uint32Array(n);
+		for (let i = 0; i < n; i++) all[i] = i;
+		writer.append(partition?.within ?? 'r', columns, all);
+		return;
+	}
+	const { cube, depth } = partition;
+	const within = partition.within ?? 'r';
+	const box = nodeBox(cube, within);
+	const levels = depth - (within.length - 1);
+	const keys = mortonKeys(columns.arrays.position, null, n, box.min, box.size, levels);
+	const order = new Uint32Array(n);
+	for (let i = 0; i < n; i++) order[i] = i;
+	radixSort(keys, order);
+	for (let start = 0; start < n;) {
+		let end = start + 1;
+		while (end < n && keys[end] === keys[start]) end++;
+		let name = within;
+		for (let i = levels - 1; i >= 0; i--) name += Math.floor(keys[start] / 8 ** i) % 8;
+		writer.append(name, columns, order.subarray(start, end));
+		start = end;
+	}
+}
+
+parentPort.on('message', async ({ id, type, args }) => {
+	try {
+		const result = await handlers[type](args);
+		parentPort.postMessage({ id, result });
+	} catch (error) {
+		parentPort.postMessage({
+			id,
+			error: {
+				message: error?.message ?? String(error),
+				name: error?.name,
+				stack: error?.stack,
+				byte: error?.byte,
+				line: error?.line,
+			},
+		});
+	}
+});
