@@ -3,6 +3,7 @@ for LAZ) writes the test's LAS/LAZ files and reads every file back.
 
     python3 laspy-oracle.py write <folder>       writes the generated files
     python3 laspy-oracle.py dump <file> <out>    <out>.json + <out>.bin: every point's values
+    python3 laspy-oracle.py copc <file> <out>    a COPC copy of a LAS 1.4 file, written by copclib
 
 laspy reads only the first Extra Bytes VLR (it calls the bytes of the others
 "ExtraBytes"), so the Extra Bytes fields of every EB VLR are typed here from
@@ -128,6 +129,55 @@ def write(folder):
     print(json.dumps(sorted(list(files) + ["f8-las14-three-eb-vlrs.las"])))
 
 
+def write_copc(path, out):
+    """A COPC file (copclib) of a root node holding every 10th point and up to 8 children."""
+    import copclib as copc
+
+    src = laspy.read(path)
+    las = laspy.convert(src, point_format_id=7) if src.point_format.id not in (6, 7, 8) else src
+    h = las.header
+    cfg = copc.CopcConfigWriter(7, copc.Vector3(*h.scales), copc.Vector3(*h.offsets))
+    lh = cfg.las_header
+    mins, maxs = h.mins, h.maxs
+    lh.min = copc.Vector3(*mins)
+    lh.max = copc.Vector3(*maxs)
+    center = (mins + maxs) / 2
+    half = float(max(maxs - mins)) / 2 * 1.001
+    info = cfg.copc_info
+    info.center_x, info.center_y, info.center_z = map(float, center)
+    info.halfsize = half
+    info.spacing = half * 2 / 128
+    writer = copc.FileWriter(out, cfg)
+    n = len(las.x)
+    x, y, z = np.asarray(las.x), np.asarray(las.y), np.asarray(las.z)
+    F = {d: np.asarray(las[d]) for d in ['intensity','return_number','number_of_returns','classification','point_source_id','gps_time','red','green','blue','user_data','scan_angle']}
+    octant = ((x >= center[0]).astype(int) * 1, (y >= center[1]).astype(int), (z >= center[2]).astype(int))
+    root = np.arange(n) % 10 == 0
+    groups = {(0, 0, 0, 0): np.nonzero(root)[0]}
+    for i in range(8):
+        dx, dy, dz = (i >> 2) & 1, (i >> 1) & 1, i & 1
+        sel = np.nonzero(~root & (octant[0] == dx) & (octant[1] == dy) & (octant[2] == dz))[0]
+        if len(sel):
+            groups[(1, dx, dy, dz)] = sel
+    wh = writer.copc_config.las_header
+    for key, idx in groups.items():
+        pts = copc.Points(wh)
+        for j in idx:
+            p = pts.CreatePoint()
+            p.x, p.y, p.z = float(x[j]), float(y[j]), float(z[j])
+            p.intensity = int(F['intensity'][j])
+            p.return_number = int(F['return_number'][j])
+            p.number_of_returns = int(F['number_of_returns'][j])
+            p.classification = int(F['classification'][j])
+            p.point_source_id = int(F['point_source_id'][j])
+            p.gps_time = float(F['gps_time'][j])
+            p.red, p.green, p.blue = int(F['red'][j]), int(F['green'][j]), int(F['blue'][j])
+            p.user_data = int(F['user_data'][j])
+            pts.AddPoint(p)
+        writer.AddNode(copc.VoxelKey(*key), pts)
+    writer.Close()
+
+
 def extra_bytes(las):
     """Every Extra Bytes field of every EB VLR, typed over the raw records."""
     structs = []
@@ -193,5 +243,7 @@ def dump(path, out):
 if __name__ == "__main__":
     if sys.argv[1] == "write":
         write(sys.argv[2])
+    elif sys.argv[1] == "copc":
+        write_copc(sys.argv[2], sys.argv[3])
     else:
         dump(sys.argv[2], sys.argv[3])

@@ -30,6 +30,19 @@ export function requireLaspy() {
 	}
 }
 
+/** A COPC copy of a LAS 1.4 file, written by copclib (fails naming the fix when copclib is missing). */
+export function writeCopc(file, out) {
+	try {
+		execFileSync(PYTHON, ['-c', 'import copclib'], { stdio: 'pipe' });
+	} catch (error) {
+		throw new Error(
+			`x3d-pack's COPC round trip writes its input with copclib, which ${PYTHON} cannot import: install it with \`${PYTHON} -m pip install copclib\` (.ci/run does this)`,
+			{ cause: error },
+		);
+	}
+	execFileSync(PYTHON, [ORACLE, 'copc', file, out], { stdio: 'pipe' });
+}
+
 /** Writes the generated LAS/LAZ files (formats 0–3 and 6–8, three Extra Bytes VLRs) into `dir`; returns their names. */
 export function writeLasFiles(dir) {
 	return JSON.parse(execFileSync(PYTHON, [ORACLE, 'write', dir], { encoding: 'utf8' }));

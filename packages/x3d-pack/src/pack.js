@@ -24,6 +24,7 @@ import { availableParallelism, tmpdir } from 'node:os';
 import { basename, extname, join, resolve } from 'node:path';
 import { openInput } from './inputs/open.js';
 import { openMemory } from './inputs/memory.js';
+import { InputError } from './inputs/errors.js';
 import { WorkerPool } from './pool.js';
 import { ProgressBar } from './progress.js';
 import { colorRuleOf, fileNameOf } from './node-files.js';
@@ -95,7 +96,7 @@ export async function pack(input, options = {}) {
 		});
 
 		// 1. decode, into buckets of the header's cube when it has one.
-		const total = info.pointCount;
+		let total = info.pointCount;
 		let cube = info.bounds ? cubeOf(info.bounds) : null;
 		const depth0 = cube && o.layout === 'octree' ? partitionDepth(total, o.bucketPoints) : 0;
 		const partition = cube && depth0 > 0 ? { cube, depth: depth0 } : null;
@@ -126,8 +127,10 @@ export async function pack(input, options = {}) {
 		await pool.broadcast('flush');
 		bar?.end();
 		const decodeSeconds = (performance.now() - decodeStarted) / 1000;
-		if (decoded !== total)
+		if (info.exactCount === false) total = decoded;
+		else if (decoded !== total)
 			throw new Error(`x3d-pack: ${info.file}: ${decoded} points decoded, the input says ${total}`);
+		if (total === 0) throw new InputError(info.file, 'no points');
 
 		// The root cube: the header's, if every point lies in it; else the points' own (and one bucket).
 		if (!cube || !inside(bounds, cube)) {
