@@ -30,6 +30,7 @@ const handlers = {
 	async decode({ chunk, partition }) {
 		const columns = await decodeChunk(job.source, chunk, job.specs);
 		const stats = columnStats(columns, job.source.file, chunk);
+		if (job.source.compressed && job.source.bounds) checkLazBounds(stats, job.source, chunk);
 		bucketize(columns, partition, decodeWriter);
 		return { count: columns.count, ...stats, buckets: decodeWriter.take() };
 	},
@@ -130,6 +131,25 @@ function columnStats(columns, file, chunk) {
 			if (v & 255) lowBits = true;
 		}
 	return { min, max, color: { max: colorMax, lowBits } };
+}
+
+/**
+ * Points far outside the header's bounds in a LAZ chunk: decoded past the end
+ * of the data (laz-perf cannot tell), or damaged. Slightly wrong bounds pass
+ * (the cube is then made from the points).
+ */
+function checkLazBounds(stats, source, chunk) {
+	const { min, max } = source.bounds;
+	for (let k = 0; k < 3; k++) {
+		const margin = Math.max((max[k] - min[k]) * 0.01, source.scale[k] * 10);
+		if (stats.min[k] >= min[k] - margin && stats.max[k] <= max[k] + margin) continue;
+		const error = new Error(
+			`x3d-pack: ${source.file} at byte ${chunk.offset}: the LAZ chunk of points ${chunk.first}–${chunk.first + chunk.count - 1} decodes to ${'xyz'[k]} = ${stats.min[k] < min[k] - margin ? stats.min[k] : stats.max[k]}, far outside the header's ${min[k]}–${max[k]}: the data is damaged, or the header's point count (${source.pointCount}) is larger than what the file holds`,
+		);
+		error.name = 'InputError';
+		error.byte = chunk.offset;
+		throw error;
+	}
 }
 
 /**

@@ -117,10 +117,15 @@ export async function openLAS(path, { chunkPoints = 500_000 } = {}) {
 				`point format ${format} has waveform packets: the points are read, the waveforms ignored`,
 			);
 
+		const boundsOK =
+			min.every(Number.isFinite) && max.every(Number.isFinite) && min.every((m, k) => m <= max[k]);
 		const source = {
 			kind: 'las',
 			path,
 			file,
+			pointCount,
+			// LAZ decoded past its real end (a point count that lies) yields points that drift far out of these.
+			bounds: boundsOK ? { min, max } : null,
 			format,
 			recordLength,
 			scale,
