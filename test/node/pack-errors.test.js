@@ -88,12 +88,12 @@ describe('x3d-pack: bad input', { timeout: 60_000 }, () => {
 		expect(e1.message).toMatch(
 			/lying\.las at byte 107: the header says 2000 points of 20 bytes from byte 227, which needs 40227 bytes; the file has 20227/,
 		);
-		// More points than its 3 chunks of 50,000 can hold: the chunk table tells.
+		// More points than its 3 chunks of 50,000 hold: the chunk table tells.
 		const laz = Buffer.from(autzen);
 		laz.writeUInt32LE(200_000, 107);
 		const e2 = await failure('lying.laz', laz);
 		expect(e2.message).toMatch(
-			/lying\.laz at byte 107: the header says 200000 points, but the chunk table holds 3 chunks of 50000/,
+			/lying\.laz at byte 107: the header says 200000 points, the LAZ chunks hold 150000 \(the point count is wrong\)/,
 		);
 		// Fewer than they can hold: the last chunk decodes past its end, into points far out of the bounds.
 		laz.writeUInt32LE(120_000, 107);
