@@ -108,16 +108,22 @@ function checkLevelOrder({ loaded, points, match, positions }) {
 			if (node.leaf && k === node.levelCounts.length - 1) return;
 			const cell = node.levelSpacing[k];
 			expect(cell).toBeCloseTo(box.size / 2 ** (k + 1), 9);
-			const seen = new Set();
+			const seen = new Map();
 			for (let j = 0; j < prefix; j++) {
 				const i = match[at + j];
-				const key =
-					Math.floor((positions[i * 3] - box.min[0]) / cell) * 1e12 +
-					Math.floor((positions[i * 3 + 1] - box.min[1]) / cell) * 1e6 +
-					Math.floor((positions[i * 3 + 2] - box.min[2]) / cell);
+				// A point on a cell boundary (to float64 rounding) may be counted in either cell: skipped.
+				let key = '';
+				let onBoundary = false;
+				for (let a = 0; a < 3; a++) {
+					const u = (positions[i * 3 + a] - box.min[a]) / cell;
+					const f = u - Math.floor(u);
+					if (f < 1e-7 || f > 1 - 1e-7) onBoundary = true;
+					key += `${Math.floor(u)},`;
+				}
+				if (onBoundary) continue;
 				if (seen.has(key))
-					duplicate ??= `${node.name} level ${k}: two points in one cell of ${cell}`;
-				seen.add(key);
+					duplicate ??= `${node.name} level ${k} of ${node.levelCounts.length} (${node.levelCounts}): points ${j} and ${seen.get(key)} in one cell of ${cell}`;
+				seen.set(key, j);
 			}
 			checked++;
 		});

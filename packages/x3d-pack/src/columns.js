@@ -40,27 +40,6 @@ export function allocateColumns(specs, count) {
 	return { count, arrays };
 }
 
-/** Copies point `from` of `source` to point `to` of `target`, every column. */
-export function copyPoints(specs, source, indices, target, targetStart = 0) {
-	for (const s of specs) {
-		const from = source.arrays[s.key];
-		const to = target.arrays[s.key];
-		const c = s.components;
-		if (c === 1) for (let i = 0; i < indices.length; i++) to[targetStart + i] = from[indices[i]];
-		else if (c === 3)
-			for (let i = 0; i < indices.length; i++) {
-				const a = indices[i] * 3;
-				const b = (targetStart + i) * 3;
-				to[b] = from[a];
-				to[b + 1] = from[a + 1];
-				to[b + 2] = from[a + 2];
-			}
-		else
-			for (let i = 0; i < indices.length; i++)
-				for (let k = 0; k < c; k++) to[(targetStart + i) * c + k] = from[indices[i] * c + k];
-	}
-}
-
 /** Bytes per point of a schema's columns. */
 export function pointBytes(specs) {
 	return specs.reduce((sum, s) => sum + s.ArrayType.BYTES_PER_ELEMENT * s.components, 0);

@@ -3,6 +3,7 @@
 // and one file per extra attribute.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { gather } from './gather.js';
 
 /** How 16-bit colour fields map to sRGB bytes, decided once over the whole input (see README). */
 export const COLOR_RULES = {
@@ -13,6 +14,17 @@ export const COLOR_RULES = {
 	/** true 16-bit: the nearest byte, 65535 → 255 */
 	scale: (v) => Math.round((v * 255) / 65535),
 };
+
+const tables = new Map();
+/** The rule as a lookup table of every 16-bit value. */
+function colorTable(rule) {
+	if (!tables.has(rule))
+		tables.set(
+			rule,
+			Uint8Array.from({ length: 65536 }, (_, v) => COLOR_RULES[rule](v)),
+		);
+	return tables.get(rule);
+}
 
 /** The colour rule from the input's statistics: the largest value, and whether any low byte is set. */
 export function colorRuleOf({ max, lowBits }) {
@@ -37,18 +49,21 @@ export function fileNameOf(name) {
 export function writeNode(job, name, columns, order, levelCounts) {
 	const n = order.length;
 	const position = columns.arrays.position;
-	const [ox, oy, oz] = job.origin;
-	const local = new Float64Array(n * 3);
 	const min = [Infinity, Infinity, Infinity];
 	const max = [-Infinity, -Infinity, -Infinity];
-	for (let j = 0; j < n; j++) {
-		const i = order[j];
-		const p = [position[i * 3] - ox, position[i * 3 + 1] - oy, position[i * 3 + 2] - oz];
-		for (let k = 0; k < 3; k++) {
-			local[j * 3 + k] = p[k];
-			if (p[k] < min[k]) min[k] = p[k];
-			if (p[k] > max[k]) max[k] = p[k];
+	const local = new Float64Array(n * 3);
+	for (let k = 0; k < 3; k++) {
+		const o = job.origin[k];
+		let lo = Infinity;
+		let hi = -Infinity;
+		for (let j = 0; j < n; j++) {
+			const p = position[order[j] * 3 + k] - o;
+			local[j * 3 + k] = p;
+			if (p < lo) lo = p;
+			if (p > hi) hi = p;
 		}
+		min[k] = lo;
+		max[k] = hi;
 	}
 	const center = min.map((m, k) => (m + max[k]) / 2);
 	const size = min.map((m, k) => max[k] - m);
@@ -62,11 +77,12 @@ export function writeNode(job, name, columns, order, levelCounts) {
 			continue;
 		}
 		const f = 32767 / s;
+		const g = s / 32767;
 		for (let j = 0; j < n; j++) {
 			const p = local[j * 3 + k];
 			const v = Math.round((p - c) * f);
 			coords[j * 3 + k] = v;
-			const e = Math.abs(c + (s * v) / 32767 - p);
+			const e = Math.abs(c + v * g - p);
 			if (e > error) error = e;
 		}
 	}
@@ -74,14 +90,14 @@ export function writeNode(job, name, columns, order, levelCounts) {
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };
 	if (columns.arrays.color) {
-		const rule = COLOR_RULES[job.colorRule];
+		const table = colorTable(job.colorRule);
 		const from = columns.arrays.color;
 		const rgb = new Uint8Array(n * 3);
 		for (let j = 0; j < n; j++) {
 			const i = order[j] * 3;
-			rgb[j * 3] = rule(from[i]);
-			rgb[j * 3 + 1] = rule(from[i + 1]);
-			rgb[j * 3 + 2] = rule(from[i + 2]);
+			rgb[j * 3] = table[from[i]];
+			rgb[j * 3 + 1] = table[from[i + 1]];
+			rgb[j * 3 + 2] = table[from[i + 2]];
 		}
 		writeFileSync(`${base}.rgb.bin`, rgb);
 		files.rgb = `n/${name}.rgb.bin`;
@@ -103,10 +119,7 @@ export function writeNode(job, name, columns, order, levelCounts) {
 		const from = columns.arrays[spec.key];
 		const c = spec.components;
 		const out = new spec.ArrayType(n * c);
-		for (let j = 0; j < n; j++) {
-			const i = order[j] * c;
-			for (let k = 0; k < c; k++) out[j * c + k] = from[i + k];
-		}
+		gather(from, out, order, c);
 		writeFileSync(`${base}.${job.attributeFiles[attribute]}.bin`, out);
 	}
 	return { name, count: n, levelCounts, min, max, error, files };

@@ -131,15 +131,26 @@ export function nodeBox(cube, name) {
  * @param {{ min: number[], size: number }} cube  the root cube
  * @param {string} bucket
  * @param {{ maxDepth: number, leafPoints: number }} limits
- * @param {(depth: number, name: string, indices: Uint32Array, leaf: boolean) => void} emit
+ * @param {(depth: number, name: string, indices: Uint32Array, leaf: boolean, keys?: Float64Array) => void} emit
+ *   keys: the points' Morton keys in the bucket (sorted), for nodes of the bucket's subtree
+ * @param {Float64Array} [sortedKeys]  the points' keys (bucketKeys), when the points are sorted by them
+ *   already (see sortBucket: then every pass reads memory in order)
  */
-export function sampleBucket(position, count, cube, bucket, { maxDepth, leafPoints }, emit) {
+export function sampleBucket(
+	position,
+	count,
+	cube,
+	bucket,
+	{ maxDepth, leafPoints },
+	emit,
+	sortedKeys,
+) {
 	const P = bucket.length - 1;
 	const box = nodeBox(cube, bucket);
-	const keys = mortonKeys(position, null, count, box.min, box.size);
+	const keys = sortedKeys ?? mortonKeys(position, null, count, box.min, box.size);
 	const alive = new Uint32Array(count);
 	for (let i = 0; i < count; i++) alive[i] = i;
-	radixSort(keys, alive);
+	if (!sortedKeys) radixSort(keys, alive);
 	const aliveKeys = keys;
 	let n = count;
 	const taken = new Uint8Array(count);
@@ -173,6 +184,11 @@ export function sampleBucket(position, count, cube, bucket, { maxDepth, leafPoin
 			for (let j = from; j < to; j++) indices[j - from] = alive[selected[j]];
 			return indices;
 		};
+		const keysOf = (from, to) => {
+			const out = new Float64Array(to - from);
+			for (let j = from; j < to; j++) out[j - from] = aliveKeys[selected[j]];
+			return out;
+		};
 		let m = 0;
 		if (d < P) {
 			m = sample(0, n, 0);
@@ -187,7 +203,7 @@ export function sampleBucket(position, count, cube, bucket, { maxDepth, leafPoin
 				const leaf = last || end - start <= leafPoints;
 				if (leaf) for (let j = start; j < end; j++) selected[m++] = j;
 				else m = sample(start, end, m);
-				emit(d, bucket + digits(prefix, d - P), indicesOf(from, m), leaf);
+				emit(d, bucket + digits(prefix, d - P), indicesOf(from, m), leaf, keysOf(from, m));
 				start = end;
 			}
 		}
@@ -204,6 +220,12 @@ export function sampleBucket(position, count, cube, bucket, { maxDepth, leafPoin
 		}
 		n = kept;
 	}
+}
+
+/** The Morton keys of a bucket's points over the bucket's box (sampleBucket's keys). */
+export function bucketKeys(position, count, cube, bucket) {
+	const box = nodeBox(cube, bucket);
+	return mortonKeys(position, null, count, box.min, box.size);
 }
 
 /** The base-8 digits of a node prefix, most significant first. */
@@ -224,15 +246,26 @@ function digits(prefix, length) {
  * @param {Uint32Array} indices  the node's points
  * @param {{ min: number[], size: number }} box
  * @param {number} levels  ≤ KEY_BITS
+ * @param {Float64Array} [sortedKeys]  the points' keys of `levels` bits per axis over the box, when
+ *   `indices` are sorted by them already (cells are then compared on these)
  * @returns {{ order: Uint32Array, levelCounts: number[] }}  point indices in level order; cumulative counts
  */
-export function levelOrder(position, indices, box, levels) {
+export function levelOrder(position, indices, box, levels, sortedKeys) {
 	const m = indices.length;
-	const keys = mortonKeys(position, indices, m, box.min, box.size, levels);
-	const sorted = indices.slice();
-	radixSort(keys, sorted);
+	let keys;
+	let sorted;
+	if (sortedKeys) {
+		// Already in Morton order: the node's keys are the low `levels` bits per axis of these.
+		keys = sortedKeys;
+		sorted = indices;
+	} else {
+		keys = mortonKeys(position, indices, m, box.min, box.size, levels);
+		sorted = indices.slice();
+		radixSort(keys, sorted);
+	}
 	const level = new Uint8Array(m).fill(255);
-	for (let k = 0; k < levels; k++) {
+	let left = m;
+	for (let k = 0; k < levels && left > 0; k++) {
 		const bits = k + 1;
 		const scale = 2 ** -(3 * (levels - bits));
 		const cells = 2 ** bits;
@@ -252,7 +285,10 @@ export function levelOrder(position, indices, box, levels) {
 					}
 				}
 			}
-			if (!covered && best >= 0) level[best] = k;
+			if (!covered && best >= 0) {
+				level[best] = k;
+				left--;
+			}
 			start = end;
 		}
 	}
@@ -273,5 +309,16 @@ export function levelOrder(position, indices, box, levels) {
 	}
 	const order = new Uint32Array(m);
 	for (let j = 0; j < m; j++) order[starts[level[j]]++] = sorted[j];
+	// Within a sub-level, a fixed shuffle: a prefix that ends inside it is spread over the
+	// whole node (in Morton order it would be one corner of it).
+	let seed = 0x9e3779b9;
+	for (let k = 0, from = 0; k < used; from = levelCounts[k++])
+		for (let j = levelCounts[k] - 1; j > from; j--) {
+			seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0;
+			const r = from + (seed % (j - from + 1));
+			const t = order[j];
+			order[j] = order[r];
+			order[r] = t;
+		}
 	return { order, levelCounts };
 }

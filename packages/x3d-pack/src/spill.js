@@ -5,6 +5,7 @@
 import { appendFileSync, closeSync, openSync, readSync, fstatSync } from 'node:fs';
 import { join } from 'node:path';
 import { allocateColumns } from './columns.js';
+import { gather } from './gather.js';
 
 const pad8 = (n) => (n + 7) & ~7;
 
@@ -44,11 +45,7 @@ export class SpillWriter {
 			const c = s.components;
 			const bytes = count * c * s.ArrayType.BYTES_PER_ELEMENT;
 			const out = new s.ArrayType(block.buffer, block.byteOffset + at, count * c);
-			const from = columns.arrays[s.key];
-			for (let i = 0; i < count; i++) {
-				const a = indices[i] * c;
-				for (let k = 0; k < c; k++) out[i * c + k] = from[a + k];
-			}
+			gather(columns.arrays[s.key], out, indices, c);
 			at += pad8(bytes);
 		}
 		if (!this.pending.has(bucket)) this.pending.set(bucket, []);

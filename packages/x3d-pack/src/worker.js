@@ -5,6 +5,7 @@ import { parentPort, workerData } from 'node:worker_threads';
 import { columnSpecs } from './columns.js';
 import { decodeChunk, decodeRecords } from './inputs/decode.js';
 import {
+	bucketKeys,
 	levelOrder,
 	mortonKeys,
 	nodeBox,
@@ -15,6 +16,7 @@ import {
 } from './octree.js';
 import { forEachBlock, readSpill, SpillWriter } from './spill.js';
 import { writeNode } from './node-files.js';
+import { gather } from './gather.js';
 
 const { index } = workerData;
 let job = null;
@@ -56,7 +58,7 @@ const handlers = {
 	},
 
 	build({ bucket, files, count, cube, maxDepth, leafPoints, tag }) {
-		const columns = readSpill(files, job.specs, count);
+		const columns = sortedColumns(readSpill(files, job.specs, count), cube, bucket);
 		const nodes = [];
 		const ancestors = {};
 		const writer = new SpillWriter(job.ancestorDir, tag, job.specs, job.spillBudget);
@@ -67,21 +69,27 @@ const handlers = {
 			cube,
 			bucket,
 			limits,
-			(depth, name, indices, leaf) => {
+			(depth, name, indices, leaf, keys) => {
 				if (depth < bucket.length - 1) {
 					writer.append(name, columns, indices);
 					return;
 				}
-				// A leaf holds every point left: its sub-levels go on below the node's spacing.
-				const levels = leaf ? KEY_BITS : GRID_BITS;
+				// A leaf holds every point left: its sub-levels go on below the node's spacing,
+				// as far as the bucket's keys resolve.
+				const below = KEY_BITS - (depth - (bucket.length - 1));
+				const levels = leaf ? below : GRID_BITS;
+				nodeKeys(keys, below, levels);
+				const box = nodeBox(cube, name);
 				const { order, levelCounts } = levelOrder(
 					columns.arrays.position,
 					indices,
-					nodeBox(cube, name),
+					box,
 					levels,
+					keys,
 				);
 				nodes.push(writeNode(job, name, columns, order, levelCounts));
 			},
+			columns.keys,
 		);
 		writer.flush();
 		for (const [name, { count: n, file }] of Object.entries(writer.take()))
@@ -102,6 +110,35 @@ const handlers = {
 		return { nodes: [writeNode(job, name, columns, order, levelCounts)] };
 	},
 };
+
+/**
+ * The bucket's columns permuted into Morton order (one gather per column, then
+ * every pass of the build reads memory in order), with their sorted keys.
+ */
+function sortedColumns(columns, cube, bucket) {
+	const keys = bucketKeys(columns.arrays.position, columns.count, cube, bucket);
+	const order = new Uint32Array(columns.count);
+	for (let i = 0; i < order.length; i++) order[i] = i;
+	radixSort(keys, order);
+	for (const s of job.specs) {
+		const from = columns.arrays[s.key];
+		const to = new s.ArrayType(from.length);
+		gather(from, to, order, s.components);
+		columns.arrays[s.key] = to;
+	}
+	return { ...columns, keys };
+}
+
+/** Bucket keys (`below` bits per axis left under the node) → the node's own keys of `levels` bits, in place. */
+function nodeKeys(keys, below, levels) {
+	const drop = 2 ** -(3 * (below - levels));
+	const wrap = 8 ** levels;
+	const unwrap = 1 / wrap;
+	for (let i = 0; i < keys.length; i++) {
+		const k = Math.floor(keys[i] * drop);
+		keys[i] = k - Math.floor(k * unwrap) * wrap; // k mod 8^levels, without fmod
+	}
+}
 
 /** Bounds, colour statistics, and a check that every position is a finite number. */
 function columnStats(columns, file, chunk) {
