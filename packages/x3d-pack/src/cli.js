@@ -58,8 +58,11 @@ async function main() {
 		console.error(USAGE);
 		return 2;
 	}
-	// `pnpm x3d-pack` runs in the workspace root: paths are the caller's.
-	const base = process.env.INIT_CWD ?? process.cwd();
+	// `pnpm x3d-pack` (the workspace's script) runs in the workspace root: paths are the caller's.
+	const base =
+		process.env.npm_lifecycle_event === 'x3d-pack' && process.env.INIT_CWD
+			? process.env.INIT_CWD
+			: process.cwd();
 	const controller = new AbortController();
 	process.once('SIGINT', () => controller.abort());
 	process.once('SIGTERM', () => controller.abort());

@@ -259,8 +259,9 @@ export async function pack(input, options = {}) {
 			source: info.file,
 			title: o.title ?? name,
 		};
-		const { root, chunks } = sceneFiles(treeInfo, Math.max(1, o.hierarchyStep));
-		for (const [chunk, text] of chunks) writeFileSync(join(staging, 'h', `${chunk}.x3d`), text);
+		const { root, chunks } = sceneFiles(treeInfo, Math.max(1, o.hierarchyStep), (chunk, text) =>
+			writeFileSync(join(staging, 'h', `${chunk}.x3d`), text),
+		);
 		writeFileSync(join(staging, `${name}.x3d`), root);
 		if (o.html)
 			writeFileSync(join(staging, `${name}.html`), htmlPage(o.title ?? name, `${name}.x3d`));
@@ -270,7 +271,7 @@ export async function pack(input, options = {}) {
 			html: o.html ? join(out, `${name}.html`) : undefined,
 			points: total,
 			nodes: nodes.length,
-			chunks: chunks.size,
+			chunks,
 			depth: tree.depth,
 			spacing: treeInfo.spacing,
 			origin,
@@ -383,6 +384,9 @@ function commit(staging, out, name, html) {
 	if (html) renameSync(join(staging, `${name}.html`), join(out, `${name}.html`));
 	renameSync(join(staging, `${name}.x3d`), join(out, `${name}.x3d`));
 	rmSync(staging, { recursive: true, force: true });
+	// Partial folders of runs that were killed before they could clean up.
+	for (const f of readdirSync(out))
+		if (f.startsWith('.x3d-pack-partial-')) rmSync(join(out, f), { recursive: true, force: true });
 }
 
 /** Node summaries → a tree with subtree boxes and counts. */

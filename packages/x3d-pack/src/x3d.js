@@ -119,10 +119,12 @@ const HEAD = `<?xml version="1.0" encoding="UTF-8"?>
  * The root scene and the hierarchy chunks.
  * @param {object} tree  { root: TreeNode, spacing, depth, cube, origin, points, attributes, crs, source, quantizationError, layout, title }
  * @param {number} step  levels per file
- * @returns {{ root: string, chunks: Map<string, string> }}
+ * @param {(name: string, text: string) => void} writeChunk  called for each chunk as it is made
+ *   (so that the text of all of them is never in memory at once)
+ * @returns {{ root: string, chunks: number }}
  */
-export function sceneFiles(tree, step) {
-	const chunks = new Map();
+export function sceneFiles(tree, step, writeChunk) {
+	let chunks = 0;
 	const pending = [];
 	const state = { appearance: false, nodes: 'n/', chunks: 'h/' };
 	const body = group(tree.root, tree, state, step, pending, '   ');
@@ -134,7 +136,8 @@ export function sceneFiles(tree, step) {
 		const children = [];
 		const text = group(node, tree, local, depth + step, children, '  ');
 		pending.push(...children);
-		chunks.set(
+		chunks++;
+		writeChunk(
 			node.name,
 			`${HEAD}<X3D profile='Interchange' version='4.0'>\n <head><meta name='generator' content='x3d-pack ${VERSION}'/></head>\n <Scene>\n${text} </Scene>\n</X3D>\n`,
 		);
