@@ -104,10 +104,16 @@ function checkLevelOrder({ loaded, points, match, positions }) {
 		const n = object.geometry.attributes.position.count;
 		expect(node.levelCounts.at(-1)).toBe(n);
 		expect(node.spacing).toBeCloseTo(root.spacing[0] / 2 ** (node.name.length - 1), 9);
+		let previous = -1;
 		node.levelCounts.forEach((prefix, k) => {
+			// Strictly increasing counts; each spacing is the box / 2^(j+1) of an increasing sub-level j.
+			expect(prefix).toBeGreaterThan(node.levelCounts[k - 1] ?? 0);
+			const j = Math.log2(box.size / node.levelSpacing[k]) - 1;
+			expect(Math.abs(j - Math.round(j))).toBeLessThan(1e-9);
+			expect(Math.round(j)).toBeGreaterThan(previous);
+			previous = Math.round(j);
 			if (node.leaf && k === node.levelCounts.length - 1) return;
 			const cell = node.levelSpacing[k];
-			expect(cell).toBeCloseTo(box.size / 2 ** (k + 1), 9);
 			const seen = new Map();
 			for (let j = 0; j < prefix; j++) {
 				const i = match[at + j];
@@ -141,6 +147,27 @@ describe('x3d-pack: LAS and LAZ round trips against laspy', { timeout: 60_000 },
 		expect(seen.report.crs.wkt).toMatch(/^PROJCS\["NAD_1983_HARN_Lambert_Conformal_Conic"/);
 		expect(seen.report.crs.geoKeys.slice(0, 4)).toEqual([1, 1, 0, 21]);
 		checkLevelOrder(seen);
+	});
+
+	it('the streaming loader (the default pointOctrees) reads the packed octree', async () => {
+		const { out } = await packAndLoad(join(fixtures, 'autzen_trim.laz'), { hierarchyStep: 2 });
+		outputs.push(out);
+		const { startServer } = await import('@pointprops/test/harness');
+		const { X3DLoader } = await import('@pointprops/x3d-loader');
+		const server = await startServer({ root: out });
+		try {
+			const result = await new X3DLoader().loadAsync(`${server.url}autzen_trim.x3d`);
+			expect(result.warnings.map(String)).toEqual([]);
+			const clouds = [];
+			result.scene.traverse(
+				(o) => o.userData.x3d?.type === 'StreamingPointCloud' && clouds.push(o),
+			);
+			expect(clouds).toHaveLength(1);
+			expect(clouds[0].userData.x3d).toMatchObject({ layout: 'octree', points: 110000 });
+			result.dispose?.();
+		} finally {
+			await server.close();
+		}
 	});
 
 	it('Autzen split into buckets and their ancestors (small memory budget)', async () => {

@@ -104,8 +104,9 @@ export async function packAndLoad(input, options = {}) {
 	const server = await startServer({ root: out });
 	try {
 		const name = report.scene.split('/').pop();
+		// 'static': the plain X3D scene graph, every node and chunk (not streamed under a budget).
 		const loaded = await new X3DLoader()
-			.setOptions(options.loaderOptions ?? {})
+			.setOptions({ pointOctrees: 'static', ...options.loaderOptions })
 			.loadAsync(server.url + name);
 		return { out, report, loaded, points: decodedPoints(loaded.scene) };
 	} finally {

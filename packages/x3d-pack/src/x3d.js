@@ -41,8 +41,15 @@ const APPEARANCE = `<Appearance DEF='points'><Material emissiveColor='1 1 1'/><P
 function nodeMetadata(node, tree, indent) {
 	const depth = node.name.length - 1;
 	const nodeSize = tree.cube.size / 2 ** depth;
-	// Sub-level k: one point per cell of nodeSize / 2^(k+1) (octree.js, levelOrder).
-	const levelSpacing = node.levelCounts.map((_, k) => nodeSize / 2 ** (k + 1));
+	// Sub-level k: one point per cell of nodeSize / 2^(k+1) (octree.js, levelOrder); a sub-level
+	// that adds no point is left out, so that the counts strictly increase.
+	const levelSpacing = [];
+	const levelCounts = [];
+	node.levelCounts.forEach((count, k) => {
+		if (count === (levelCounts.at(-1) ?? 0)) return;
+		levelSpacing.push(nodeSize / 2 ** (k + 1));
+		levelCounts.push(count);
+	});
 	const spacing =
 		tree.layout === 'single' ? levelSpacing[levelSpacing.length - 1] : tree.spacing / 2 ** depth;
 	return (
@@ -50,7 +57,7 @@ function nodeMetadata(node, tree, indent) {
 		meta('MetadataDouble', 'spacing', [spacing], indent + ' ') +
 		meta('MetadataDouble', 'subtreePoints', [node.subtreePoints], indent + ' ') +
 		meta('MetadataDouble', 'levelSpacing', levelSpacing, indent + ' ') +
-		meta('MetadataInteger', 'levelCounts', node.levelCounts, indent + ' ') +
+		meta('MetadataInteger', 'levelCounts', levelCounts, indent + ' ') +
 		`${indent}</MetadataSet>\n`
 	);
 }
@@ -60,13 +67,15 @@ const sizeOf = (min, max) => min.map((m, k) => max[k] - m);
 const bbox = (min, max) =>
 	`bboxCenter='${numbers(centerOf(min, max))}' bboxSize='${numbers(sizeOf(min, max))}'`;
 
-/** The Shape of a node's own points. */
-function shape(node, tree, state, indent) {
+/** The Shape of a node's own points (the single layout's: DEF'd, with the node's metadata). */
+function shape(node, tree, state, indent, single = false) {
 	const appearance = state.appearance ? `<Appearance USE='points'/>` : APPEARANCE;
 	state.appearance = true;
 	const position = centerOf(node.min, node.max);
 	const size = sizeOf(node.min, node.max);
-	let s = `${indent}<Shape>\n${indent} ${appearance}\n`;
+	let s = single
+		? `${indent}<Shape DEF='${node.name}'>\n${nodeMetadata(node, tree, indent + ' ')}${indent} ${appearance}\n`
+		: `${indent}<Shape>\n${indent} ${appearance}\n`;
 	s += `${indent} <BinaryGeometry primType='"POINTS"' vertexCount='${node.count}' position='${numbers(position)}' size='${numbers(size)}'`;
 	const n = `${state.nodes}${node.name}`;
 	s += `\n${indent}   coord='${n}.pos.bin' coordType='Int16'`;
@@ -127,7 +136,10 @@ export function sceneFiles(tree, step, writeChunk) {
 	let chunks = 0;
 	const pending = [];
 	const state = { appearance: false, nodes: 'n/', chunks: 'h/' };
-	const body = group(tree.root, tree, state, step, pending, '   ');
+	const body =
+		tree.layout === 'single'
+			? shape(tree.root, tree, state, '   ', true)
+			: group(tree.root, tree, state, step, pending, '   ');
 	while (pending.length) {
 		const node = pending.pop();
 		// URLs are relative to the file that holds them: chunks are in h/.
