@@ -98,11 +98,36 @@ describe('parseFieldValue', () => {
 		expect(messages[0]).toMatch(/5 numbers is not a whole number of MFVec3f values/);
 	});
 
-	it('repairs short SF vectors from the default, and reports a non-number', () => {
+	it('repairs short SF vectors from the default, and uses the default for a non-number', () => {
 		const { report, messages } = collect();
 		expect(parseFieldValue('SFVec3f', '1 2', report, [7, 8, 9])).toEqual([1, 2, 9]);
-		expect(parseFieldValue('SFColor', '1 x 0', report, [0.8, 0.8, 0.8])).toEqual([1, NaN, 0]);
-		expect(messages).toEqual(['expected 3 numbers for SFVec3f, found 2', "'x' is not a number"]);
+		expect(parseFieldValue('SFColor', '1 x 0', report, [0.8, 0.8, 0.8])).toEqual([0.8, 0.8, 0.8]);
+		expect(messages).toEqual([
+			'expected 3 numbers for SFVec3f, found 2',
+			"'x' is not a number; the default 0.8 0.8 0.8 is used",
+		]);
+	});
+
+	it('uses the default for values that are not finite in the field precision', () => {
+		const { report, messages } = collect();
+		expect(parseFieldValue('SFVec3f', '1 inf 0', report, [0, 0, 0])).toEqual([0, 0, 0]);
+		expect(parseFieldValue('SFFloat', '1e39', report, 1)).toBe(1); // beyond single precision
+		expect(parseFieldValue('SFDouble', '1e39', report, 1)).toBe(1e39);
+		expect(parseFieldValue('SFTime', '1e400', report, 1)).toBe(1);
+		expect(parseFieldValue('SFInt32', '3000000000', report, 0)).toBe(0);
+		expect(parseFieldValue('MFVec3f', '0 0 0 1 NaN 1 -1e308 0 0', report).length).toBe(0);
+		expect(parseFieldValue('MFInt32', '0 1 99999999999', report).length).toBe(0);
+		expect(Array.from(parseFieldValue('MFDouble', '1e300 -1e300', report))).toEqual([
+			1e300, -1e300,
+		]);
+		expect(messages).toEqual([
+			"'inf' is not a finite single-precision number; the default 0 0 0 is used",
+			"'1e+39' is not a finite single-precision number; the default 1 is used",
+			"'1e400' is not a finite double-precision number; the default 1 is used",
+			"'3000000000' is not a finite int32 number; the default 0 is used",
+			"'NaN' is not a finite single-precision number (and 1 more); the default (empty) is used",
+			"'99999999999' is not a finite int32 number; the default (empty) is used",
+		]);
 	});
 
 	it('parses booleans in any case and rejects others', () => {
@@ -129,8 +154,12 @@ describe('parseFieldValue', () => {
 		expect(image.height).toBe(1);
 		expect(image.components).toBe(3);
 		expect(Array.from(image.pixels)).toEqual([0xff0000, 0x00ff00]);
-		parseFieldValue('SFImage', '2 2 3 0xFF0000', report);
-		expect(messages).toEqual(['SFImage 2×2 needs 4 pixels, found 1']);
+		// A declared size that the pixels do not fill is not allocated: the default image instead.
+		const lie = parseFieldValue('SFImage', '65535 65535 4 0xFF0000', report);
+		expect(lie.pixels.length).toBe(0);
+		expect(messages).toEqual([
+			'SFImage 65535×65535 needs 4294836225 pixels, found 1; the default image is used',
+		]);
 	});
 });
 

@@ -118,7 +118,7 @@ describe('parseX3D: XML encoding', () => {
 			column: 17,
 			node: 'Coordinate',
 			field: 'point',
-			message: "'x' is not a number",
+			message: "'x' is not a number; the default (empty) is used",
 		});
 	});
 

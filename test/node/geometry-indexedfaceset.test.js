@@ -409,13 +409,14 @@ describe('IndexedFaceSet: problems', () => {
 		expect(result.stats.triangles).toBe(1);
 	});
 
-	it('leaves out polygons with NaN coordinates; bounds stay finite', async () => {
-		const { result, geometry } = await loadMesh(
-			ifs('coordIndex="0 1 2 -1 0 2 3"', '<Coordinate point="0 0 0  1 0 0  1 1 0  NaN 1 0"/>'),
+	it('reads no NaN coordinates: the field is invalid and its default (no points) is used', async () => {
+		const result = await load(
+			ifs('coordIndex="0 1 2"', '<Coordinate point="0 0 0  1 0 0  NaN 1 0"/>'),
 		);
-		expect(messages(result).join('\n')).toMatch(/1 polygon with non-finite coordinates/);
-		expect(triangles(geometry).length).toBe(1);
-		expect(Number.isFinite(geometry.boundingSphere.radius)).toBe(true);
+		expect(messages(result).join('\n')).toMatch(
+			/Coordinate .* field point: 'NaN' is not a finite single-precision number; the default \(empty\) is used/,
+		);
+		expect(result.stats.triangles).toBe(0);
 	});
 
 	it('keeps CoordinateDouble precise: points relative to their centre, the centre in the transform', async () => {

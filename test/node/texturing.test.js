@@ -31,8 +31,10 @@ describe('PixelTexture', () => {
 
 	it('warns about an image whose pixel count does not match, and draws without it when empty', async () => {
 		const { mesh, result } = await meshOf(`<Material/><PixelTexture image='2 2 3 0xFF0000'/>`);
-		expect(result.warnings.map((w) => w.message)).toContain('SFImage 2×2 needs 4 pixels, found 1');
-		expect(mesh.material.map).not.toBe(null);
+		expect(result.warnings.map((w) => w.message)).toContain(
+			'SFImage 2×2 needs 4 pixels, found 1; the default image is used',
+		);
+		expect(mesh.material.map).toBe(null);
 		const empty = await meshOf(`<Material/><PixelTexture/>`);
 		expect(empty.mesh.material.map).toBe(null);
 		expect(empty.result.warnings[0].message).toMatch(/empty or invalid image/);

@@ -82,7 +82,7 @@ describe('Viewpoint', () => {
 		expect(cameras[0].fov).toBeCloseTo(45, 10);
 		expect(warnings.map(String)).toEqual([
 			expect.stringMatching(
-				/viewpoints\.x3d:1:\d+: Viewpoint.* field fieldOfView: fieldOfView 4 is outside/,
+				/viewpoints\.x3d:1:\d+: Viewpoint.* field fieldOfView: 4 is outside \(0,π\); the default 0\.785\d+ is used/,
 			),
 		]);
 	});

@@ -89,8 +89,22 @@ export const componentsOf = (type) => WIDTH[type] ?? 1;
  * @param {number} [end]
  */
 export function parseFieldValue(type, text, report, fallback, start = 0, end = text.length) {
-	const badToken = (token, _offset, count) =>
-		report(`'${token}' is not a number${count > 1 ? ` (and ${count - 1} more bad values)` : ''}`);
+	// A number that does not parse, or is not finite in the field's precision,
+	// makes the whole value invalid (X3D: an error): the default is used, so that
+	// nothing downstream ever sees NaN or Infinity.
+	let invalid = '';
+	const more = (count) => (count > 1 ? ` (and ${count - 1} more)` : '');
+	const badToken = (token, _offset, count) => {
+		invalid ||= `'${clip(token)}' is not a number${more(count)}`;
+	};
+	const nonFinite = (token, _offset, count) => {
+		invalid ||= `'${clip(token)}' is not a finite ${precisionOf(type)} number${more(count)}`;
+	};
+	const useDefault = () => {
+		const value = fallback ?? (MF_ARRAY[type] ? new MF_ARRAY[type](0) : fallback);
+		report(`${invalid}; the default ${describeDefault(value)} is used`);
+		return value;
+	};
 	switch (type) {
 		case 'SFString':
 			return text.slice(start, end);
@@ -104,7 +118,10 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 		case 'SFFloat':
 		case 'SFDouble':
 		case 'SFTime': {
-			const values = scanNumbers(text, start, end, Float64Array, badToken);
+			const values = scanNumbers(text, start, end, Float64Array, badToken, nonFinite);
+			if (!invalid && values.length > 0 && !fitsPrecision(type, values[0]))
+				nonFinite(String(values[0]), 0, 1);
+			if (invalid) return useDefault();
 			if (values.length !== 1) {
 				if (values.length === 0) {
 					report(`expected one number, found none`);
@@ -115,7 +132,7 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 			return type === 'SFInt32' ? Math.trunc(values[0]) : values[0];
 		}
 		case 'SFImage':
-			return parseImage(text, start, end, report);
+			return parseImage(text, start, end, report, fallback);
 		case 'SFNode':
 		case 'MFNode':
 			report(`a node field cannot be set from an attribute`);
@@ -135,7 +152,8 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 		if (css) return Float32Array.from(css);
 	}
 	if (ArrayType) {
-		const values = scanNumbers(text, start, end, ArrayType, badToken);
+		const values = scanNumbers(text, start, end, ArrayType, badToken, nonFinite);
+		if (invalid) return useDefault();
 		if (values.length % width !== 0) {
 			const whole = values.length - (values.length % width);
 			report(
@@ -150,7 +168,12 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 		const css = cssColor(text.slice(start, end), width);
 		if (css) return css;
 	}
-	const values = scanNumbers(text, start, end, Float64Array, badToken);
+	const values = scanNumbers(text, start, end, Float64Array, badToken, nonFinite);
+	if (!invalid) {
+		const wide = values.find((value) => !fitsPrecision(type, value));
+		if (wide !== undefined) nonFinite(String(wide), 0, 1);
+	}
+	if (invalid) return useDefault();
 	if (values.length !== width) {
 		report(`expected ${width} numbers for ${type}, found ${values.length}`);
 		const repaired = Array.from(values.subarray(0, width));
@@ -159,6 +182,69 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 		return repaired;
 	}
 	return Array.from(values);
+}
+
+/** Single-precision types (*f, SFFloat, colours, rotations) hold at most ±3.4·10³⁸; SFInt32 an int32. */
+const SINGLE = /^(SF|MF)(Float|Vec[234]f|Color|ColorRGBA|Rotation|Matrix[34]f)$/;
+
+function precisionOf(type) {
+	if (SINGLE.test(type)) return 'single-precision';
+	if (type.endsWith('Int32')) return 'int32';
+	return 'double-precision';
+}
+
+function fitsPrecision(type, value) {
+	if (type === 'SFInt32') return value >= -2147483648 && value < 2147483648;
+	if (SINGLE.test(type)) return Number.isFinite(Math.fround(value));
+	return Number.isFinite(value);
+}
+
+/** A field's default as a message shows it: `0 0 1 0`, `empty`. */
+function describeDefault(value) {
+	if (value === undefined || value === null) return '(none)';
+	if (typeof value === 'object' && 'length' in value) {
+		if (value.length === 0) return '(empty)';
+		return value.length <= 16 ? Array.from(value).join(' ') : `(${value.length} values)`;
+	}
+	if (typeof value === 'object') return '(empty)';
+	return String(value);
+}
+
+const clip = (token) => (token.length > 40 ? `${token.slice(0, 40)}…` : token);
+
+/**
+ * A declared range, written as X3D's field tables write it: `[0,1]`, `(0,∞)`, `[-1,1]`, `(0,π)`.
+ * @returns {{ min: number, max: number, minOpen: boolean, maxOpen: boolean, text: string } | null}
+ */
+export function parseRange(text) {
+	if (!text) return null;
+	const match = /^([[(])\s*([^,]*?)\s*,\s*([^\])]*?)\s*([\])])$/.exec(text);
+	if (!match) throw new Error(`field range ${text} is not of the form [a,b] or (a,b)`);
+	const bound = (word) =>
+		({ '∞': Infinity, '-∞': -Infinity, π: Math.PI, 'π/2': Math.PI / 2 })[word] ?? Number(word);
+	const range = {
+		min: bound(match[2]),
+		max: bound(match[3]),
+		minOpen: match[1] === '(',
+		maxOpen: match[4] === ')',
+		text,
+	};
+	if (Number.isNaN(range.min) || Number.isNaN(range.max))
+		throw new Error(`field range ${text} has a bound that is not a number`);
+	return range;
+}
+
+/** Whether every number of a value lies in a declared range. */
+export function inRange(range, value) {
+	const ok = (v) =>
+		(range.minOpen ? v > range.min : v >= range.min) &&
+		(range.maxOpen ? v < range.max : v <= range.max);
+	if (typeof value === 'number') return ok(value);
+	if (value && typeof value === 'object' && 'length' in value) {
+		for (let i = 0; i < value.length; i++) if (!ok(value[i])) return false;
+		return true;
+	}
+	return true;
 }
 
 /** X3DOM's CSS colours (a name, #hex, rgb()) for a colour field, or null when the text is numbers. */
@@ -231,20 +317,26 @@ export function parseMFString(text, report = () => {}) {
 }
 
 /** SFImage: width height components, then width·height pixels as integers (often hex). */
-function parseImage(text, start, end, report) {
+function parseImage(text, start, end, report, fallback) {
 	const values = scanNumbers(text, start, end, Float64Array, (token) =>
 		report(`'${token}' is not a pixel value`),
 	);
 	const [width = 0, height = 0, components = 0] = values;
-	const expected = width * height;
-	const pixels = new Uint32Array(Math.max(0, expected));
 	const available = Math.max(0, values.length - 3);
-	if (!(components >= 1 && components <= 4) || available !== expected) {
-		if (!(components >= 1 && components <= 4))
-			report(`SFImage components must be 1–4, not ${components}`);
-		if (available !== expected)
-			report(`SFImage ${width}×${height} needs ${expected} pixels, found ${available}`);
+	// The declared size is checked against the pixels given before anything is
+	// allocated: 65535 × 65535 with three values is a lie, not a 17 GB image.
+	const problems = [];
+	if (!(Number.isInteger(width) && width >= 0 && Number.isInteger(height) && height >= 0))
+		problems.push(`SFImage size ${width}×${height} is not two whole numbers ≥ 0`);
+	else if (width * height !== available)
+		problems.push(`SFImage ${width}×${height} needs ${width * height} pixels, found ${available}`);
+	if (!(components >= 1 && components <= 4) && values.length > 0)
+		problems.push(`SFImage components must be 1–4, not ${components}`);
+	if (problems.length) {
+		for (const problem of problems) report(`${problem}; the default image is used`);
+		return fallback ?? { width: 0, height: 0, components: 0, pixels: new Uint32Array(0) };
 	}
-	for (let i = 0; i < Math.min(expected, available); i++) pixels[i] = values[3 + i] >>> 0;
+	const pixels = new Uint32Array(available);
+	for (let i = 0; i < available; i++) pixels[i] = values[3 + i] >>> 0;
 	return { width, height, components, pixels };
 }

@@ -1,5 +1,5 @@
 // X3D node types (their declared fields) and node instances.
-import { FIELD_TYPES, isNodeType } from './fields.js';
+import { FIELD_TYPES, isNodeType, parseRange } from './fields.js';
 
 const EMPTY = {
 	MFNode: Object.freeze([]),
@@ -34,24 +34,31 @@ function freezeDefault(type, value) {
 export class NodeType {
 	/**
 	 * @param {string} name
-	 * @param {{ component: string, containerField?: string, fields?: Record<string, [string, unknown?]>, aliases?: Record<string, string>, abstract?: boolean }} spec
-	 *   aliases map legacy or X3DOM field names to declared ones.
+	 * @param {{ component: string, containerField?: string, fields?: Record<string, [string, unknown?, string?]>, aliases?: Record<string, string>, abstract?: boolean }} spec
+	 *   fields: name → [type, default, range]; the range is written as X3D's tables write
+	 *   it (`[0,1]`, `(0,∞)`) and checked where the field is parsed (a value outside is
+	 *   reported and the default used). aliases map legacy or X3DOM field names to declared ones.
 	 */
 	constructor(name, { component, containerField = 'children', fields = {}, aliases = {} }) {
 		this.name = name;
 		this.component = component;
 		this.containerField = containerField;
-		/** @type {Map<string, { name: string, type: string, value: unknown }>} */
+		/** @type {Map<string, { name: string, type: string, value: unknown, range: ReturnType<typeof parseRange> }>} */
 		this.fields = new Map();
 		this.byLowerName = new Map();
 		// Defaults, the prototype of every instance's `fields`. Not frozen: a frozen
 		// prototype would make assigning an own field of the same name throw.
 		this.defaults = Object.create(null);
 		const all = { metadata: ['SFNode', null], ...fields };
-		for (const [fieldName, [type, value]] of Object.entries(all)) {
+		for (const [fieldName, [type, value, range]] of Object.entries(all)) {
 			if (!FIELD_TYPES.has(type))
 				throw new Error(`NodeType ${name}: field ${fieldName} has unknown type ${type}`);
-			const field = Object.freeze({ name: fieldName, type, value: freezeDefault(type, value) });
+			const field = Object.freeze({
+				name: fieldName,
+				type,
+				value: freezeDefault(type, value),
+				range: parseRange(range),
+			});
 			this.fields.set(fieldName, field);
 			this.byLowerName.set(fieldName.toLowerCase(), field);
 			this.defaults[fieldName] = field.value;

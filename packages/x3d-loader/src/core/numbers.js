@@ -20,16 +20,22 @@ const CLOSE_BRACKET = 93;
  * integer mantissa, then one correctly rounded division by a power of ten);
  * anything else (exponents, long mantissas, hex, NaN, Infinity) goes through
  * Number() on the token. Tokens that are not numbers become NaN and are
- * reported once, with their count, through `onBadToken`.
+ * reported once, with their count, through `onBadToken`. Values that are not
+ * finite in the array's type (NaN, inf, 1e400, 1e39 for Float32Array, an
+ * integer outside int32 for Int32Array) are kept as they are and reported once,
+ * with their count, through `onNonFinite`: the field parser decides what to do.
+ * Only the slow path (and, for Int32Array, long integers) can produce them, so
+ * the check costs nothing on the usual decimals.
  *
  * @param {string} text
  * @param {number} start
  * @param {number} end  the character at `end` must not continue a number (a closing quote, or the string's end)
  * @param {Float32ArrayConstructor | Float64ArrayConstructor | Int32ArrayConstructor} ArrayType
  * @param {(token: string, offset: number, count: number) => void} [onBadToken]
+ * @param {(token: string, offset: number, count: number) => void} [onNonFinite]
  * @returns {Float32Array | Float64Array | Int32Array}
  */
-export function scanNumbers(text, start, end, ArrayType, onBadToken) {
+export function scanNumbers(text, start, end, ArrayType, onBadToken, onNonFinite) {
 	// Capacity from the density of numbers in a sample of the text, so that big
 	// arrays are allocated once at about their size (growth and trimming copy).
 	let capacity = estimateCount(text, start, end);
@@ -37,6 +43,9 @@ export function scanNumbers(text, start, end, ArrayType, onBadToken) {
 	let count = 0;
 	let badTokens = 0;
 	let firstBad = -1;
+	let nonFinite = 0;
+	let firstNonFinite = -1;
+	const isInt32 = ArrayType === Int32Array;
 	// The digit loops below need no bounds checks because the character at `end`
 	// is never a digit. Past the string charCodeAt gives NaN, and NaN >>> 0 is 0,
 	// which looks like a digit: so a value that ends the string gets a sentinel.
@@ -75,6 +84,8 @@ export function scanNumbers(text, start, end, ArrayType, onBadToken) {
 		if (digits > 0 && digits <= 15 && (i >= end || c <= 32 || c === COMMA || c === CLOSE_BRACKET)) {
 			value = fractionDigits === 0 ? mantissa : mantissa / POW10[fractionDigits];
 			if (negative) value = -value;
+			if (isInt32 && digits > 9 && (value > 2147483647 || value < -2147483648) && nonFinite++ === 0)
+				firstNonFinite = tokenStart;
 		} else {
 			while (i < end) {
 				const e = text.charCodeAt(i);
@@ -83,11 +94,13 @@ export function scanNumbers(text, start, end, ArrayType, onBadToken) {
 			}
 			const token = text.slice(tokenStart, i);
 			value = Number(token);
+			let bad = false;
 			if (Number.isNaN(value)) {
 				value = parseSpecial(token);
-				if (Number.isNaN(value) && !/^[+-]?nan$/i.test(token) && badTokens++ === 0)
-					firstBad = tokenStart;
+				bad = Number.isNaN(value) && !/^[+-]?nan$/i.test(token);
+				if (bad && badTokens++ === 0) firstBad = tokenStart;
 			}
+			if (!bad && !fitsIn(ArrayType, value) && nonFinite++ === 0) firstNonFinite = tokenStart;
 		}
 		if (count === capacity) {
 			capacity = Math.ceil(capacity * 1.5) + 16;
@@ -98,15 +111,27 @@ export function scanNumbers(text, start, end, ArrayType, onBadToken) {
 		out[count++] = value;
 	}
 	if (badTokens > 0 && onBadToken) {
-		let tokenEnd = firstBad;
-		while (tokenEnd < end && text.charCodeAt(tokenEnd) > 32 && text.charCodeAt(tokenEnd) !== COMMA)
-			tokenEnd++;
-		onBadToken(text.slice(firstBad, tokenEnd), firstBad, badTokens);
+		onBadToken(tokenAt(text, firstBad, end), firstBad, badTokens);
 	}
+	if (nonFinite > 0 && onNonFinite)
+		onNonFinite(tokenAt(text, firstNonFinite, end), firstNonFinite, nonFinite);
 	// Trim: a copy only when the slack is worth giving back (over 1/8, or small arrays).
 	if (count === capacity) return out;
 	const slack = capacity - count;
 	return slack > 64 && slack * 8 > capacity ? out.slice(0, count) : out.subarray(0, count);
+}
+
+/** Whether `value` is finite once stored in an array of `ArrayType` (int32: an integer in range). */
+function fitsIn(ArrayType, value) {
+	if (ArrayType === Float32Array) return Number.isFinite(Math.fround(value));
+	if (ArrayType === Int32Array) return value >= -2147483648 && value < 2147483648;
+	return Number.isFinite(value);
+}
+
+function tokenAt(text, start, end) {
+	let i = start;
+	while (i < end && text.charCodeAt(i) > 32 && text.charCodeAt(i) !== COMMA) i++;
+	return text.slice(start, i);
 }
 
 const SAMPLE = 4096;

@@ -1,7 +1,7 @@
 // X3D text (XML, or HTML/XHTML pages with <x3d> elements) to a tree of X3DNodes,
 // with every field parsed by its declared type. Knows nothing of three.js.
 import { XMLParser, XMLValidator } from 'fast-xml-parser';
-import { isNodeType, parseFieldValue } from './fields.js';
+import { inRange, isNodeType, parseFieldValue } from './fields.js';
 import { Diagnostics, X3DLoadError } from './diagnostics.js';
 import { X3DNode } from './node.js';
 import { NodeRegistry } from './registry.js';
@@ -264,9 +264,9 @@ class TreeReader {
 		return node;
 	}
 
-	setAttribute(node, key, value) {
+	setAttribute(node, key, attribute) {
 		// The parser gives `true` for an attribute without a value (broken markup).
-		const raw = typeof value === 'string' ? value : '';
+		const raw = typeof attribute === 'string' ? attribute : '';
 		const lower = key.toLowerCase();
 		if (
 			lower === SOURCE_ATTRIBUTE ||
@@ -292,15 +292,23 @@ class TreeReader {
 			return;
 		}
 		const report = (message) => this.diagnostics.warn(node, message, { field: field.name });
+		let value;
 		if (raw.startsWith(SPAN_PREFIX)) {
 			const index = Number(raw.slice(SPAN_PREFIX.length));
 			const [start, end, hasEntity] = this.source.spans[index];
-			node.fields[field.name] = hasEntity
+			value = hasEntity
 				? parseFieldValue(field.type, this.source.spanText(index), report, field.value)
 				: parseFieldValue(field.type, this.source.text, report, field.value, start, end);
 		} else {
-			node.fields[field.name] = parseFieldValue(field.type, raw, report, field.value);
+			value = parseFieldValue(field.type, raw, report, field.value);
 		}
+		if (field.range && !inRange(field.range, value)) {
+			report(
+				`${describe(value)} is outside ${field.range.text}; the default ${describe(field.value)} is used`,
+			);
+			value = field.value;
+		}
+		node.fields[field.name] = value;
 	}
 
 	valueText(raw) {
@@ -415,6 +423,13 @@ class TreeReader {
 		const position = index === undefined ? undefined : this.source.tagPosition(Number(index));
 		return { url: this.source.url, line: position?.line, column: position?.column };
 	}
+}
+
+/** A short rendering of a field value for messages. */
+function describe(value) {
+	if (typeof value === 'object' && value !== null && 'length' in value)
+		return value.length <= 8 ? Array.from(value).join(' ') : `${value.length} values`;
+	return String(value);
 }
 
 function pushNode(parent, fieldName, node) {

@@ -75,6 +75,15 @@ export async function buildAnimations(context) {
 			const clip = clips.get(sensor);
 			for (const track of await binding.tracks(frames, cycleInterval(sensor, context), source)) {
 				if (frames.discrete) track.setInterpolation(InterpolateDiscrete);
+				if (!finiteTrack(track)) {
+					// Keys × cycleInterval beyond single precision (three.js keeps times in float32).
+					warnRoute(
+						context,
+						route,
+						`key × cycleInterval (${cycleInterval(sensor, context)} s) is not a finite single-precision time; not animated`,
+					);
+					break;
+				}
 				if (clip.names.has(track.name)) {
 					warnRoute(
 						context,
@@ -138,18 +147,31 @@ function warnRoute(context, route, message) {
 
 const cycleIntervals = new WeakMap(); // TimeSensor → seconds, checked once
 
+/** Smallest positive normal float32: shorter cycles vanish in three.js's float32 key times. */
+const MIN_CYCLE = 1.1754943508222875e-38;
+
 function cycleInterval(sensor, context) {
 	if (!cycleIntervals.has(sensor)) {
+		// Above 0 by its declared range; three.js's clips also need it in single precision.
 		let value = sensor.fields.cycleInterval;
-		if (!(value > 0)) {
-			context.warn(sensor, `cycleInterval ${value} must be above 0; 1 s used`, {
-				field: 'cycleInterval',
-			});
+		if (!(value >= MIN_CYCLE && Number.isFinite(Math.fround(value)))) {
+			context.warn(
+				sensor,
+				`cycleInterval ${value} s is not a single-precision duration three.js can play; 1 s used`,
+				{ field: 'cycleInterval' },
+			);
 			value = 1;
 		}
 		cycleIntervals.set(sensor, value);
 	}
 	return cycleIntervals.get(sensor);
+}
+
+function finiteTrack(track) {
+	for (const array of [track.times, track.values])
+		for (let i = 0; i < array.length; i++) if (!Number.isFinite(array[i])) return false;
+	// Equal times everywhere leave interpolation nothing to divide by.
+	return track.times.length < 2 || track.times[track.times.length - 1] > track.times[0];
 }
 
 /** What the app needs to play the clip the X3D way (see playX3DAnimations). */

@@ -10,7 +10,7 @@ export default /* @__PURE__ */ defineNode('IndexedFaceSet', {
 		colorIndex: ['MFInt32'],
 		convex: ['SFBool', true],
 		coordIndex: ['MFInt32'],
-		creaseAngle: ['SFFloat', 0],
+		creaseAngle: ['SFFloat', 0, '[0,∞)'],
 		normalIndex: ['MFInt32'],
 		texCoordIndex: ['MFInt32'],
 	},

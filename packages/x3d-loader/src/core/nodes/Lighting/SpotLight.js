@@ -9,7 +9,7 @@ export default /* @__PURE__ */ defineNode('SpotLight', {
 	fields: {
 		...lightFields,
 		attenuation: ['SFVec3f', [1, 0, 0]],
-		beamWidth: ['SFFloat', Math.PI / 4],
+		beamWidth: ['SFFloat', Math.PI / 4, '(0,π/2]'],
 		cutOffAngle: ['SFFloat', Math.PI / 2],
 		direction: ['SFVec3f', [0, 0, -1]],
 		location: ['SFVec3f', [0, 0, 0]],

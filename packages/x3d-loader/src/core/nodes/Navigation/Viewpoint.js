@@ -7,7 +7,7 @@ export default /* @__PURE__ */ defineNode('Viewpoint', {
 	containerField: 'children',
 	fields: {
 		...viewpointFields,
-		fieldOfView: ['SFFloat', Math.PI / 4],
+		fieldOfView: ['SFFloat', Math.PI / 4, '(0,π)'],
 	},
 	aliases: viewpointAliases,
 });

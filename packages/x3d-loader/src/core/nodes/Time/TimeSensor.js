@@ -5,7 +5,7 @@ export default /* @__PURE__ */ defineNode('TimeSensor', {
 	component: 'Time',
 	containerField: 'children',
 	fields: {
-		cycleInterval: ['SFTime', 1],
+		cycleInterval: ['SFTime', 1, '(0,∞)'],
 		description: ['SFString', ''],
 		enabled: ['SFBool', true],
 		loop: ['SFBool', false],

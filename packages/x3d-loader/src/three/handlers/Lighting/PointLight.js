@@ -42,8 +42,9 @@ export function applyAttenuation(light, node, context) {
 
 /** The three.js decay and intensity factor standing in for X3D's attenuation a b c. */
 export function attenuationToDecay(a, b, c) {
-	if (c > 0) return { decay: 2, scale: 1 / c };
-	if (b > 0) return { decay: 1, scale: 1 / b };
+	// Subnormal coefficients would make the intensity infinite: 1e-300 is as bright as it gets.
+	if (c > 0) return { decay: 2, scale: 1 / Math.max(c, 1e-300) };
+	if (b > 0) return { decay: 1, scale: 1 / Math.max(b, 1e-300) };
 	return { decay: 0, scale: 1 / Math.max(a, 1) };
 }
 

@@ -4,7 +4,7 @@
 import { OrthographicCamera } from 'three';
 import OrthoViewpointType from '../../../core/nodes/Navigation/OrthoViewpoint.js';
 import { finishCameras, placeCamera, registerCamera, viewpointUserData } from './cameras.js';
-import { applyViewpointAspect } from './Viewpoint.js';
+import { applyViewpointAspect } from './aspect.js';
 
 function build(node, context) {
 	let fieldOfView = Array.from(node.fields.fieldOfView);

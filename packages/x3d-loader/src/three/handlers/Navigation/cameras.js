@@ -4,6 +4,7 @@
 import { Box3, Sphere, Vector3 } from 'three';
 import { quaternionFromRotation } from '../Grouping/Transform.js';
 import { isMainScene, rootOf, sortBindables } from '../../scene-graph.js';
+import { MAX_ASPECT, MIN_ASPECT, applyViewpointAspect } from './aspect.js';
 
 const DEFAULT_AVATAR_SIZE = 0.25; // NavigationInfo avatarSize[0]
 
@@ -85,6 +86,32 @@ function setClipping(camera, node, context) {
 	camera.far = far;
 	camera.userData.x3d.clipping = { near, far, automatic: autoNear || autoFar };
 	camera.updateProjectionMatrix();
+	if (!projectsFinitely(camera)) {
+		// Finite values can still make no projection (a subnormal near distance or field
+		// of view, extents lost against their centre in float64): three.js's defaults.
+		context.warn(
+			node,
+			'fieldOfView, nearDistance and farDistance make no finite projection; fieldOfView π/4 (or -1 -1 1 1), near 0.1 and far 2000 used',
+			{ field: 'fieldOfView' },
+		);
+		camera.userData.x3d.fieldOfView = camera.isOrthographicCamera ? [-1, -1, 1, 1] : Math.PI / 4;
+		camera.near = 0.1;
+		camera.far = 2000;
+		camera.userData.x3d.clipping = { near: 0.1, far: 2000, automatic: false };
+		applyViewpointAspect(camera, 1);
+	}
+}
+
+/** Whether the projection (and its inverse) stay finite at every aspect applyViewpointAspect accepts. */
+function projectsFinitely(camera) {
+	let finite = true;
+	for (const aspect of [MIN_ASPECT, 1, MAX_ASPECT]) {
+		applyViewpointAspect(camera, aspect);
+		for (const matrix of [camera.projectionMatrix, camera.projectionMatrixInverse])
+			if (!matrix.elements.every(Number.isFinite)) finite = false;
+	}
+	applyViewpointAspect(camera, 1);
+	return finite;
 }
 
 /** The Viewpoint's own NavigationInfo (X3D 4), else the first of the scene, else X3D's defaults. */
