@@ -98,7 +98,7 @@ describe('X3DLoader', () => {
 	it('reports an Inline cycle as an error and keeps the rest', async () => {
 		const result = await new X3DLoader().loadAsync(`${server.url}cycle.x3d`);
 		expect(result.warnings.filter((w) => w.severity === 'error').map((w) => w.message)).toEqual([
-			expect.stringMatching(/^Inline cycle: .*cycle\.x3d → .*cycle\.x3d$/),
+			expect.stringMatching(/^Inline cycle: .*cycle\.x3d → .*cycle\.x3d; left out$/),
 		]);
 		expect(pointsIn(result.scene).length).toBe(2);
 	});

@@ -6,8 +6,12 @@ import { parseX3D } from './core/parse.js';
 import { NodeRegistry } from './core/registry.js';
 import { BuildContext, resolveAgainst } from './three/BuildContext.js';
 import { fetchResource } from './three/fetch.js';
+import { gunzip, isGzip } from './three/handlers/X3DOM/binary/inflate.js';
+import { DEFAULT_LIMITS, limitOf } from './three/limits.js';
 import { computeStats } from './three/stats.js';
 import { COLOR_MODELS } from './three/shading/color-model.js';
+import { originPolicy } from './three/origins.js';
+import { moveChildren } from './three/scene-graph.js';
 
 /**
  * The loader without node handlers: register the components a scene needs
@@ -60,6 +64,13 @@ export class X3DLoaderBase extends Loader {
 			/** x3d-pack's extra BinaryGeometry attributes (x3d-pack:attributes): 'all', 'none' or a list of names. */
 			binaryAttributes: 'all',
 			onWarning: undefined,
+			/**
+			 * Where resources may be fetched from: a list of origins ('https://example.org'),
+			 * or a function (url: URL) => boolean. Default: in browsers every http(s) origin
+			 * (CORS guards them); elsewhere (Node) only the root scene's origin.
+			 */
+			allowedOrigins: undefined,
+			...DEFAULT_LIMITS,
 		};
 		/** The shared state of loads under way (abort() disposes their streaming clouds). */
 		this.pending = new Set();
@@ -126,7 +137,8 @@ export class X3DLoaderBase extends Loader {
 		const base = this.resourcePath || LoaderUtils.extractUrlBase(sceneURL);
 		// An extra item keeps manager.onLoad from firing before the scene's own resources are in.
 		this.manager.itemStart(url);
-		const fail = (error) => {
+		const fail = (caught) => {
+			const error = asLoadError(caught, LoaderUtils.resolveURL(url, this.path));
 			if (onError) onError(error);
 			else console.error(error);
 			this.manager.itemError(url);
@@ -136,6 +148,8 @@ export class X3DLoaderBase extends Loader {
 			requestHeader: this.requestHeader,
 			withCredentials: this.withCredentials,
 			onProgress,
+			timeout: limitOf(this.options, 'fetchTimeout'),
+			maxBytes: limitOf(this.options, 'maxFileBytes'),
 		})
 			.then((data) => this.parse(data, base, sceneURL))
 			.then((result) => {
@@ -158,12 +172,15 @@ export class X3DLoaderBase extends Loader {
 		const shared = createShared();
 		this.pending.add(shared);
 		try {
-			const text = await decodeText(data);
+			const text = await decodeText(data, url || path || '', this.options);
 			const diagnostics = new Diagnostics({
 				strict: this.options.strict,
 				onWarning: this.options.onWarning,
 			});
+			shared.policy = originPolicy(this.options.allowedOrigins, url || path || '');
 			return await this.#build(text, path, url, diagnostics, shared);
+		} catch (error) {
+			throw asLoadError(error, url || path || '');
 		} finally {
 			this.pending.delete(shared);
 		}
@@ -198,7 +215,7 @@ export class X3DLoaderBase extends Loader {
 			roots.push(await this.buildScene(context));
 		}
 		if (roots.length === 1) {
-			for (const child of [...roots[0].children]) scene.add(child);
+			moveChildren(roots[0], scene);
 		} else {
 			for (const root of roots) scene.add(root);
 		}
@@ -256,6 +273,7 @@ export class X3DLoaderBase extends Loader {
 			registry: this.registry,
 			diagnostics,
 			allScenes: this.options.allScenes,
+			maxDepth: limitOf(this.options, 'maxDepth'),
 		});
 	}
 
@@ -304,22 +322,54 @@ function attachHeadlight(camera) {
 	return light;
 }
 
-async function decodeText(data) {
+async function decodeText(data, url, options) {
 	if (typeof data === 'string') return data;
 	let bytes = data instanceof Uint8Array ? data : new Uint8Array(data);
-	if (bytes[0] === 0x1f && bytes[1] === 0x8b) bytes = await gunzip(bytes);
-	return new TextDecoder('utf-8').decode(bytes);
-}
-
-async function gunzip(bytes) {
-	if (typeof DecompressionStream === 'undefined') {
+	if (isGzip(bytes)) {
+		try {
+			bytes = new Uint8Array(
+				await gunzip(bytes, {
+					maxBytes: limitOf(options, 'maxInflatedBytes'),
+					maxRatio: limitOf(options, 'maxInflateRatio'),
+				}),
+			);
+		} catch (error) {
+			throw new X3DLoadError({
+				severity: 'error',
+				url,
+				message: `gzipped scene: ${error.message}`,
+			});
+		}
+	}
+	try {
+		return new TextDecoder('utf-8').decode(bytes);
+	} catch (error) {
+		// V8 strings end at 2²⁹ − 24 characters (512 MiB).
 		throw new X3DLoadError({
 			severity: 'error',
-			message: 'gzipped X3D needs DecompressionStream, which this runtime lacks',
+			url,
+			message: `${bytes.byteLength} bytes do not fit in one string (${error.message})`,
 		});
 	}
-	const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
-	return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+
+/**
+ * Every failure of a load as an X3DLoadError naming the file (and line and
+ * column where it has them): a failed fetch, a stack overflow, a bug.
+ */
+function asLoadError(error, url) {
+	// An abort is the app's own doing, not a failure of the scene.
+	if (error?.name === 'X3DLoadError' || error?.name === 'AbortError') return error;
+	const wrapped = new X3DLoadError({
+		severity: 'error',
+		url,
+		message:
+			error?.name === 'RangeError'
+				? `${error.message} (the scene is too large or too deep)`
+				: String(error?.message ?? error),
+	});
+	wrapped.cause = error;
+	return wrapped;
 }
 
 /**

@@ -43,7 +43,8 @@ const NOT_NODES = {
  * Parses X3D text into node trees, one per scene (a page may hold several <x3d> elements).
  *
  * @param {string} text
- * @param {{ url?: string, registry?: NodeRegistry, diagnostics?: Diagnostics, allScenes?: boolean, strict?: boolean }} [options]
+ * @param {{ url?: string, registry?: NodeRegistry, diagnostics?: Diagnostics, allScenes?: boolean, strict?: boolean, maxDepth?: number }} [options]
+ *   maxDepth: elements nested deeper are left out with an error diagnostic (default 256)
  * @returns {X3DDocument}
  */
 export function parseX3D(text, options = {}) {
@@ -58,7 +59,11 @@ export function parseX3D(text, options = {}) {
 				"this is the ClassicVRML encoding (.x3dv/.wrl), not XML: it is not supported (three.js's VRMLLoader reads VRML97)",
 		});
 	}
-	const source = new SourceText(text, { url, allScenes: options.allScenes });
+	const source = new SourceText(text, {
+		url,
+		allScenes: options.allScenes,
+		maxDepth: options.maxDepth,
+	});
 	if (source.isPage && source.regions.length === 0) {
 		throw new X3DLoadError({ severity: 'error', url, message: 'the page holds no <x3d> element' });
 	}
@@ -67,6 +72,14 @@ export function parseX3D(text, options = {}) {
 			url,
 			...source.position(repair.offset),
 		});
+	}
+	if (source.tooDeep.count > 0) {
+		const { count, offset } = source.tooDeep;
+		diagnostics.error(
+			null,
+			`${count === 1 ? 'an element' : `${count} elements`} nested deeper than ${source.maxDepth} levels (maxDepth) left out, with everything inside`,
+			{ url, ...source.position(offset) },
+		);
 	}
 	checkWellFormed(source, diagnostics);
 	let parsed;
@@ -113,7 +126,7 @@ const PARSER_OPTIONS = {
 	ignorePiTags: true,
 	cdataPropName: '#cdata',
 	commentPropName: false,
-	maxNestedTags: 10000,
+	maxNestedTags: 10000, // never reached: SourceText leaves out what is deeper than maxDepth
 };
 
 /** Malformed XML is an error with line and column; a page's HTML is forgiven with a warning. */
@@ -296,6 +309,7 @@ class TreeReader {
 		if (raw.startsWith(SPAN_PREFIX)) {
 			const index = Number(raw.slice(SPAN_PREFIX.length));
 			const [start, end, hasEntity] = this.source.spans[index];
+			// (SourceText lifts every value holding U+0001, so the index is always its own.)
 			value = hasEntity
 				? parseFieldValue(field.type, this.source.spanText(index), report, field.value)
 				: parseFieldValue(field.type, this.source.text, report, field.value, start, end);

@@ -15,6 +15,9 @@
 /** Attribute values longer than this are lifted out of the text the parser sees. */
 export const LONG_VALUE = 512;
 
+/** Element nesting the pre-pass lets through by default; deeper elements are left out (the parsers recurse). */
+export const MAX_DEPTH = 256;
+
 /** Attribute carrying a start tag's source offset. */
 export const SOURCE_ATTRIBUTE = 'x3d-src';
 /** Prefix of the placeholder value for a lifted attribute value. */
@@ -41,9 +44,11 @@ const RAW_TEXT = new Set(['script', 'style']);
 export class SourceText {
 	/**
 	 * @param {string} text  the whole document
-	 * @param {{ url?: string, allScenes?: boolean }} [options]
+	 * @param {{ url?: string, allScenes?: boolean, maxDepth?: number }} [options]
+	 *   maxDepth: elements nested deeper are left out here, before any parser (fast-xml-parser
+	 *   and the tree reader recurse, and overflow the stack around 1,500 levels)
 	 */
-	constructor(text, { url = '', allScenes = false } = {}) {
+	constructor(text, { url = '', allScenes = false, maxDepth = MAX_DEPTH } = {}) {
 		if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
 		this.text = text;
 		this.url = url;
@@ -53,6 +58,9 @@ export class SourceText {
 		this.spans = [];
 		/** Repairs made to a page's markup: { offset, message }. */
 		this.repairs = [];
+		this.maxDepth = maxDepth;
+		/** Elements left out for nesting deeper than maxDepth: the first one's offset, and how many. */
+		this.tooDeep = { offset: -1, count: 0 };
 		/** Pairs (compact offset, original offset) at each tag, for mapping parser errors back. */
 		this.compactMarks = [];
 		this.lineStarts = null;
@@ -128,6 +136,8 @@ export class SourceText {
 		const text = this.text;
 		/** Names of the elements open at this point (pages only: they are made well-formed). */
 		const open = [];
+		/** Elements open at this point (in XML; a page's are `open`). */
+		let depth = 0;
 		let i = start;
 		let copied = start;
 		const emit = (piece) => {
@@ -169,7 +179,7 @@ export class SourceText {
 					flushTo(lt);
 					emit(this.#pageEndTag(text.slice(lt + 2, tagEnd - 1).trim(), lt, open));
 					copied = tagEnd;
-				} // XML: end tags are copied verbatim; the validator judges them
+				} else if (depth > 0) depth--; // XML: end tags are copied verbatim; the validator judges them
 				i = tagEnd;
 				continue;
 			}
@@ -183,6 +193,14 @@ export class SourceText {
 			flushTo(lt);
 			this.compactMarks.push(this.compactLength, lt);
 			const tag = this.#startTag(lt, end);
+			if (!tag.selfClosing && (this.isPage ? open.length : depth) >= this.maxDepth) {
+				// Too deep: the element and its content are left out (one warning says how many).
+				if (this.tooDeep.count++ === 0) this.tooDeep.offset = lt;
+				i = copied = this.#skipElement(tag.end, end);
+				this.compactMarks.push(this.compactLength, i);
+				continue;
+			}
+			if (!tag.selfClosing) depth++;
 			emit(tag.markup);
 			if (!tag.selfClosing) open.push(tag.name);
 			this.compactMarks.push(this.compactLength, tag.end); // the rewritten tag is longer: re-anchor after it
@@ -200,6 +218,45 @@ export class SourceText {
 		flushTo(end);
 		// A page may leave elements open at the end of its <x3d>: close them, as HTML does.
 		if (this.isPage) emit(this.#pageEndTag(null, end, open));
+	}
+
+	/** Past the end of an element whose start tag ends at `i`: its content is skipped, nested or not. */
+	#skipElement(i, end) {
+		const text = this.text;
+		let depth = 1;
+		const past = (closing, from) => {
+			const close = text.indexOf(closing, from);
+			return close < 0 ? end : close + closing.length;
+		};
+		while (i < end) {
+			const lt = text.indexOf('<', i);
+			if (lt < 0 || lt >= end) return end;
+			if (text.startsWith('<!--', lt)) i = past('-->', lt + 4);
+			else if (text.startsWith('<![CDATA[', lt)) i = past(']]>', lt + 9);
+			else if (text.startsWith('<?', lt)) i = past('?>', lt + 2);
+			else if (text.startsWith('<!', lt)) i = skipDeclaration(text, lt, end);
+			else if (text.charCodeAt(lt + 1) === 47 /* / */) {
+				i = past('>', lt + 2);
+				if (--depth === 0) return i;
+			} else if (!isNameStart(text.charCodeAt(lt + 1))) i = lt + 1;
+			else {
+				let j = lt + 1;
+				while (j < end && !isTagNameEnd(text.charCodeAt(j))) j++;
+				const name = text.slice(lt + 1, j).toLowerCase();
+				let quote = 0;
+				for (; j < end; j++) {
+					const c = text.charCodeAt(j);
+					if (quote) {
+						if (c === quote) quote = 0;
+					} else if (c === 34 || c === 39) quote = c;
+					else if (c === 62) break;
+				}
+				const selfClosing = text.charCodeAt(j - 1) === 47 || (this.isPage && HTML_VOID.has(name));
+				if (!selfClosing) depth++;
+				i = j + 1;
+			}
+		}
+		return end;
 	}
 
 	/**
@@ -285,7 +342,9 @@ export class SourceText {
 				while (i < end && !isSpace(text.charCodeAt(i)) && text.charCodeAt(i) !== 62) i++;
 				valueEnd = i;
 			}
-			if (valueEnd - valueStart > LONG_VALUE) {
+			// Values holding U+0001 (written, or as a character reference) are lifted too, so
+			// that a value beginning with SPAN_PREFIX is always one of ours.
+			if (valueEnd - valueStart > LONG_VALUE || hasControlOrReference(text, valueStart, valueEnd)) {
 				this.spans.push([valueStart, valueEnd, this.#ampersandAfter(valueStart) < valueEnd]);
 				markup += ` ${attribute}="${SPAN_PREFIX}${this.spans.length - 1}"`;
 			} else {
@@ -408,10 +467,18 @@ export function decodeEntities(text) {
 				name[1] === 'x' || name[1] === 'X'
 					? parseInt(name.slice(2), 16)
 					: parseInt(name.slice(1), 10);
-			return String.fromCodePoint(code);
+			// Beyond Unicode (&#x110000;) or NUL: the replacement character, as HTML does.
+			return code > 0 && code <= 0x10ffff ? String.fromCodePoint(code) : '\ufffd';
 		}
 		return ENTITIES[name] ?? whole;
 	});
+}
+
+function hasControlOrReference(text, start, end) {
+	const control = text.indexOf('\u0001', start);
+	if (control >= 0 && control < end) return true;
+	const reference = text.indexOf('&#', start);
+	return reference >= 0 && reference < end;
 }
 
 function isSpace(c) {

@@ -4,6 +4,7 @@
 // the geometry, material and texture of its DEF and clones only the Object3D.
 import { Group, ImageBitmapLoader, Texture, TextureLoader } from 'three';
 import { fetchResource } from './fetch.js';
+import { limitOf } from './limits.js';
 
 /** Nodes that are recognised but deliberately not executed or drawn (scripts, sensors, event utilities, followers, shaders, sound). */
 export const NOT_EXECUTED =
@@ -61,9 +62,47 @@ export class BuildContext {
 		}
 		const built = await pending;
 		if (!built) return null;
-		const object = first ? built : built.clone(true);
-		if (!first) this.instances.get(node).push(object);
+		if (first) {
+			this.shared.objectCount = (this.shared.objectCount ?? 0) + 1;
+			return built;
+		}
+		const object = this.copyWithinLimit(node, built);
+		if (object) {
+			if (!this.instances.has(node)) this.instances.set(node, [built]);
+			this.instances.get(node).push(object);
+		}
 		return object;
+	}
+
+	/**
+	 * A copy of a built object for a USE (or a repeated Inline), sharing geometry
+	 * and materials, unless the copies would take the scene past maxObjects: then
+	 * null after one warning per node.
+	 */
+	copyWithinLimit(node, built) {
+		const size = subtreeSize(built);
+		const max = limitOf(this.options, 'maxObjects');
+		const count = this.shared.objectCount ?? 0;
+		if (count + size > max) {
+			if (!this.shared.overLimit?.has(node)) {
+				(this.shared.overLimit ??= new Set()).add(node);
+				this.warn(
+					node,
+					`copies of ${node.label} (${size} objects each) would take the scene past ${max} objects (maxObjects); left out`,
+				);
+			}
+			return null;
+		}
+		this.shared.objectCount = count + size;
+		return built.clone(true);
+	}
+
+	/** The gzip limits of the loader's options, for gunzip. */
+	inflateLimits() {
+		return {
+			maxBytes: limitOf(this.options, 'maxInflatedBytes'),
+			maxRatio: limitOf(this.options, 'maxInflateRatio'),
+		};
 	}
 
 	async #buildObject(node) {
@@ -232,6 +271,9 @@ export class BuildContext {
 			responseType,
 			requestHeader: this.loader.requestHeader,
 			withCredentials: this.loader.withCredentials,
+			timeout: limitOf(this.options, 'fetchTimeout'),
+			maxBytes: limitOf(this.options, 'maxFileBytes'),
+			policy: this.shared.policy,
 		});
 	}
 
@@ -253,8 +295,11 @@ export class BuildContext {
 		for (const url of urls) {
 			const resolved = this.resolveURL(url);
 			try {
+				const refused = this.shared.policy?.(this.manager.resolveURL(resolved));
+				if (refused) throw new Error(`not fetched: ${refused}`);
 				const loaded = await imageLoader.loadAsync(resolved);
 				const texture = loaded instanceof Texture ? loaded : new Texture(loaded);
+				this.checkTexturePixels(texture);
 				if (!(loaded instanceof Texture)) texture.flipY = false; // ImageBitmaps arrive flipped by the loader
 				texture.userData.url = resolved;
 				return texture;
@@ -272,6 +317,20 @@ export class BuildContext {
 			},
 		);
 		return null;
+	}
+
+	/** Throws when a texture's image has more pixels than maxTexturePixels (its memory is given back). */
+	checkTexturePixels(texture) {
+		const image = texture.image;
+		const pixels = (image?.width ?? 0) * (image?.height ?? 0);
+		const max = limitOf(this.options, 'maxTexturePixels');
+		if (pixels > max) {
+			texture.dispose();
+			image.close?.();
+			throw new Error(
+				`${image.width}×${image.height} pixels is more than ${max} (maxTexturePixels)`,
+			);
+		}
 	}
 
 	#imageLoader() {
@@ -310,6 +369,19 @@ export function resolveAgainst(url, base = '') {
 	}
 	if (url.startsWith('/')) return normalizePath(url);
 	return normalizePath(base + url);
+}
+
+const subtreeSizes = new WeakMap();
+
+/** Objects in a built subtree (built subtrees do not change, so counted once). */
+function subtreeSize(object) {
+	let size = subtreeSizes.get(object);
+	if (size === undefined) {
+		size = 0;
+		object.traverse(() => size++);
+		subtreeSizes.set(object, size);
+	}
+	return size;
 }
 
 /** Removes `.` and `x/..` segments of a relative or rooted path. */

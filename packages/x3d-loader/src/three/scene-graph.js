@@ -118,3 +118,18 @@ function sceneIndex(context) {
 		return shared.x3dSceneCount;
 	});
 }
+
+/**
+ * Moves every child of `source` to `target`, in order, in linear time
+ * (`target.add(...source.children)` splices the source's array once per child:
+ * quadratic for a scene of 10⁵ top-level nodes).
+ */
+export function moveChildren(source, target) {
+	const children = source.children;
+	source.children = [];
+	for (const child of children) {
+		child.parent = null;
+		target.add(child);
+	}
+	return target;
+}

@@ -10,6 +10,25 @@
 // the top tilted towards −Z (S along +X, T along +Z).
 import { BufferAttribute, BufferGeometry, Float32BufferAttribute } from 'three';
 import { indexArray } from './indexed.js';
+import { limitOf } from '../limits.js';
+
+/**
+ * X3DOM's subdivision of a round primitive, within maxPrimitiveVertices: more is
+ * a warning and the most the limit allows (a file's subdivision='1e7' is not GBs).
+ * @param {number} requested  segments (or bands) asked for
+ * @param {number} verticesPer  vertices each segment costs
+ */
+export function boundedSubdivision(requested, verticesPer, node, context, field = 'subdivision') {
+	const max = limitOf(context.options, 'maxPrimitiveVertices');
+	if (!(requested * verticesPer > max)) return requested;
+	const bounded = Math.max(1, Math.floor(max / verticesPer));
+	context.warn(
+		node,
+		`${field} ${requested} makes more than ${max} vertices (maxPrimitiveVertices); ${bounded} used`,
+		{ field },
+	);
+	return bounded;
+}
 
 /**
  * @param {{ bottomRadius: number, topRadius: number, height: number, side: boolean, top: boolean, bottom: boolean, segments: number }} options

@@ -2,7 +2,7 @@
 // ../../geometry/primitives.js for the layout and texture mapping). The number of
 // segments is X3DOM's subdivision (32).
 import ConeType from '../../../core/nodes/Geometry3D/Cone.js';
-import { roundGeometry } from '../../geometry/primitives.js';
+import { boundedSubdivision, roundGeometry } from '../../geometry/primitives.js';
 
 async function geometry(node, context) {
 	const f = node.fields;
@@ -18,7 +18,7 @@ async function geometry(node, context) {
 		side: f.side,
 		top: false,
 		bottom: f.bottom,
-		segments: f.subdivision,
+		segments: boundedSubdivision(f.subdivision, 3, node, context),
 	});
 	if (!cone) return null; // side and bottom FALSE: nothing to draw
 	return {

@@ -2,7 +2,7 @@
 // ../../geometry/primitives.js for the layout and texture mapping). The number of
 // segments is X3DOM's subdivision (32).
 import CylinderType from '../../../core/nodes/Geometry3D/Cylinder.js';
-import { roundGeometry } from '../../geometry/primitives.js';
+import { boundedSubdivision, roundGeometry } from '../../geometry/primitives.js';
 
 async function geometry(node, context) {
 	const f = node.fields;
@@ -18,7 +18,7 @@ async function geometry(node, context) {
 		side: f.side,
 		top: f.top,
 		bottom: f.bottom,
-		segments: f.subdivision,
+		segments: boundedSubdivision(f.subdivision, 4, node, context),
 	});
 	if (!cylinder) return null; // side, top and bottom all FALSE: nothing to draw
 	return {

@@ -7,6 +7,7 @@
 // coordinates per vertex; without texCoord, S = i / (xDimension − 1) along +X
 // and T = j / (zDimension − 1) along +Z.
 // Too few heights: a warning, the missing ones are 0; extra heights are ignored.
+import { limitOf } from '../../limits.js';
 import ElevationGridType from '../../../core/nodes/Geometry3D/ElevationGrid.js';
 import { facesPart } from '../../geometry/mesh.js';
 import { warnUnsupportedFields, readFaceProperties } from '../../geometry/properties.js';
@@ -29,6 +30,16 @@ async function geometry(node, context) {
 		return null;
 	}
 	const vertexCount = nx * nz;
+	const maxVertices = limitOf(context.options, 'maxPrimitiveVertices');
+	if (heights.length < vertexCount && vertexCount > maxVertices) {
+		// Zeros for the missing heights, but not a grid of millions from a handful of values.
+		context.warn(
+			node,
+			`${heights.length} heights for a ${nx} × ${nz} grid (${vertexCount}): too few for a grid of more than ${maxVertices} vertices (maxPrimitiveVertices); left out`,
+			{ field: 'height' },
+		);
+		return null;
+	}
 	if (heights.length !== vertexCount) {
 		context.warn(
 			node,

@@ -5,6 +5,7 @@
 // (latitude bands, longitude bands), 24 × 24 by default.
 import { SphereGeometry } from 'three';
 import SphereType from '../../../core/nodes/Geometry3D/Sphere.js';
+import { boundedSubdivision } from '../../geometry/primitives.js';
 
 async function geometry(node, context) {
 	const { radius, subdivision } = node.fields;
@@ -12,8 +13,15 @@ async function geometry(node, context) {
 		context.warn(node, `radius ${radius} is not positive; left out`, { field: 'radius' });
 		return null;
 	}
-	const latitude = Math.max(2, Math.floor(subdivision[0]) || 24);
-	const longitude = Math.max(3, Math.floor(subdivision[1]) || 24);
+	let latitude = Math.max(2, Math.floor(subdivision[0]) || 24);
+	let longitude = Math.max(3, Math.floor(subdivision[1]) || 24);
+	// (latitude + 1) × (longitude + 1) vertices: both bands shrink alike to fit the limit.
+	const bounded = boundedSubdivision(latitude * longitude, 1, node, context);
+	if (bounded < latitude * longitude) {
+		const shrink = Math.sqrt(bounded / (latitude * longitude));
+		latitude = Math.max(2, Math.floor(latitude * shrink));
+		longitude = Math.max(3, Math.floor(longitude * shrink));
+	}
 	const sphere = new SphereGeometry(radius, longitude, latitude, -Math.PI / 2, Math.PI * 2);
 	sphere.computeBoundingSphere();
 	return {

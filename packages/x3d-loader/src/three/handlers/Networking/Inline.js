@@ -2,11 +2,17 @@
 // it, once per URL (later Inlines of the same URL get a clone), and builds its
 // scene with its own DEF names. URLs are tried in order; load="false" builds an
 // empty group.
+//
+// Limits (loader options): maxInlines files in all, maxInlineDepth levels. A
+// cycle is an Inline that reaches a file already open above it, by its
+// resolved URL (the one fetched) or by the content (servers that answer every path with the same file,
+// `a/x.x3d` → `a/a/x.x3d`), and also one that would wait on a load that waits on
+// it: each is an error on the Inline, and the rest of the scene loads.
 import { Group, LoaderUtils } from 'three';
 import InlineType from '../../../core/nodes/Networking/Inline.js';
 import { BuildContext } from '../../BuildContext.js';
-
-const MAX_DEPTH = 32;
+import { limitOf } from '../../limits.js';
+import { moveChildren } from '../../scene-graph.js';
 
 async function build(node, context) {
 	const group = new Group();
@@ -19,28 +25,88 @@ async function build(node, context) {
 		return group;
 	}
 	const chain = context.inlineChain ?? [];
+	const maxDepth = limitOf(context.options, 'maxInlineDepth');
+	if (chain.length >= maxDepth) {
+		context.error(node, `Inlines nested deeper than ${maxDepth} (maxInlineDepth); left out`, {
+			field: 'url',
+		});
+		return group;
+	}
+	const shared = context.shared;
 	const failures = [];
 	for (const url of urls) {
 		const resolved = context.resolveURL(url);
-		if (chain.includes(resolved) || chain.length >= MAX_DEPTH) {
-			context.error(node, `Inline cycle: ${[...chain, resolved].join(' → ')}`, { field: 'url' });
+		if (chain.some((link) => link.url === resolved)) {
+			reportCycle(node, context, chain, resolved);
 			return group;
 		}
-		let pending = context.shared.inlines.get(resolved);
+		let pending = shared.inlines.get(resolved);
 		const first = !pending;
 		if (first) {
-			pending = loadInline(node, resolved, context, [...chain, resolved]);
-			context.shared.inlines.set(resolved, pending);
+			shared.inlineCount = (shared.inlineCount ?? 0) + 1;
+			const maxInlines = limitOf(context.options, 'maxInlines');
+			if (shared.inlineCount > maxInlines) {
+				context.error(node, `more than ${maxInlines} Inline files (maxInlines); left out`, {
+					field: 'url',
+				});
+				return group;
+			}
+			pending = loadInline(node, resolved, context, chain);
+			shared.inlines.set(resolved, pending);
+		} else if (wouldWaitOnItself(shared, chain, resolved)) {
+			reportCycle(node, context, chain, resolved);
+			return group;
 		}
-		const { root, failure } = await pending;
+		const { root, failure } = await waitFor(shared, chain, resolved, pending);
 		if (root) {
-			group.add(first ? root : root.clone(true));
+			const copy = first ? root : context.copyWithinLimit(node, root);
+			if (copy) group.add(copy);
 			return group;
 		}
 		failures.push(`${url}: ${failure}`);
 	}
 	context.warn(node, `could not load ${failures.join('; ')}`, { field: 'url' });
 	return group;
+}
+
+function reportCycle(node, context, chain, url, sameContentAs) {
+	const path = [...chain.map((link) => link.url), url].join(' → ');
+	const why = sameContentAs ? ` (${url} has the content of ${sameContentAs})` : '';
+	context.error(node, `Inline cycle: ${path}${why}; left out`, { field: 'url' });
+}
+
+/**
+ * The Inline loads in progress wait on each other (the file being built above
+ * waits on the one it inlines): waiting on a load that, through others, waits on
+ * this one would never end. Such a wait is an Inline cycle.
+ */
+function wouldWaitOnItself(shared, chain, url) {
+	const self = chain.at(-1)?.url;
+	if (self === undefined) return false; // the root scene: nothing waits on it
+	const waits = shared.inlineWaits ?? new Map();
+	const seen = new Set();
+	const stack = [url];
+	while (stack.length) {
+		const at = stack.pop();
+		if (at === self) return true;
+		if (seen.has(at)) continue;
+		seen.add(at);
+		for (const next of waits.get(at) ?? []) stack.push(next);
+	}
+	return false;
+}
+
+async function waitFor(shared, chain, url, pending) {
+	const self = chain.at(-1)?.url;
+	if (self === undefined) return pending;
+	const waits = (shared.inlineWaits ??= new Map());
+	if (!waits.has(self)) waits.set(self, new Set());
+	waits.get(self).add(url);
+	try {
+		return await pending;
+	} finally {
+		waits.get(self)?.delete(url);
+	}
 }
 
 /** Fetches (`url` is resolved already: not again), parses and builds one Inline file: { root } or { failure }. */
@@ -52,6 +118,13 @@ async function loadInline(node, url, context, chain) {
 		return { failure: error?.message ?? String(error) };
 	}
 	const file = { data: text, url };
+	// Cycles again, by the content (servers that answer every path with the same file).
+	const content = contentKey(file.data);
+	const same = chain.find((link) => link.content === content);
+	if (same) {
+		reportCycle(node, context, chain, file.url, same.url);
+		return { failure: 'an Inline cycle' };
+	}
 	const loader = context.loader;
 	let document;
 	try {
@@ -74,11 +147,22 @@ async function loadInline(node, url, context, chain) {
 			baseURL: LoaderUtils.extractUrlBase(file.url),
 			shared: context.shared,
 		});
-		inner.inlineChain = chain;
-		const built = await loader.buildScene(inner);
-		for (const child of [...built.children]) root.add(child);
+		inner.inlineChain = [...chain, { url, content }];
+		moveChildren(await loader.buildScene(inner), root);
 	}
 	return { root };
+}
+
+/** A cheap fingerprint of a file's text: its length and FNV-1a of its first and last 64 KiB. */
+function contentKey(text) {
+	const part = 65536;
+	let hash = 0x811c9dc5;
+	const mix = (from, to) => {
+		for (let i = from; i < to; i++) hash = Math.imul(hash ^ text.charCodeAt(i), 0x01000193);
+	};
+	mix(0, Math.min(text.length, part));
+	mix(Math.max(part, text.length - part), text.length);
+	return `${text.length}:${(hash >>> 0).toString(16)}`;
 }
 
 export default { type: InlineType, build };

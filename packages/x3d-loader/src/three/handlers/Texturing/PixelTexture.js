@@ -1,6 +1,7 @@
 // PixelTexture: an SFImage (width height components, then pixels packed as
 // integers, first pixel at the lower left) as an RGBA DataTexture.
 import { DataTexture, RGBAFormat, UnsignedByteType } from 'three';
+import { limitOf } from '../../limits.js';
 import PixelTextureType from '../../../core/nodes/Texturing/PixelTexture.js';
 import { applyTextureProperties } from './properties.js';
 
@@ -46,6 +47,15 @@ async function texture(node, context) {
 		image.components > 4
 	) {
 		context.warn(node, 'empty or invalid image; drawn without a texture', { field: 'image' });
+		return null;
+	}
+	const max = limitOf(context.options, 'maxTexturePixels');
+	if (image.width * image.height > max) {
+		context.warn(
+			node,
+			`${image.width}×${image.height} pixels is more than ${max} (maxTexturePixels); drawn without a texture`,
+			{ field: 'image' },
+		);
 		return null;
 	}
 	const result = new DataTexture(

@@ -164,7 +164,7 @@ async function fetchBuffers(layout, node, context) {
 			// A server may have sent it with Content-Encoding: gzip, already inflated.
 			if (node.fields.compressed && isGzip(data)) {
 				try {
-					data = await gunzip(data);
+					data = await gunzip(data, context.inflateLimits());
 				} catch (error) {
 					throw new BinaryDataError(
 						`${stream.field} '${file}' does not inflate as gzip (compressed is true): ${error?.message ?? error}`,
