@@ -100,7 +100,8 @@ describe('X3DLoader', () => {
 		expect(result.warnings.filter((w) => w.severity === 'error').map((w) => w.message)).toEqual([
 			expect.stringMatching(/^Inline cycle: .*cycle\.x3d → .*cycle\.x3d; left out$/),
 		]);
-		expect(pointsIn(result.scene).length).toBe(2);
+		// The root scene is the first open file: its own Inline of itself is the cycle.
+		expect(pointsIn(result.scene).length).toBe(1);
 	});
 
 	it('calls onError with a positioned message for malformed XML', async () => {

@@ -5,6 +5,7 @@ import { Diagnostics, X3DLoadError } from './core/diagnostics.js';
 import { parseX3D } from './core/parse.js';
 import { NodeRegistry } from './core/registry.js';
 import { BuildContext, resolveAgainst } from './three/BuildContext.js';
+import { contentKey } from './three/content-key.js';
 import { fetchResource } from './three/fetch.js';
 import { gunzip, isGzip } from './three/handlers/X3DOM/binary/inflate.js';
 import { DEFAULT_LIMITS, limitOf } from './three/limits.js';
@@ -212,6 +213,8 @@ export class X3DLoaderBase extends Loader {
 				baseURL: path,
 				shared,
 			});
+			// The root scene heads the chain of open files that Inline cycles are found in.
+			context.inlineChain = [{ url: url || path, content: contentKey(text) }];
 			roots.push(await this.buildScene(context));
 		}
 		if (roots.length === 1) {

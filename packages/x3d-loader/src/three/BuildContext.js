@@ -295,7 +295,7 @@ export class BuildContext {
 		for (const url of urls) {
 			const resolved = this.resolveURL(url);
 			try {
-				const refused = this.shared.policy?.(this.manager.resolveURL(resolved));
+				const refused = this.shared.policy?.(resolved);
 				if (refused) throw new Error(`not fetched: ${refused}`);
 				const loaded = await imageLoader.loadAsync(resolved);
 				const texture = loaded instanceof Texture ? loaded : new Texture(loaded);

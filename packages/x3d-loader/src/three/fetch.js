@@ -25,9 +25,9 @@ export async function fetchResource(manager, url, options = {}) {
 		maxBytes = Infinity,
 		policy,
 	} = options;
-	const target = manager.resolveURL(path + url);
-	const refused = policy?.(target);
+	const refused = policy?.(path + url);
 	if (refused) throw new Error(`not fetched: ${refused}`);
+	const target = manager.resolveURL(path + url);
 	if (typeof ProgressEvent !== 'undefined') {
 		const loader = new FileLoader(manager);
 		loader.setPath(path);
@@ -92,9 +92,11 @@ async function fetchWithoutDOM(
 			if (!(response.status >= 300 && response.status < 400 && location)) break;
 			if (hop >= MAX_REDIRECTS)
 				throw new Error(`more than ${MAX_REDIRECTS} redirects from ${resolved}`);
-			url = new URL(location, url).href;
-			const refused = policy?.(url);
-			if (refused) throw new Error(`redirected to ${url}, not fetched: ${refused}`);
+			const next = new URL(location, url);
+			// A redirect within the origin is the server's own business; elsewhere, the policy's.
+			const refused = next.origin === new URL(url).origin ? null : policy?.(next.href);
+			if (refused) throw new Error(`redirected to ${next.href}, not fetched: ${refused}`);
+			url = next.href;
 		}
 		if (!response.ok)
 			throw new Error(

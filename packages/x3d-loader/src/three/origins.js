@@ -7,10 +7,13 @@
 // guards what a page may read.
 
 const SCHEMES = new Set(['http:', 'https:', 'data:', 'blob:']);
+const SCHEME = /^[a-z][a-z0-9+.-]*:/i;
 
 /**
- * The policy of a load: a function from a URL (as it will be fetched) to null
- * when allowed, or the reason it is refused.
+ * The policy of a load: a function from a URL (as the scene names it, resolved
+ * against the file that references it; the LoadingManager's URL modifier is the
+ * app's own and is not second-guessed) to null when allowed, or the reason it is
+ * refused. Redirects are checked as they happen (fetch.js).
  * @param {string[] | ((url: URL) => boolean) | undefined} allowedOrigins  the loader option
  * @param {string} rootURL  the scene's own URL (or base path), for the default in Node
  * @returns {(url: string) => string | null}
@@ -29,6 +32,9 @@ export function originPolicy(allowedOrigins, rootURL) {
 		Array.isArray(allowedOrigins) ? allowedOrigins.map((origin) => new URL(origin).origin) : [],
 	);
 	return (text) => {
+		// A relative URL (only when the scene's own URL is relative: the loader resolves
+		// the others against it) goes where the scene came from.
+		if (!SCHEME.test(text) && !text.startsWith('//') && base === undefined) return null;
 		let url;
 		try {
 			url = new URL(text, base);

@@ -88,7 +88,7 @@ export function rootOf(object) {
 }
 
 /** True for the context of a scene file itself (not of an Inline inside it). */
-export const isMainScene = (context) => !context.inlineChain?.length;
+export const isMainScene = (context) => !(context.inlineChain?.length > 1); // the root scene heads the chain
 
 /**
  * Sorts X3D's bindable results (cameras, backgrounds…) into document order: the

@@ -11,6 +11,7 @@
 import { Group, LoaderUtils } from 'three';
 import InlineType from '../../../core/nodes/Networking/Inline.js';
 import { BuildContext } from '../../BuildContext.js';
+import { contentKey } from '../../content-key.js';
 import { limitOf } from '../../limits.js';
 import { moveChildren } from '../../scene-graph.js';
 
@@ -24,9 +25,9 @@ async function build(node, context) {
 		context.warn(node, 'Inline without url', { field: 'url' });
 		return group;
 	}
-	const chain = context.inlineChain ?? [];
+	const chain = context.inlineChain ?? []; // the open files, the root scene first
 	const maxDepth = limitOf(context.options, 'maxInlineDepth');
-	if (chain.length >= maxDepth) {
+	if (chain.length > maxDepth) {
 		context.error(node, `Inlines nested deeper than ${maxDepth} (maxInlineDepth); left out`, {
 			field: 'url',
 		});
@@ -57,7 +58,8 @@ async function build(node, context) {
 			reportCycle(node, context, chain, resolved);
 			return group;
 		}
-		const { root, failure } = await waitFor(shared, chain, resolved, pending);
+		const { root, failure, cycle } = await waitFor(shared, chain, resolved, pending);
+		if (cycle) return group; // reported as the error it is
 		if (root) {
 			const copy = first ? root : context.copyWithinLimit(node, root);
 			if (copy) group.add(copy);
@@ -123,7 +125,7 @@ async function loadInline(node, url, context, chain) {
 	const same = chain.find((link) => link.content === content);
 	if (same) {
 		reportCycle(node, context, chain, file.url, same.url);
-		return { failure: 'an Inline cycle' };
+		return { cycle: true };
 	}
 	const loader = context.loader;
 	let document;
@@ -151,18 +153,6 @@ async function loadInline(node, url, context, chain) {
 		moveChildren(await loader.buildScene(inner), root);
 	}
 	return { root };
-}
-
-/** A cheap fingerprint of a file's text: its length and FNV-1a of its first and last 64 KiB. */
-function contentKey(text) {
-	const part = 65536;
-	let hash = 0x811c9dc5;
-	const mix = (from, to) => {
-		for (let i = from; i < to; i++) hash = Math.imul(hash ^ text.charCodeAt(i), 0x01000193);
-	};
-	mix(0, Math.min(text.length, part));
-	mix(Math.max(part, text.length - part), text.length);
-	return `${text.length}:${(hash >>> 0).toString(16)}`;
 }
 
 export default { type: InlineType, build };
