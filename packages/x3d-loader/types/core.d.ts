@@ -69,12 +69,21 @@ export interface FieldDeclaration {
 	readonly name: string;
 	readonly type: FieldType;
 	readonly value: FieldValue;
+	/** The declared range ('[0,1]', '(0,∞)'), checked where the field is parsed. */
+	readonly range: {
+		min: number;
+		max: number;
+		minOpen: boolean;
+		maxOpen: boolean;
+		text: string;
+	} | null;
 }
 
 export interface NodeTypeSpec {
 	component: string;
 	containerField?: string;
-	fields?: Record<string, [FieldType, FieldValue?]>;
+	/** name → [type, default, range as X3D writes it: "[0,1]", "(0,∞)"] */
+	fields?: Record<string, [FieldType, FieldValue?, string?]>;
 	/** Legacy or X3DOM names of declared fields. */
 	aliases?: Record<string, string>;
 }
@@ -195,6 +204,8 @@ export interface ParseOptions {
 	/** Read every <x3d> element of a page, not only the first. */
 	allScenes?: boolean;
 	strict?: boolean;
+	/** Elements nested deeper are left out, with an error diagnostic (default 256). */
+	maxDepth?: number;
 }
 
 export function parseX3D(text: string, options?: ParseOptions): X3DDocument;

@@ -95,6 +95,10 @@ export class BuildContext {
 		options?: { responseType?: 'arraybuffer' | 'text'; field?: string; quiet?: boolean },
 	): Promise<{ data: ArrayBuffer | string; url: string } | null>;
 	loadTexture(urls: string[], node: X3DNode): Promise<Texture | null>;
+	/** A copy of a built object for a USE, or null (after a warning) past maxObjects. */
+	copyWithinLimit<T extends Object3D>(node: X3DNode, built: T): T | null;
+	/** The gzip limits of the options, for inflating. */
+	inflateLimits(): { maxBytes: number; maxRatio: number };
 	instancesOf(node: X3DNode): Object3D[];
 }
 
@@ -147,6 +151,32 @@ export interface X3DLoaderOptions {
 	binaryAttributes?: 'all' | 'none' | string[];
 	/** Called for every warning as it happens. */
 	onWarning?: (diagnostic: Diagnostic) => void;
+	/**
+	 * Where resources may be fetched from: origins ('https://example.org') or a function.
+	 * Default: every http(s) origin in browsers, the root scene's origin elsewhere (Node).
+	 * Only http:, https:, data: and blob: URLs are ever fetched.
+	 */
+	allowedOrigins?: string[] | ((url: URL) => boolean);
+	/** Element nesting depth; deeper elements are left out (256). */
+	maxDepth?: number;
+	/** Inline files loaded in all (256). */
+	maxInlines?: number;
+	/** Inlines inside Inlines (32). */
+	maxInlineDepth?: number;
+	/** three.js objects, USE copies counted (100,000). */
+	maxObjects?: number;
+	/** Vertices of one Sphere, Cone or Cylinder, or of an ElevationGrid short of heights (100,000). */
+	maxPrimitiveVertices?: number;
+	/** Pixels of one texture (8192²). */
+	maxTexturePixels?: number;
+	/** Bytes of one fetched file (1 GiB). */
+	maxFileBytes?: number;
+	/** Bytes one gzip stream may inflate to (512 MiB). */
+	maxInflatedBytes?: number;
+	/** Times its own size one gzip stream may inflate to (100). */
+	maxInflateRatio?: number;
+	/** Milliseconds a fetch may take (30,000). */
+	fetchTimeout?: number;
 	[option: string]: unknown;
 }
 
