@@ -289,7 +289,10 @@ describe('list interpolators', () => {
 			[1, 0, 0],
 		]);
 		expect(points.geometry.morphAttributes.position).toBe(undefined);
-		expect(animations[0].tracks[0].name).toBe(`${points.uuid}.morphTargetInfluences`);
+		expect(animations[0].tracks.map((track) => track.name)).toEqual([
+			`${points.uuid}.morphTargetInfluences[0]`,
+			`${points.uuid}.morphTargetInfluences[1]`,
+		]);
 	});
 
 	it('warn when the key lists do not fit the geometry', async () => {

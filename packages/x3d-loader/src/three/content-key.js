@@ -1,8 +1,8 @@
 // A cheap fingerprint of a file's text, for Inline cycles by content (servers
 // that answer every path with the same file): its length and FNV-1a of its
-// first and last 64 KiB. Files that share length, head and tail are taken as one.
+// first and last 16 Ki characters. Files that share length, head and tail are taken as one.
 
-const PART = 65536;
+const PART = 16384;
 
 /** @param {string} text */
 export function contentKey(text) {

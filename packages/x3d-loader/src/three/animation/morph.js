@@ -3,9 +3,11 @@
 // key. The geometry handler rebuilds each geometry with the key's list in place
 // of the node's own (so whatever it does to the list — triangulation, flattening
 // per corner, generated normals — happens to the key's list too), and each drawn
-// object gets a morphTargetInfluences track that is 1 for key i at its time:
-// absolute targets (morphTargetsRelative false) whose weights sum to 1 blend
-// exactly as X3D's linear interpolation.
+// object gets, per key i, a track of morphTargetInfluences[i] that rises from 0
+// at key i − 1 to 1 at key i and falls to 0 at key i + 1 (a hat: linear in the
+// number of keys, where one track of every influence at every key would hold
+// keys² numbers): absolute targets (morphTargetsRelative false) whose weights
+// sum to 1 blend exactly as X3D's linear interpolation.
 import { Box3, NumberKeyframeTrack, Sphere } from 'three';
 import { Diagnostics } from '../../core/diagnostics.js';
 import { documentOrder, objectsOf } from '../scene-graph.js';
@@ -21,10 +23,7 @@ import { documentOrder, objectsOf } from '../scene-graph.js';
  */
 export async function morphTracks(context, node, field, attribute, frames, duration, source) {
 	const tracks = [];
-	const keyCount = frames.keys.length;
 	const times = Array.from(frames.keys, (key) => key * duration);
-	const influences = new Float32Array(keyCount * keyCount);
-	for (let i = 0; i < keyCount; i++) influences[i * keyCount + i] = 1;
 	const owners = context.memo('x3d:morphOwners', () => new Map());
 	for (const { geometryNode, geometryField, shapes } of usersOf(context, node)) {
 		const parts = await context.geometry(geometryNode);
@@ -58,14 +57,24 @@ export async function morphTracks(context, node, field, attribute, frames, durat
 				object.traverse((drawn) => {
 					if (!geometries.has(drawn.geometry)) return;
 					drawn.updateMorphTargets();
-					tracks.push(
-						new NumberKeyframeTrack(`${drawn.uuid}.morphTargetInfluences`, times, influences),
-					);
+					tracks.push(...hatTracks(drawn, times));
 				});
 			}
 		}
 	}
 	return tracks;
+}
+
+/** Per key, the influence of its target: 0 at the keys around it, 1 at its own. */
+function hatTracks(drawn, times) {
+	const last = times.length - 1;
+	return times.map((time, i) => {
+		const at = [time];
+		const values = [1];
+		if (i > 0) (at.unshift(times[i - 1]), values.unshift(0));
+		if (i < last) (at.push(times[i + 1]), values.push(0));
+		return new NumberKeyframeTrack(`${drawn.uuid}.morphTargetInfluences[${i}]`, at, values);
+	});
 }
 
 /** Geometry nodes that hold `node` in one of their fields, with the Shapes that draw them. */

@@ -86,9 +86,13 @@ export function creaseNormals(normals, cornerFace, groups, creaseAngle) {
 		return out;
 	}
 	const cosCrease = Math.cos(creaseAngle) - COS_TOLERANCE;
+	const tree = new NormalTree(normals, cosCrease);
 	for (let v = 0; v < vertexCount; v++) {
 		const start = offsets[v];
 		const end = offsets[v + 1];
+		// Many faces round one vertex (a fan of 50,000 triangles): a tree over their
+		// normals, instead of comparing every pair.
+		if (end - start > TREE_FROM) tree.fill(corners, cornerFace, start, end);
 		for (let k = start; k < end; k++) {
 			const c = corners[k];
 			const f = cornerFace[c] * 3;
@@ -98,15 +102,22 @@ export function creaseNormals(normals, cornerFace, groups, creaseAngle) {
 			let x = 0;
 			let y = 0;
 			let z = 0;
-			for (let m = start; m < end; m++) {
-				const g = cornerFace[corners[m]] * 3;
-				const bx = normals[g];
-				const by = normals[g + 1];
-				const bz = normals[g + 2];
-				if (ax * bx + ay * by + az * bz >= cosCrease) {
-					x += bx;
-					y += by;
-					z += bz;
+			if (end - start > TREE_FROM) {
+				const sum = tree.sumNear(ax, ay, az);
+				x = sum[0];
+				y = sum[1];
+				z = sum[2];
+			} else {
+				for (let m = start; m < end; m++) {
+					const g = cornerFace[corners[m]] * 3;
+					const bx = normals[g];
+					const by = normals[g + 1];
+					const bz = normals[g + 2];
+					if (ax * bx + ay * by + az * bz >= cosCrease) {
+						x += bx;
+						y += by;
+						z += bz;
+					}
 				}
 			}
 			const length = Math.sqrt(x * x + y * y + z * z);
@@ -122,4 +133,118 @@ export function creaseNormals(normals, cornerFace, groups, creaseAngle) {
 		}
 	}
 	return out;
+}
+
+/** Corners round one vertex above which their normals go through a NormalTree. */
+const TREE_FROM = 48;
+/** Normals in a leaf of the tree. */
+const LEAF = 8;
+
+/**
+ * A k-d tree over the unit normals of the faces round one vertex, each node
+ * with its bounding box and the sum of its normals. A query (the normals within
+ * the crease angle of one) adds whole nodes that lie within the distance that
+ * angle makes between unit vectors, skips those beyond it, and tests one by one
+ * only the normals of leaves the boundary cuts: about k·log k for a vertex of k
+ * faces where comparing every pair is k².
+ */
+class NormalTree {
+	constructor(normals, cosCrease) {
+		this.normals = normals;
+		this.cosCrease = cosCrease;
+		// |a − b|² = 2 − 2 a·b for unit vectors: the dot test as a distance.
+		this.reach2 = Math.max(0, 2 - 2 * cosCrease);
+		this.sum = [0, 0, 0];
+	}
+
+	fill(corners, cornerFace, start, end) {
+		const count = end - start;
+		this.faces = new Int32Array(count);
+		for (let k = 0; k < count; k++) this.faces[k] = cornerFace[corners[start + k]] * 3;
+		// Nodes: [from, to, left, right], box min/max and sums, in flat arrays.
+		const capacity = 2 * Math.ceil(count / LEAF) * 2 + 2;
+		this.range = new Int32Array(capacity * 4);
+		this.box = new Float64Array(capacity * 9);
+		this.nodeCount = 0;
+		this.#build(0, count);
+	}
+
+	#build(from, to) {
+		const node = this.nodeCount++;
+		const n = this.normals;
+		const faces = this.faces;
+		const box = this.box;
+		const b = node * 9;
+		box.fill(Infinity, b, b + 3);
+		box.fill(-Infinity, b + 3, b + 6);
+		box.fill(0, b + 6, b + 9);
+		for (let k = from; k < to; k++) {
+			const f = faces[k];
+			for (let axis = 0; axis < 3; axis++) {
+				const value = n[f + axis];
+				if (value < box[b + axis]) box[b + axis] = value;
+				if (value > box[b + 3 + axis]) box[b + 3 + axis] = value;
+				box[b + 6 + axis] += value;
+			}
+		}
+		const r = node * 4;
+		this.range[r] = from;
+		this.range[r + 1] = to;
+		this.range[r + 2] = -1;
+		this.range[r + 3] = -1;
+		if (to - from <= LEAF) return node;
+		let axis = 0;
+		for (let i = 1; i < 3; i++)
+			if (box[b + 3 + i] - box[b + i] > box[b + 3 + axis] - box[b + axis]) axis = i;
+		const part = Array.from(faces.subarray(from, to)).sort((p, q) => n[p + axis] - n[q + axis]);
+		faces.set(part, from);
+		const middle = (from + to) >> 1;
+		this.range[r + 2] = this.#build(from, middle);
+		this.range[r + 3] = this.#build(middle, to);
+		return node;
+	}
+
+	/** The sum of the normals within the crease angle of (ax, ay, az). */
+	sumNear(ax, ay, az) {
+		const sum = this.sum;
+		sum[0] = sum[1] = sum[2] = 0;
+		const { normals: n, faces, box, range, cosCrease, reach2 } = this;
+		const stack = [0];
+		while (stack.length) {
+			const node = stack.pop();
+			const b = node * 9;
+			let near = 0;
+			let far = 0;
+			for (let axis = 0; axis < 3; axis++) {
+				const value = axis === 0 ? ax : axis === 1 ? ay : az;
+				const low = box[b + axis];
+				const high = box[b + 3 + axis];
+				const d = value < low ? low - value : value > high ? value - high : 0;
+				const e = Math.max(Math.abs(value - low), Math.abs(value - high));
+				near += d * d;
+				far += e * e;
+			}
+			if (near > reach2 * (1 + 1e-9) + 1e-12) continue;
+			if (far < reach2 * (1 - 1e-6)) {
+				sum[0] += box[b + 6];
+				sum[1] += box[b + 7];
+				sum[2] += box[b + 8];
+				continue;
+			}
+			const r = node * 4;
+			if (range[r + 2] >= 0) {
+				stack.push(range[r + 2], range[r + 3]);
+				continue;
+			}
+			for (let k = range[r]; k < range[r + 1]; k++) {
+				const f = faces[k];
+				if (ax * n[f] + ay * n[f + 1] + az * n[f + 2] >= cosCrease) {
+					sum[0] += n[f];
+					sum[1] += n[f + 1];
+					sum[2] += n[f + 2];
+				}
+			}
+		}
+		return sum;
+	}
 }
