@@ -163,7 +163,7 @@ export interface X3DLoaderOptions {
 	maxInlines?: number;
 	/** Inlines inside Inlines (32). */
 	maxInlineDepth?: number;
-	/** three.js objects, USE copies counted (100,000). */
+	/** three.js objects, USE copies counted (20,000). */
 	maxObjects?: number;
 	/** Vertices of one Sphere, Cone or Cylinder, or of an ElevationGrid short of heights (100,000). */
 	maxPrimitiveVertices?: number;

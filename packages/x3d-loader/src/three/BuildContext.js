@@ -57,15 +57,19 @@ export class BuildContext {
 		let pending = this.objects.get(node);
 		const first = pending === undefined;
 		if (first) {
+			// Counted as it starts: siblings start together (Promise.all) before any is built.
+			const count = this.shared.objectCount ?? 0;
+			if (count >= limitOf(this.options, 'maxObjects')) {
+				this.#overLimit(node, 1);
+				return null;
+			}
+			this.shared.objectCount = count + 1;
 			pending = this.#buildObject(node);
 			this.objects.set(node, pending);
 		}
 		const built = await pending;
 		if (!built) return null;
-		if (first) {
-			this.shared.objectCount = (this.shared.objectCount ?? 0) + 1;
-			return built;
-		}
+		if (first) return built;
 		const object = this.copyWithinLimit(node, built);
 		if (object) {
 			if (!this.instances.has(node)) this.instances.set(node, [built]);
@@ -84,17 +88,25 @@ export class BuildContext {
 		const max = limitOf(this.options, 'maxObjects');
 		const count = this.shared.objectCount ?? 0;
 		if (count + size > max) {
-			if (!this.shared.overLimit?.has(node)) {
-				(this.shared.overLimit ??= new Set()).add(node);
-				this.warn(
-					node,
-					`copies of ${node.label} (${size} objects each) would take the scene past ${max} objects (maxObjects); left out`,
-				);
-			}
+			this.#overLimit(node, size);
 			return null;
 		}
 		this.shared.objectCount = count + size;
 		return built.clone(true);
+	}
+
+	/** One warning per scene (naming the first node left out) once maxObjects is reached. */
+	#overLimit(node, size) {
+		const shared = this.shared;
+		shared.leftOut = (shared.leftOut ?? 0) + 1;
+		if (shared.leftOut > 1) {
+			shared.overLimitWarning.message = shared.overLimitMessage(shared.leftOut);
+			return;
+		}
+		const max = limitOf(this.options, 'maxObjects');
+		shared.overLimitMessage = (count) =>
+			`${node.label}${size > 1 ? ` (${size} objects)` : ''} would take the scene past ${max} objects (maxObjects): left out${count > 1 ? `, with ${count - 1} more nodes after it` : ''}`;
+		shared.overLimitWarning = this.warn(node, shared.overLimitMessage(1));
 	}
 
 	/** The gzip limits of the loader's options, for gunzip. */

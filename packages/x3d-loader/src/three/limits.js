@@ -14,7 +14,7 @@ export const DEFAULT_LIMITS = Object.freeze({
 	/** Inlines inside Inlines. */
 	maxInlineDepth: 32,
 	/** three.js objects built, counting every USE and repeated Inline as the copies it makes. */
-	maxObjects: 100_000,
+	maxObjects: 20_000,
 	/** Vertices of one Sphere, Cone or Cylinder (X3DOM's subdivision fields). */
 	maxPrimitiveVertices: 100_000,
 	/** Pixels of one texture (PixelTexture, and images once decoded). */

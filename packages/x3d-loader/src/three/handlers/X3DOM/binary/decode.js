@@ -19,7 +19,17 @@ export function typedView(buffer, type, what, field) {
 			`${what} has ${formatCount(buffer.byteLength)} bytes, not a whole number of ${type.name} values (${type.bytes} bytes each)`,
 			field,
 		);
-	return new type.ArrayType(buffer);
+	const view = new type.ArrayType(buffer);
+	// Float buffers are drawn as they are: one NaN or infinity would reach the GPU and the bounds.
+	if (type.float) {
+		for (let i = 0; i < view.length; i++)
+			if (!Number.isFinite(view[i]))
+				throw new BinaryDataError(
+					`${what} holds a value that is not finite (${view[i]}, value ${formatCount(i)})`,
+					field,
+				);
+	}
+	return view;
 }
 
 /**
