@@ -167,6 +167,8 @@ export interface X3DLoaderOptions {
 	maxObjects?: number;
 	/** Vertices of one Sphere, Cone or Cylinder, or of an ElevationGrid short of heights (100,000). */
 	maxPrimitiveVertices?: number;
+	/** Vertices of one concave polygon; larger ones are left out (10,000). */
+	maxConcavePolygonVertices?: number;
 	/** Pixels of one texture (8192²). */
 	maxTexturePixels?: number;
 	/** Bytes of one fetched file (1 GiB). */

@@ -61,7 +61,11 @@ function startWorker(seed) {
 	return new Promise((resolve, reject) => {
 		const worker = new Worker(new URL('./worker.js', import.meta.url), {
 			workerData: { seed },
-			resourceLimits: { maxOldGenerationSizeMb: 4096, maxYoungGenerationSizeMb: 64, stackSizeMb: 4 },
+			resourceLimits: {
+				maxOldGenerationSizeMb: 4096,
+				maxYoungGenerationSizeMb: 64,
+				stackSizeMb: 4,
+			},
 		});
 		worker.once('message', () => resolve(worker));
 		worker.once('error', reject);

@@ -17,6 +17,8 @@ export const DEFAULT_LIMITS = Object.freeze({
 	maxObjects: 20_000,
 	/** Vertices of one Sphere, Cone or Cylinder (X3DOM's subdivision fields). */
 	maxPrimitiveVertices: 100_000,
+	/** Corners of one concave polygon (triangulating one costs up to corners²; convex ones cost corners). */
+	maxConcavePolygonVertices: 10_000,
 	/** Pixels of one texture (PixelTexture, and images once decoded). */
 	maxTexturePixels: 8192 * 8192,
 	/** Bytes of one fetched file. */

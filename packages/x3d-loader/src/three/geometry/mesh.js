@@ -2,6 +2,7 @@
 // triangles GeometryPart: face normals, triangulation, ccw, generated normals
 // (crease angle), shared vertices. Used by IndexedFaceSet, ElevationGrid and
 // the triangle sets.
+import { limitOf } from '../limits.js';
 import { creaseNormals, cornerFaces, cornersByCoord } from './normals.js';
 import { faceNormals, triangulate } from './polygons.js';
 import { buildIndexedGeometry, plural } from './indexed.js';
@@ -37,10 +38,21 @@ export function facesPart(node, context, spec) {
 			{ field: 'coord' },
 		);
 	}
-	const { triangles } = triangulate(positions, cornerCoord, faceStart, faces.normals, faces.dead, {
-		flip: !spec.ccw,
-		assumeConvex: spec.assumeConvex,
-	});
+	const maxConcave = limitOf(context.options, 'maxConcavePolygonVertices');
+	const { triangles, tooLarge } = triangulate(
+		positions,
+		cornerCoord,
+		faceStart,
+		faces.normals,
+		faces.dead,
+		{ flip: !spec.ccw, assumeConvex: spec.assumeConvex, maxConcave },
+	);
+	if (tooLarge > 0)
+		context.warn(
+			node,
+			`${plural(tooLarge, 'concave polygon')} of more than ${maxConcave} vertices (maxConcavePolygonVertices) left out`,
+			{ field: 'coordIndex' },
+		);
 	if (triangles.length === 0) return null;
 	if (!spec.ccw) {
 		const n = faces.normals;

@@ -72,8 +72,9 @@ export function faceNormals(positions, cornerCoord, faceStart) {
  * @param {Int32Array} faceStart
  * @param {Float32Array} normals  unit face normals (from faceNormals, before any flip)
  * @param {Uint8Array} dead  faces left out
- * @param {{ flip?: boolean, assumeConvex?: boolean }} [options]  assumeConvex: fans without the test (ElevationGrid quads)
- * @returns {{ triangles: Int32Array, triangleFace: Int32Array, concave: number }}
+ * @param {{ flip?: boolean, assumeConvex?: boolean, maxConcave?: number }} [options]  assumeConvex: fans without the
+ *   test (ElevationGrid quads); maxConcave: concave polygons with more corners are left out (Earcut's worst case is quadratic)
+ * @returns {{ triangles: Int32Array, triangleFace: Int32Array, concave: number, tooLarge: number }}
  */
 export function triangulate(positions, cornerCoord, faceStart, normals, dead, options = {}) {
 	const faceCount = faceStart.length - 1;
@@ -85,7 +86,9 @@ export function triangulate(positions, cornerCoord, faceStart, normals, dead, op
 	const triangleFace = new Int32Array(capacity);
 	let t = 0;
 	let concave = 0;
+	let tooLarge = 0;
 	const flip = Boolean(options.flip);
+	const maxConcave = options.maxConcave ?? Infinity;
 	for (let f = 0; f < faceCount; f++) {
 		if (dead[f]) continue;
 		const start = faceStart[f];
@@ -111,6 +114,10 @@ export function triangulate(positions, cornerCoord, faceStart, normals, dead, op
 			continue;
 		}
 		concave++;
+		if (n > maxConcave) {
+			tooLarge++;
+			continue;
+		}
 		t = earcutFace(positions, cornerCoord, start, n, axis, normals, f, triangles, triangleFace, t);
 	}
 	if (flip) {
@@ -124,6 +131,7 @@ export function triangulate(positions, cornerCoord, faceStart, normals, dead, op
 		triangles: t * 3 === triangles.length ? triangles : triangles.slice(0, t * 3),
 		triangleFace: t === triangleFace.length ? triangleFace : triangleFace.slice(0, t),
 		concave,
+		tooLarge,
 	};
 }
 
