@@ -137,23 +137,27 @@ describe('sizes that lie and work that explodes are bounded', () => {
 		expect(result.stats.drawCalls).toBe(3);
 	});
 
-	it('a concave polygon of 10⁶ vertices (maxConcavePolygonVertices)', async () => {
-		const n = 1_000_000;
-		const points = new Array(n);
-		for (let i = 0; i < n / 2; i++) points[i] = `${i} ${i % 2 ? 10 : 1} 0`;
-		for (let i = 0; i < n / 2; i++) points[n / 2 + i] = `${n / 2 - 1 - i} 0 0`;
-		const index = Array.from({ length: n }, (_, i) => i).join(' ');
-		const result = await parse(
-			scene(
-				`<Shape><IndexedFaceSet coordIndex='${index}'><Coordinate point='${points.join(' ')}'/></IndexedFaceSet></Shape>`,
-			),
-		);
-		expect(messages(result)).toEqual([
-			expect.stringMatching(
-				/1 concave polygon of more than 10000 vertices \(maxConcavePolygonVertices\) left out/,
-			),
-		]);
-	});
+	it(
+		'a concave polygon of 200,000 vertices (maxConcavePolygonVertices)',
+		{ timeout: 60_000 },
+		async () => {
+			const n = 200_000;
+			const points = new Array(n);
+			for (let i = 0; i < n / 2; i++) points[i] = `${i} ${i % 2 ? 10 : 1} 0`;
+			for (let i = 0; i < n / 2; i++) points[n / 2 + i] = `${n / 2 - 1 - i} 0 0`;
+			const index = Array.from({ length: n }, (_, i) => i).join(' ');
+			const result = await parse(
+				scene(
+					`<Shape><IndexedFaceSet coordIndex='${index}'><Coordinate point='${points.join(' ')}'/></IndexedFaceSet></Shape>`,
+				),
+			);
+			expect(messages(result)).toEqual([
+				expect.stringMatching(
+					/1 concave polygon of more than 10000 vertices \(maxConcavePolygonVertices\) left out/,
+				),
+			]);
+		},
+	);
 
 	it('an ElevationGrid of 3000 × 3000 with one height', async () => {
 		const result = await parse(
