@@ -65,6 +65,7 @@ export class SourceText {
 		this.compactMarks = [];
 		this.lineStarts = null;
 		this.nextAmpersand = -1;
+		this.nextControl = -1;
 		// A document whose root element is not <X3D> is a page holding X3D (HTML, XHTML).
 		const root = rootElementName(text);
 		this.isPage = root !== '' && root.toLowerCase() !== 'x3d';
@@ -130,6 +131,24 @@ export class SourceText {
 			this.nextAmpersand = at < 0 ? Infinity : at;
 		}
 		return this.nextAmpersand;
+	}
+
+	// The next U+0001 at or after `offset`, searched forward only like #ampersandAfter.
+	#controlAfter(offset) {
+		if (this.nextControl !== Infinity && this.nextControl < offset) {
+			const at = this.text.indexOf('\u0001', offset);
+			this.nextControl = at < 0 ? Infinity : at;
+		}
+		return this.nextControl;
+	}
+
+	// Whether text[start, end) holds a character reference (`&#`), which could spell U+0001.
+	#referenceIn(start, end) {
+		for (let at = this.#ampersandAfter(start); at < end; at = this.text.indexOf('&', at + 1)) {
+			if (at < 0) return false;
+			if (this.text.charCodeAt(at + 1) === 35 /* # */) return true;
+		}
+		return false;
 	}
 
 	#compact(start, end, pieces) {
@@ -344,7 +363,11 @@ export class SourceText {
 			}
 			// Values holding U+0001 (written, or as a character reference) are lifted too, so
 			// that a value beginning with SPAN_PREFIX is always one of ours.
-			if (valueEnd - valueStart > LONG_VALUE || hasControlOrReference(text, valueStart, valueEnd)) {
+			if (
+				valueEnd - valueStart > LONG_VALUE ||
+				this.#controlAfter(valueStart) < valueEnd ||
+				this.#referenceIn(valueStart, valueEnd)
+			) {
 				this.spans.push([valueStart, valueEnd, this.#ampersandAfter(valueStart) < valueEnd]);
 				markup += ` ${attribute}="${SPAN_PREFIX}${this.spans.length - 1}"`;
 			} else {
@@ -472,13 +495,6 @@ export function decodeEntities(text) {
 		}
 		return ENTITIES[name] ?? whole;
 	});
-}
-
-function hasControlOrReference(text, start, end) {
-	const control = text.indexOf('\u0001', start);
-	if (control >= 0 && control < end) return true;
-	const reference = text.indexOf('&#', start);
-	return reference >= 0 && reference < end;
 }
 
 function isSpace(c) {
