@@ -127,6 +127,12 @@ async function loadInline(node, url, context, chain) {
 		reportCycle(node, context, chain, file.url, same.url);
 		return { cycle: true };
 	}
+	// The same file under another URL of the same folder (a query string): a copy of the
+	// one built, as for a repeated URL, instead of another parse and build.
+	const baseURL = LoaderUtils.extractUrlBase(file.url);
+	const built = (context.shared.inlineContents ??= new Map());
+	const twin = built.get(`${baseURL}\n${content}`);
+	if (twin) return { root: context.copyWithinLimit(node, twin) ?? new Group() };
 	const loader = context.loader;
 	let document;
 	try {
@@ -146,12 +152,13 @@ async function loadInline(node, url, context, chain) {
 			loader,
 			diagnostics: context.diagnostics,
 			scene,
-			baseURL: LoaderUtils.extractUrlBase(file.url),
+			baseURL,
 			shared: context.shared,
 		});
 		inner.inlineChain = [...chain, { url, content }];
 		moveChildren(await loader.buildScene(inner), root);
 	}
+	built.set(`${baseURL}\n${content}`, root);
 	return { root };
 }
 
