@@ -131,8 +131,15 @@ async function loadInline(node, url, context, chain) {
 	// one built, as for a repeated URL, instead of another parse and build.
 	const baseURL = LoaderUtils.extractUrlBase(file.url);
 	const built = (context.shared.inlineContents ??= new Map());
-	const twin = built.get(`${baseURL}\n${content}`);
-	if (twin) return { root: context.copyWithinLimit(node, twin) ?? new Group() };
+	const key = `${baseURL}\n${content}`;
+	const twin = built.get(key);
+	if (twin) {
+		const self = [...chain, { url, content }];
+		if (!wouldWaitOnItself(context.shared, self, twin.url)) {
+			const { root } = await waitFor(context.shared, self, twin.url, twin.pending);
+			return { root: root ? (context.copyWithinLimit(node, root) ?? new Group()) : null };
+		}
+	}
 	const loader = context.loader;
 	let document;
 	try {
@@ -147,18 +154,23 @@ async function loadInline(node, url, context, chain) {
 		return { failure: 'unreadable' };
 	}
 	const root = new Group();
-	for (const scene of document.scenes) {
-		const inner = new BuildContext({
-			loader,
-			diagnostics: context.diagnostics,
-			scene,
-			baseURL,
-			shared: context.shared,
-		});
-		inner.inlineChain = [...chain, { url, content }];
-		moveChildren(await loader.buildScene(inner), root);
+	let done;
+	if (!twin) built.set(key, { url, pending: new Promise((resolve) => (done = resolve)) });
+	try {
+		for (const scene of document.scenes) {
+			const inner = new BuildContext({
+				loader,
+				diagnostics: context.diagnostics,
+				scene,
+				baseURL,
+				shared: context.shared,
+			});
+			inner.inlineChain = [...chain, { url, content }];
+			moveChildren(await loader.buildScene(inner), root);
+		}
+	} finally {
+		done?.({ root }); // never leave a twin waiting, whatever happened
 	}
-	built.set(`${baseURL}\n${content}`, root);
 	return { root };
 }
 
