@@ -108,6 +108,17 @@ describe('parseFieldValue', () => {
 		]);
 	});
 
+	it('holds colour components to [0,1]', () => {
+		const { report, messages } = collect();
+		expect(parseFieldValue('SFColor', '2 0 0', report, [0.8, 0.8, 0.8])).toEqual([0.8, 0.8, 0.8]);
+		expect(parseFieldValue('MFColor', '1 0 0 0 3e38 0', report).length).toBe(0);
+		expect(Array.from(parseFieldValue('MFColorRGBA', '1 0 0 0.5', report))).toEqual([1, 0, 0, 0.5]);
+		expect(messages).toEqual([
+			'colour component 2 is outside [0,1]; the default 0.8 0.8 0.8 is used',
+			'colour component 3.0000000054977558e+38 is outside [0,1]; the default (empty) is used',
+		]);
+	});
+
 	it('uses the default for values that are not finite in the field precision', () => {
 		const { report, messages } = collect();
 		expect(parseFieldValue('SFVec3f', '1 inf 0', report, [0, 0, 0])).toEqual([0, 0, 0]);

@@ -100,6 +100,14 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 	const nonFinite = (token, _offset, count) => {
 		invalid ||= `'${clip(token)}' is not a finite ${precisionOf(type)} number${more(count)}`;
 	};
+	// Colour components lie in [0,1] (19775-1, 5.3.3): 3e38 would overflow the sRGB decoding.
+	const checkColor = (values) => {
+		for (let i = 0; i < values.length; i++)
+			if (!(values[i] >= 0 && values[i] <= 1)) {
+				invalid = `colour component ${values[i]} is outside [0,1]`;
+				return;
+			}
+	};
 	const useDefault = () => {
 		const value = fallback ?? (MF_ARRAY[type] ? new MF_ARRAY[type](0) : fallback);
 		report(`${invalid}; the default ${describeDefault(value)} is used`);
@@ -153,6 +161,7 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 	}
 	if (ArrayType) {
 		const values = scanNumbers(text, start, end, ArrayType, badToken, nonFinite);
+		if (!invalid && COLOR.test(type)) checkColor(values);
 		if (invalid) return useDefault();
 		if (values.length % width !== 0) {
 			const whole = values.length - (values.length % width);
@@ -173,6 +182,7 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 		const wide = values.find((value) => !fitsPrecision(type, value));
 		if (wide !== undefined) nonFinite(String(wide), 0, 1);
 	}
+	if (!invalid && COLOR.test(type)) checkColor(values);
 	if (invalid) return useDefault();
 	if (values.length !== width) {
 		report(`expected ${width} numbers for ${type}, found ${values.length}`);
@@ -183,6 +193,8 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 	}
 	return Array.from(values);
 }
+
+const COLOR = /^(SF|MF)Color(RGBA)?$/;
 
 /** Single-precision types (*f, SFFloat, colours, rotations) hold at most ±3.4·10³⁸; SFInt32 an int32. */
 const SINGLE = /^(SF|MF)(Float|Vec[234]f|Color|ColorRGBA|Rotation|Matrix[34]f)$/;
