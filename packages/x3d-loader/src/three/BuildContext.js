@@ -278,14 +278,15 @@ export class BuildContext {
 	}
 
 	/** Fetches one URL already resolved by `resolveURL`, through the LoadingManager. */
-	fetchURL(url, responseType = 'arraybuffer') {
+	fetchURL(url, responseType = 'arraybuffer', { byApp = false } = {}) {
 		return fetchResource(this.manager, url, {
 			responseType,
 			requestHeader: this.loader.requestHeader,
 			withCredentials: this.loader.withCredentials,
 			timeout: limitOf(this.options, 'fetchTimeout'),
 			maxBytes: limitOf(this.options, 'maxFileBytes'),
-			policy: this.shared.policy,
+			// URLs the app gave (its options), not the scene, are not held to the scene's policy.
+			policy: byApp ? undefined : this.shared.policy,
 		});
 	}
 

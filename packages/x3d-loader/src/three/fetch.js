@@ -156,9 +156,17 @@ async function readBody(response, url, maxBytes) {
  * disposed while nodes are in flight). Every request still goes through the
  * LoadingManager (URL modifier, itemStart/itemEnd).
  * @param {import('three').LoadingManager} manager
- * @param {{ requestHeader?: object, withCredentials?: boolean }} [options]
+ * @param {{ requestHeader?: object, withCredentials?: boolean, policy?: (url: string) => string | null }} [options]
+ *   policy: the load's origin policy (origins.js), checked on every URL
  */
-export function createFetcher(manager, { requestHeader = {}, withCredentials = false } = {}) {
+export function createFetcher(
+	manager,
+	{ requestHeader = {}, withCredentials = false, policy } = {},
+) {
+	const checked = (url) => {
+		const refused = policy?.(url);
+		if (refused) throw new Error(`not fetched: ${refused}`);
+	};
 	if (typeof ProgressEvent !== 'undefined') {
 		const loaders = {};
 		const loaderFor = (responseType) => {
@@ -172,13 +180,17 @@ export function createFetcher(manager, { requestHeader = {}, withCredentials = f
 			return loaders[responseType];
 		};
 		return {
-			fetch: (url, responseType = 'arraybuffer') => loaderFor(responseType).loadAsync(url),
+			fetch: async (url, responseType = 'arraybuffer') => {
+				checked(url);
+				return loaderFor(responseType).loadAsync(url);
+			},
 			abort: () => Object.values(loaders).forEach((loader) => loader.abort()),
 		};
 	}
 	let controller = new AbortController();
 	return {
 		async fetch(url, responseType = 'arraybuffer') {
+			checked(url);
 			const resolved = manager.resolveURL(url);
 			manager.itemStart(resolved);
 			try {

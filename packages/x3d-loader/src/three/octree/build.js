@@ -62,6 +62,7 @@ export async function buildStreamingCloud(node, context) {
 		fetcher: createFetcher(context.manager, {
 			requestHeader: context.loader.requestHeader,
 			withCredentials: context.loader.withCredentials,
+			policy: context.shared.policy,
 		}),
 		warn: (x3dNode, message) => {
 			try {

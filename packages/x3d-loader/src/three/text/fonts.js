@@ -131,7 +131,7 @@ async function fontData(value, context) {
 		// The app's URL, as the app wrote it (not relative to the scene file).
 		cache.set(
 			value,
-			context.fetchURL(value, 'text').then((text) => JSON.parse(text)),
+			context.fetchURL(value, 'text', { byApp: true }).then((text) => JSON.parse(text)),
 		);
 	}
 	try {
