@@ -316,9 +316,11 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 	 * with attenuation components >= 0 the size never grows with distance.
 	 */
 	largestPointSize() {
-		const a = Math.max(this.attenuation.x, 0);
-		const size = this.pointSizeScaleFactor / Math.max(a, MIN_DENOMINATOR);
-		return Math.min(Math.max(size, this.pointSizeMinValue), this.pointSizeMaxValue);
+		const { attenuation, pointSizeScaleFactor, pointSizeMinValue, pointSizeMaxValue } =
+			this.uniforms;
+		const a = Math.max(attenuation.value.x, 0);
+		const size = pointSizeScaleFactor.value / Math.max(a, MIN_DENOMINATOR);
+		return Math.min(Math.max(size, pointSizeMinValue.value), pointSizeMaxValue.value);
 	}
 
 	copy(source) {
@@ -346,7 +348,10 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 				);
 				this._warnedDeviceClamp = true;
 			}
-			this.dispatchEvent({ type: 'clampedToDeviceRange', size: largestDeviceSize, range });
+			// An event of its own (three's event map types only 'dispose').
+			this.dispatchEvent(
+				/** @type {any} */ ({ type: 'clampedToDeviceRange', size: largestDeviceSize, range }),
+			);
 		}
 		this.clampedToDeviceRange = clamped;
 	}

@@ -58,6 +58,13 @@ const RESERVED_ATTRIBUTES = new Set([
 
 const _color = /*@__PURE__*/ new Color();
 
+/** A three.js colour (any ColorRepresentation) as its sRGB components. */
+function srgbComponents(color) {
+	_color.set(color);
+	_color.getRGB(_color, 'srgb');
+	return _color.toArray();
+}
+
 /**
  * The 256 classes' colours (8-bit sRGB) and visibility, as one RGBA8 texture the
  * vertex shader reads with texelFetch (alpha 255 visible, 0 hidden). One palette
@@ -92,11 +99,7 @@ export class ClassificationPalette {
 		const bytes =
 			typeof color === 'number'
 				? hexToBytes(color)
-				: _color
-						.set(color)
-						.getRGB(_color, 'srgb')
-						.toArray()
-						.map((c) => Math.round(Math.min(Math.max(c, 0), 1) * 255));
+				: srgbComponents(color).map((c) => Math.round(Math.min(Math.max(c, 0), 1) * 255));
 		this.texture.image.data.set(bytes, i * 4);
 		this._changed();
 		return this;
@@ -170,9 +173,7 @@ export function resolveGradient(gradient) {
 				`PointPropertiesMaterial: gradient stop positions must be finite and ascending (stop ${i}: ${t})`,
 			);
 		const rgb =
-			typeof color === 'number'
-				? hexToBytes(color).map((c) => c / 255)
-				: _color.set(color).getRGB(_color, 'srgb').toArray();
+			typeof color === 'number' ? hexToBytes(color).map((c) => c / 255) : srgbComponents(color);
 		return [t, rgb];
 	});
 	const n = resolved.length;

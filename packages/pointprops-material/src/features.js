@@ -26,6 +26,7 @@ export const COLOR_MODES = Object.freeze(Object.keys(COLOR_MODE_DEFINES));
  * @returns {Record<string, string>}
  */
 export function featureDefines(features) {
+	/** @type {Record<string, string>} */
 	const defines = {};
 	if (features.hasMap) {
 		defines.USE_POINT_MAP = '';

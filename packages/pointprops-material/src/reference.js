@@ -87,6 +87,7 @@ export function blendOverSRGB8(rgba, background8) {
  * @returns {Array<{ x: number, y: number, pointCoord: [number, number] }>}
  */
 export function splatPixels(center, size) {
+	/** @type {Array<{ x: number, y: number, pointCoord: [number, number] }>} */
 	const pixels = [];
 	const half = size / 2;
 	for (let y = Math.floor(center[1] - half); y <= Math.ceil(center[1] + half); y++) {

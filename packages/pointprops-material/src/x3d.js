@@ -116,7 +116,8 @@ function toNumbers(value) {
 			.split(/[\s,]+/)
 			.filter(Boolean)
 			.map(Number);
-	if (Array.isArray(value) || ArrayBuffer.isView(value)) return Array.from(value, Number);
+	if (Array.isArray(value) || ArrayBuffer.isView(value))
+		return Array.from(/** @type {ArrayLike<unknown>} */ (value), Number);
 	return [NaN];
 }
 

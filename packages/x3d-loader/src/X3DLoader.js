@@ -30,6 +30,7 @@ export class X3DLoaderBase extends Loader {
 		super(manager);
 		/** @type {Map<string, NodeHandler>} */
 		this.handlers = new Map();
+		/** @type {import('../types/index.js').X3DLoaderOptions} */
 		this.options = {
 			strict: false,
 			allScenes: false,
@@ -80,7 +81,7 @@ export class X3DLoaderBase extends Loader {
 
 	/**
 	 * Adds handlers for node types; a handler replaces an earlier one of the same node name.
-	 * @param {...NodeHandler} handlers
+	 * @param {...(NodeHandler | NodeHandler[])} handlers
 	 */
 	register(...handlers) {
 		for (const handler of handlers.flat()) {
@@ -375,15 +376,7 @@ function asLoadError(error, url) {
 	return wrapped;
 }
 
-/**
- * @typedef {object} NodeHandler  how one X3D node type becomes three.js objects
- * @property {import('./core/node.js').NodeType} type  the node type (name, fields, containerField)
- * @property {(node: import('./core/node.js').X3DNode, context: BuildContext) => Promise<import('three').Object3D | null>} [build]  child nodes: an Object3D
- * @property {(node: import('./core/node.js').X3DNode, context: BuildContext) => Promise<object | object[] | null>} [geometry]  geometry nodes: GeometryPart(s)
- * @property {(node: import('./core/node.js').X3DNode, context: BuildContext) => Promise<import('three').Texture | null>} [texture]  texture nodes
- * @property {(context: BuildContext) => Promise<void> | void} [afterBuild]  a pass over the built scene (ROUTEs)
- * Handlers without any of these declare node types that others read (Coordinate, Material…).
- */
+/** @typedef {import('../types/index.js').NodeHandler} NodeHandler  declared once, in types/index.d.ts */
 
 /**
  * @typedef {object} X3DResult

@@ -47,15 +47,25 @@ export interface GeometryPart {
 	matrix?: Matrix4;
 }
 
-/** How one X3D node type becomes three.js objects. */
+/** A value, or a promise of it (the context awaits every handler). */
+export type MaybePromise<T> = T | Promise<T>;
+
+/**
+ * How one X3D node type becomes three.js objects. The loader's own handlers are
+ * checked against this declaration (tsconfig.src.json); a handler with none of the
+ * methods declares a node type that others read (Coordinate, Material…).
+ */
 export interface NodeHandler {
 	type: NodeType;
 	/** Child nodes (groups, Shape, lights, viewpoints): an Object3D. */
-	build?(node: X3DNode, context: BuildContext): Promise<Object3D | null>;
+	build?(node: X3DNode, context: BuildContext): MaybePromise<Object3D | null>;
 	/** Geometry nodes: one or more parts. */
-	geometry?(node: X3DNode, context: BuildContext): Promise<GeometryPart | GeometryPart[] | null>;
+	geometry?(
+		node: X3DNode,
+		context: BuildContext,
+	): MaybePromise<GeometryPart | GeometryPart[] | null>;
 	/** Texture nodes. */
-	texture?(node: X3DNode, context: BuildContext): Promise<Texture | null>;
+	texture?(node: X3DNode, context: BuildContext): MaybePromise<Texture | null>;
 	/** A scene-wide pass after the tree is built (ROUTEs → AnimationClips). */
 	afterBuild?(context: BuildContext): Promise<void> | void;
 }
@@ -89,11 +99,32 @@ export class BuildContext {
 	texture(node: X3DNode): Promise<Texture | null>;
 	memo<T>(key: unknown, make: () => T): T;
 	resolveURL(url: string): string;
+	/**
+	 * Fetches the first of `urls` that loads (each resolved by resolveURL). null after a
+	 * warning (none with `quiet`) when none loads; with `detailed`, `{ data: null, failure }`.
+	 */
 	loadFile(
 		urls: string[],
 		node: X3DNode,
-		options?: { responseType?: 'arraybuffer' | 'text'; field?: string; quiet?: boolean },
+		options?: {
+			responseType?: 'arraybuffer' | 'text';
+			field?: string;
+			quiet?: boolean;
+			detailed?: false;
+		},
 	): Promise<{ data: ArrayBuffer | string; url: string } | null>;
+	loadFile(
+		urls: string[],
+		node: X3DNode,
+		options: {
+			responseType?: 'arraybuffer' | 'text';
+			field?: string;
+			quiet?: boolean;
+			detailed: true;
+		},
+	): Promise<{ data: ArrayBuffer | string; url: string } | { data: null; failure: string }>;
+	/** Fetches one URL already resolved by resolveURL, through the LoadingManager. */
+	fetchURL(url: string, responseType?: 'arraybuffer' | 'text'): Promise<ArrayBuffer | string>;
 	loadTexture(urls: string[], node: X3DNode): Promise<Texture | null>;
 	/** A copy of a built object for a USE, or null (after a warning) past maxObjects. */
 	copyWithinLimit<T extends Object3D>(node: X3DNode, built: T): T | null;

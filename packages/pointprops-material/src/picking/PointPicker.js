@@ -117,6 +117,7 @@ export class PointPicker {
 		if (!best) return null;
 		const [id, high, low, depth] = pixels.subarray(best.offset, best.offset + 4);
 		const object = objects[Math.round(id) - 1];
+		/** @type {[number, number]} */
 		const pixel = [(left + best.column + 0.5) / ratio, (top + best.row + 0.5) / ratio];
 		if (high < 0) {
 			const position = unprojectDepth(camera, pixel, _size, ratio, depth);

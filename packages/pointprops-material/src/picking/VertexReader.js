@@ -52,6 +52,7 @@ export class VertexReader {
 			? this._readGPU(geometry, index, names)
 			: readCPU(geometry, index, names);
 		const [x, y, z] = values.position;
+		/** @type {Record<string, number | number[]>} */
 		const attributes = {};
 		for (const name of names) {
 			if (name === 'position') continue;

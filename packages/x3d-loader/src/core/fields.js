@@ -289,6 +289,8 @@ function splitWords(text) {
 /**
  * MFString in the XML encoding: `"a" "b \"quoted\""`, separated by white space or commas.
  * X3DOM and many files also write a single unquoted string (`url='a.png'`): taken whole.
+ * @param {string} text
+ * @param {(message: string) => void} [report]
  */
 export function parseMFString(text, report = () => {}) {
 	const trimmed = text.trim();

@@ -43,7 +43,7 @@ export class NodeType {
 		this.name = name;
 		this.component = component;
 		this.containerField = containerField;
-		/** @type {Map<string, { name: string, type: string, value: unknown, range: ReturnType<typeof parseRange> }>} */
+		/** @type {Map<string, import('../../types/core.js').FieldDeclaration>} */
 		this.fields = new Map();
 		this.byLowerName = new Map();
 		// Defaults, the prototype of every instance's `fields`. Not frozen: a frozen
@@ -53,12 +53,14 @@ export class NodeType {
 		for (const [fieldName, [type, value, range]] of Object.entries(all)) {
 			if (!FIELD_TYPES.has(type))
 				throw new Error(`NodeType ${name}: field ${fieldName} has unknown type ${type}`);
-			const field = Object.freeze({
-				name: fieldName,
-				type,
-				value: freezeDefault(type, value),
-				range: parseRange(range),
-			});
+			const field = /** @type {import('../../types/core.js').FieldDeclaration} */ (
+				Object.freeze({
+					name: fieldName,
+					type,
+					value: freezeDefault(type, value),
+					range: parseRange(range),
+				})
+			);
 			this.fields.set(fieldName, field);
 			this.byLowerName.set(fieldName.toLowerCase(), field);
 			this.defaults[fieldName] = field.value;

@@ -112,6 +112,7 @@ export function parseX3D(text, options = {}) {
 	return document;
 }
 
+/** @type {import('fast-xml-parser').X2jOptions} */
 const PARSER_OPTIONS = {
 	preserveOrder: true,
 	ignoreAttributes: false,

@@ -13,7 +13,7 @@ export const NOT_EXECUTED =
 export class BuildContext {
 	/**
 	 * @param {object} options
-	 * @param {import('../X3DLoader.js').X3DLoader} options.loader
+	 * @param {import('../X3DLoader.js').X3DLoaderBase} options.loader
 	 * @param {import('../core/diagnostics.js').Diagnostics} options.diagnostics
 	 * @param {import('../core/parse.js').X3DScene} options.scene
 	 * @param {string} options.baseURL  where relative URLs of this scene resolve
@@ -34,6 +34,8 @@ export class BuildContext {
 		/** @type {Map<import('../core/node.js').X3DNode, import('three').Object3D[]>} */
 		this.instances = new Map();
 		this.unsupported = new Set();
+		/** @type {string[] | undefined} the Inline files open above this scene, outermost first (set by Inline) */
+		this.inlineChain = undefined;
 	}
 
 	handlerOf(node) {
@@ -249,9 +251,25 @@ export class BuildContext {
 	}
 
 	/**
-	 * Fetches the first URL of `urls` that loads, through the LoadingManager.
-	 * @returns {Promise<{ data: ArrayBuffer | string, url: string } | null>} null after a warning when none loads
-	 *   (with `detailed`, `{ data: null, failure }` instead of null)
+	 * @overload
+	 * @param {string[]} urls
+	 * @param {import('../core/node.js').X3DNode} node
+	 * @param {{ responseType?: 'arraybuffer' | 'text', field?: string, quiet?: boolean, detailed?: false }} [options]
+	 * @returns {Promise<{ data: ArrayBuffer | string, url: string } | null>}
+	 */
+	/**
+	 * @overload
+	 * @param {string[]} urls
+	 * @param {import('../core/node.js').X3DNode} node
+	 * @param {{ responseType?: 'arraybuffer' | 'text', field?: string, quiet?: boolean, detailed: true }} options
+	 * @returns {Promise<{ data: ArrayBuffer | string, url: string } | { data: null, failure: string }>}
+	 */
+	/**
+	 * Fetches the first URL of `urls` that loads, through the LoadingManager: null after a
+	 * warning (none when `quiet`) when none loads; with `detailed`, `{ data: null, failure }`.
+	 * @param {string[]} urls
+	 * @param {import('../core/node.js').X3DNode} node
+	 * @param {{ responseType?: 'arraybuffer' | 'text', field?: string, quiet?: boolean, detailed?: boolean }} [options]
 	 */
 	async loadFile(
 		urls,
@@ -277,7 +295,12 @@ export class BuildContext {
 			: null;
 	}
 
-	/** Fetches one URL already resolved by `resolveURL`, through the LoadingManager. */
+	/**
+	 * Fetches one URL already resolved by `resolveURL`, through the LoadingManager.
+	 * @param {string} url
+	 * @param {'arraybuffer' | 'text'} [responseType]
+	 * @param {{ byApp?: boolean }} [options]
+	 */
 	fetchURL(url, responseType = 'arraybuffer', { byApp = false } = {}) {
 		return fetchResource(this.manager, url, {
 			responseType,
@@ -424,14 +447,4 @@ function metadataValue(node) {
 	return { type: node.type, name: node.fields.name, reference: node.fields.reference, value };
 }
 
-/**
- * @typedef {object} GeometryPart  what a geometry handler gives the Shape
- * @property {import('three').BufferGeometry} geometry
- * @property {'points' | 'lines' | 'triangles'} primitive  lines are drawn as LineSegments
- * @property {boolean} [vertexColors]  the geometry has a colour attribute to use
- * @property {boolean} [vertexAlpha]  its colours have alpha (ColorRGBA, rgbaColors)
- * @property {boolean} [normals]  it has a normal attribute meant for lighting
- * @property {boolean} [solid]  back faces may be culled (default true)
- * @property {boolean} [lit]  false when the node asks for no lighting (BinaryGeometry lit="false")
- * @property {import('three').Matrix4} [matrix]  local matrix for the drawn object (dequantisation, CoordinateDouble offset)
- */
+/** @typedef {import('../../types/index.js').GeometryPart} GeometryPart  declared once, in types/index.d.ts */

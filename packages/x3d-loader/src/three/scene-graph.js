@@ -4,7 +4,7 @@
 
 /**
  * Every node of the context's scene, in document (pre-)order, each once.
- * @returns {Map<import('../../core/node.js').X3DNode, number>} node → index
+ * @returns {Map<import('../core/node.js').X3DNode, number>} node → index
  */
 export function documentOrder(context) {
 	return context.memo('x3d:documentOrder', () => {
@@ -97,7 +97,7 @@ export const isMainScene = (context) => !(context.inlineChain?.length > 1); // t
  * main scene's afterBuild.
  * @template T
  * @param {T[]} list  sorted in place
- * @param {(item: T) => import('../../core/node.js').X3DNode | undefined} nodeOf
+ * @param {(item: T) => import('../core/node.js').X3DNode | undefined} nodeOf
  */
 export function sortBindables(context, list, nodeOf) {
 	const order = documentOrder(context);

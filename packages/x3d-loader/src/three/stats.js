@@ -18,7 +18,7 @@ export function computeStats(root) {
 	const geometries = new Set();
 	const buffers = new Set();
 	const textures = new Set();
-	root.traverse((object) => {
+	root.traverse((/** @type {any} */ object) => {
 		if (object.userData.x3d?.type === 'Shape') stats.shapes++;
 		if (!(object.isMesh || object.isPoints || object.isLine)) return;
 		const geometry = object.geometry;

@@ -54,7 +54,7 @@ export async function morphTracks(context, node, field, attribute, frames, durat
 		const geometries = new Set(parts.map((part) => part.geometry));
 		for (const shape of shapes) {
 			for (const object of objectsOf(context, shape)) {
-				object.traverse((drawn) => {
+				object.traverse((/** @type {import('three').Mesh} */ drawn) => {
 					if (!geometries.has(drawn.geometry)) return;
 					drawn.updateMorphTargets();
 					tracks.push(...hatTracks(drawn, times));

@@ -39,6 +39,12 @@ export function rotationsToQuaternions(values) {
  * @typedef {{ objects: import('three').Object3D[], property: string, Track: typeof import('three').KeyframeTrack, convert: (values: Float32Array) => ArrayLike<number>, prepare?: (values: ArrayLike<number>) => void }} Channel
  */
 
+/**
+ * @param {string} property
+ * @param {typeof import('three').KeyframeTrack} Track
+ * @param {(values: any) => ArrayLike<number>} [convert]
+ * @param {(object: import('three').Object3D, context: any, node: any) => import('three').Object3D} [objectFor]
+ */
 const objectChannel =
 	(property, Track, convert = same, objectFor = (object) => object) =>
 	(context, node) => ({
@@ -79,7 +85,9 @@ const viewpoint = {
  * Material fields by the three.js material that shows them: lit faces
  * (Phong/Standard, PointPropertiesMaterial) have color and emissive; unlit
  * faces, lines and points show one colour (MeshBasicMaterial's is diffuseColor for
- * a Material drawn unlit, emissiveColor otherwise).
+ * a Material drawn unlit, emissiveColor otherwise): the property, the conversion of
+ * the values and a step run before the track plays, or null when it has none.
+ * @returns {[string, (values: any) => any, ((values: ArrayLike<number>) => void)?] | null}
  */
 function materialProperty(material, materialType, field) {
 	const lit = 'emissive' in material;
@@ -128,7 +136,7 @@ function shapeMaterials(context, node, appearanceField) {
 		if (shape.type !== 'Shape' || shape.fields.appearance?.fields?.[appearanceField] !== node)
 			continue;
 		for (const object of objectsOf(context, shape)) {
-			object.traverse((drawn) => {
+			object.traverse((/** @type {import('three').Mesh} */ drawn) => {
 				if (drawn.material && !Array.isArray(drawn.material) && !byMaterial.has(drawn.material))
 					byMaterial.set(drawn.material, drawn);
 			});

@@ -83,6 +83,7 @@ export function facesPart(node, context, spec) {
 		uv: spec.uv ?? null,
 	});
 	setFiniteBounds(geometry, geometry.attributes.position.array);
+	/** @type {import('../../../types/index.js').GeometryPart} */
 	const part = {
 		geometry,
 		primitive: 'triangles',

@@ -27,6 +27,7 @@ async function build(node, context) {
 	const sky = colorBands(node, 'skyColor', 'skyAngle', Math.PI, context);
 	const ground = colorBands(node, 'groundColor', 'groundAngle', Math.PI / 2, context);
 	const skyColor = sky.colors.length ? sky.colors : [[0, 0, 0]];
+	/** @type {import('three').Texture | null} */
 	let texture = await cubeTexture(node, context);
 	if (!texture && (skyColor.length > 1 || ground.angles.length > 0))
 		texture = gradientTexture({ colors: skyColor, angles: sky.angles }, ground);

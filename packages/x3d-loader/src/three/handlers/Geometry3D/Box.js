@@ -4,6 +4,7 @@
 import { BoxGeometry } from 'three';
 import BoxType from '../../../core/nodes/Geometry3D/Box.js';
 
+/** @returns {Promise<import('../../../../types/index.js').GeometryPart | null>} */
 async function geometry(node, context) {
 	const size = node.fields.size;
 	if (!(size[0] > 0 && size[1] > 0 && size[2] > 0)) {

@@ -4,6 +4,7 @@
 import ConeType from '../../../core/nodes/Geometry3D/Cone.js';
 import { boundedSubdivision, roundGeometry } from '../../geometry/primitives.js';
 
+/** @returns {Promise<import('../../../../types/index.js').GeometryPart | null>} */
 async function geometry(node, context) {
 	const f = node.fields;
 	if (!(f.bottomRadius > 0 && f.height > 0)) {

@@ -4,6 +4,7 @@
 import CylinderType from '../../../core/nodes/Geometry3D/Cylinder.js';
 import { boundedSubdivision, roundGeometry } from '../../geometry/primitives.js';
 
+/** @returns {Promise<import('../../../../types/index.js').GeometryPart | null>} */
 async function geometry(node, context) {
 	const f = node.fields;
 	if (!(f.radius > 0 && f.height > 0)) {

@@ -7,6 +7,7 @@ import { SphereGeometry } from 'three';
 import SphereType from '../../../core/nodes/Geometry3D/Sphere.js';
 import { boundedSubdivision } from '../../geometry/primitives.js';
 
+/** @returns {Promise<import('../../../../types/index.js').GeometryPart | null>} */
 async function geometry(node, context) {
 	const { radius, subdivision } = node.fields;
 	if (!(radius > 0)) {

@@ -60,7 +60,10 @@ export function hsvToRgb([h, s, v]) {
 	return [[v, q, p, p, t, v][i], [t, v, v, q, p, p][i], [p, p, t, v, v, q][i]];
 }
 
-/** Hue along the shorter way round; a grey end (no hue) takes the other's hue. */
+/**
+ * Hue along the shorter way round; a grey end (no hue) takes the other's hue.
+ * @returns {[number, number, number]}
+ */
 function lerpHsv(a, b, t) {
 	let ha = a[0];
 	let hb = b[0];

@@ -24,7 +24,7 @@ export function applyViewpointAspect(camera, aspect) {
 	if (!(aspect > 0)) aspect = 1;
 	aspect = Math.min(Math.max(aspect, MIN_ASPECT), MAX_ASPECT);
 	const fieldOfView = camera.userData.x3d?.fieldOfView;
-	if (camera.isOrthographicCamera) {
+	if ('isOrthographicCamera' in camera) {
 		const [minX, minY, maxX, maxY] = fieldOfView ?? [
 			camera.left,
 			camera.bottom,

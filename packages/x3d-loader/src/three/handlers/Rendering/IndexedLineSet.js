@@ -128,6 +128,7 @@ async function geometry(node, context) {
 	}
 	const result = new BufferGeometry();
 	result.setAttribute('position', new Float32BufferAttribute(position, 3));
+	/** @type {import('../../../../types/index.js').GeometryPart} */
 	const part = { geometry: result, primitive: 'lines', colorSpace: 'linear' };
 	if (colors) {
 		const size = colors.components;

@@ -45,6 +45,7 @@ async function geometry(node, context) {
 	if (segmentLength === 0) return null;
 	const result = new BufferGeometry();
 	result.setAttribute('position', new BufferAttribute(coords.positions, 3)); // the parsed array, no copy
+	/** @type {import('../../../../types/index.js').GeometryPart} */
 	const part = { geometry: result, primitive: 'lines', colorSpace: 'linear' };
 	const colors = propertyCount(readColors(node, context), node, context, 'color', 'colours');
 	if (colors) {

@@ -17,6 +17,7 @@ async function geometry(node, context) {
 	if (coords.count === 0) return null;
 	const result = new BufferGeometry();
 	result.setAttribute('position', new BufferAttribute(coords.positions, 3));
+	/** @type {import('../../../../types/index.js').GeometryPart} */
 	const part = { geometry: result, primitive: 'points', matrix: coords.matrix ?? undefined };
 	const colors = readRawColors(node, context);
 	if (colors) {

@@ -191,7 +191,8 @@ function stripOrFan(kind, n, vertex, out, coordCount, report, indices, position)
 		const fan = kind === 'fan';
 		const i0 = fan ? 0 : k % 2 === 0 ? k - 2 : k - 1;
 		const i1 = fan ? k - 1 : k % 2 === 0 ? k - 1 : k - 2;
-		if (indices && bad(i0) | bad(i1) | bad(k)) {
+		// All three checked, so that each bad index is reported.
+		if (indices && [bad(i0), bad(i1), bad(k)].includes(true)) {
 			report.problems.leftOut++;
 			continue;
 		}

@@ -31,9 +31,12 @@ function drawable(part, material, node, back = material.userData.backMaterial) {
 		pair.add(drawable(part, material, node, null), drawable(part, back, node, null));
 		return pair;
 	}
-	const Type =
-		part.primitive === 'points' ? Points : part.primitive === 'lines' ? LineSegments : Mesh;
-	const object = new Type(part.geometry, material);
+	const object =
+		part.primitive === 'points'
+			? new Points(part.geometry, material)
+			: part.primitive === 'lines'
+				? new LineSegments(part.geometry, material)
+				: new Mesh(part.geometry, material);
 	if (part.matrix) object.applyMatrix4(part.matrix);
 	if (part.primitive === 'triangles') {
 		object.castShadow = node.fields.castShadow;

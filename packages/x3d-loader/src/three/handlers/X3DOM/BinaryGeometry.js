@@ -175,7 +175,7 @@ async function fetchBuffers(layout, node, context) {
 			return [file, data];
 		}),
 	);
-	const buffers = new Map(loaded);
+	const buffers = new Map(/** @type {Array<[string, ArrayBuffer | null]>} */ (loaded));
 	// A missing file has been warned about by loadFile; without positions or index nothing can be drawn.
 	if (!buffers.get(layout.streams.coord.url.file)) return null;
 	if (layout.index && !buffers.get(layout.index.url.file)) return null;
@@ -183,6 +183,8 @@ async function fetchBuffers(layout, node, context) {
 		if (!buffers.get(stream.url.file)) delete layout.streams[stream.field];
 	return buffers;
 }
+
+/** @typedef {import('../../../../types/index.js').GeometryPart} GeometryPart */
 
 function buildParts(layout, buffers, node, context) {
 	const f = node.fields;
@@ -233,49 +235,51 @@ function buildParts(layout, buffers, node, context) {
 			: null;
 
 	let sourceIndex = null;
-	const parts = groups.map(({ primitive, ranges: members }) => {
-		const geometry = new BufferGeometry();
-		for (const [name, attribute] of Object.entries(attributes))
-			geometry.setAttribute(name, attribute);
-		const litTriangles = primitive === 'triangles' && f.lit;
-		const draw = drawElements(members, {
-			index: index ? index.array : null,
-			ccw: f.ccw,
-			vertexCount: coord.count,
-			warn,
-			// Normals computed over the ranges need them as an index list.
-			forceIndex: litTriangles && (!fileNormals || !f.normalPerVertex),
-		});
-		if (draw.generated) geometry.setIndex(new BufferAttribute(draw.index, 1));
-		else {
-			if (draw.index) geometry.setIndex((sourceIndex ??= new BufferAttribute(draw.index, 1)));
-			geometry.setDrawRange(draw.start, draw.count);
-		}
-		let drawn = geometry;
-		if (litTriangles && !f.normalPerVertex) {
-			// X3DOM: per-face normals, on a triangle soup (the file's normals are not used).
-			drawn = geometry.toNonIndexed();
-			drawn.computeVertexNormals();
-		} else if (litTriangles || (primitive === 'points' && litPoints)) {
-			if (fileNormals) drawn.setAttribute('normal', fileNormals);
-			else if (litTriangles) drawn.computeVertexNormals();
-		}
-		drawn.boundingBox = position.box.clone();
-		drawn.boundingSphere = position.sphere.clone();
-		if (vertexIds) drawn.userData.vertexIds = vertexIds;
-		const lit = litTriangles || (primitive === 'points' && f.lit && pointLighting !== undefined);
-		return {
-			geometry: drawn,
-			primitive,
-			vertexColors: Boolean(attributes.color),
-			vertexAlpha: attributes.color?.itemSize === 4,
-			colorSpace: 'srgb', // the file's values, uploaded as they are
-			normals: Boolean(drawn.attributes.normal),
-			solid: f.solid,
-			lit: lit ? undefined : false,
-			matrix: position.matrix.clone(),
-		};
-	});
+	const parts = groups.map(
+		/** @returns {GeometryPart} */ ({ primitive, ranges: members }) => {
+			const geometry = new BufferGeometry();
+			for (const [name, attribute] of Object.entries(attributes))
+				geometry.setAttribute(name, attribute);
+			const litTriangles = primitive === 'triangles' && f.lit;
+			const draw = drawElements(members, {
+				index: index ? index.array : null,
+				ccw: f.ccw,
+				vertexCount: coord.count,
+				warn,
+				// Normals computed over the ranges need them as an index list.
+				forceIndex: litTriangles && (!fileNormals || !f.normalPerVertex),
+			});
+			if (draw.generated) geometry.setIndex(new BufferAttribute(draw.index, 1));
+			else {
+				if (draw.index) geometry.setIndex((sourceIndex ??= new BufferAttribute(draw.index, 1)));
+				geometry.setDrawRange(draw.start, draw.count);
+			}
+			let drawn = geometry;
+			if (litTriangles && !f.normalPerVertex) {
+				// X3DOM: per-face normals, on a triangle soup (the file's normals are not used).
+				drawn = geometry.toNonIndexed();
+				drawn.computeVertexNormals();
+			} else if (litTriangles || (primitive === 'points' && litPoints)) {
+				if (fileNormals) drawn.setAttribute('normal', fileNormals);
+				else if (litTriangles) drawn.computeVertexNormals();
+			}
+			drawn.boundingBox = position.box.clone();
+			drawn.boundingSphere = position.sphere.clone();
+			if (vertexIds) drawn.userData.vertexIds = vertexIds;
+			const lit = litTriangles || (primitive === 'points' && f.lit && pointLighting !== undefined);
+			return {
+				geometry: drawn,
+				primitive,
+				vertexColors: Boolean(attributes.color),
+				vertexAlpha: attributes.color?.itemSize === 4,
+				colorSpace: 'srgb', // the file's values, uploaded as they are
+				normals: Boolean(drawn.attributes.normal),
+				solid: f.solid,
+				lit: lit ? undefined : false,
+				matrix: position.matrix.clone(),
+			};
+		},
+	);
 	if (!context.options.keepBinaryData) releaseAfterUpload(parts);
 	return parts;
 }
@@ -413,7 +417,9 @@ function positionAttribute(coord, { center, scale }, node, options, factory, nee
 	const sphere = new Sphere();
 	if (box.isEmpty()) sphere.makeEmpty();
 	else sphere.set(box.getCenter(new Vector3()), box.getSize(new Vector3()).length() / 2);
-	const matrix = new Matrix4().makeScale(...scale).setPosition(...center);
+	const matrix = new Matrix4()
+		.makeScale(scale[0], scale[1], scale[2])
+		.setPosition(center[0], center[1], center[2]);
 	return { attribute, matrix, scale, box, sphere };
 }
 
@@ -475,6 +481,7 @@ function releaseAfterUpload(parts) {
 	for (const owner of owners) owner.onUpload(releaseArray);
 }
 
+/** @this {{ array: import("three").TypedArray | null, releasedByteLength?: number }} */
 function releaseArray() {
 	// computeStats still counts the GPU bytes of a released buffer.
 	this.releasedByteLength = this.array.byteLength;

@@ -114,7 +114,7 @@ export class AttributeFactory {
 	}
 
 	/**
-	 * @param {ArrayLike<number> & ArrayBufferView} array
+	 * @param {import('three').TypedArray} array
 	 * @param {{ offset: number, stride: number }} layout  in values
 	 * @param {number} itemSize
 	 * @param {boolean} normalized

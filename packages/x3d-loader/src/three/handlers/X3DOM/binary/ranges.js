@@ -84,7 +84,7 @@ const LIST_SIZE = { POINTS: 1, LINES: 2, TRIANGLES: 3 };
  * vertices), or a new index list when the ranges are strips, fans, loops, not
  * contiguous, or need their winding turned (ccw false).
  * @param {Range[]} ranges  of one primitive
- * @param {{ index: ArrayLike<number> | null, ccw: boolean, vertexCount: number,
+ * @param {{ index: Uint16Array | Uint32Array | null, ccw: boolean, vertexCount: number,
  *   warn: (message: string, field: string) => void, forceIndex?: boolean }} options
  *   forceIndex: an index list even for plain ranges (for computing normals over them)
  * @returns {{ index: Uint16Array | Uint32Array | null, generated: boolean, start: number, count: number }}

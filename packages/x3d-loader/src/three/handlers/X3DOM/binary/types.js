@@ -6,7 +6,7 @@
  * It is also what WebGL divides a normalized attribute by, so integers of up to
  * 16 bits go to the GPU as they are (WebGL clamps signed ones at -1, X3DOM does
  * not: -32768 gives -1 here and -1.00003 in X3DOM).
- * @typedef {{ name: string, ArrayType: new (...args: any[]) => ArrayLike<number> & ArrayBufferView,
+ * @typedef {{ name: string, ArrayType: new (...args: any[]) => import('three').TypedArray,
  *   bytes: number, precisionMax: number, signed: boolean, float: boolean, uploadable: boolean,
  *   min: number }} BinaryType
  */
