@@ -3,8 +3,7 @@
 // quaternions, targets, USE copies, morph targets, and the routes left out.
 import { describe, expect, it } from 'vitest';
 import { AnimationMixer, LoopOnce, LoopRepeat, Quaternion, Vector3 } from 'three';
-import { X3DLoader } from '@pointprops/x3d-loader';
-import { playX3DAnimations } from '../../packages/x3d-loader/src/three/animation/play.js';
+import { X3DLoader, playX3DAnimations } from '@pointprops/x3d-loader';
 
 const load = (body, url = 'animation.x3d') =>
 	new X3DLoader().parse(`<X3D version='4.0'><Scene>${body}</Scene></X3D>`, '', url);

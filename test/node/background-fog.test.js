@@ -1,7 +1,15 @@
 // Background and Fog (19775-1, 24.4): the result's background colour and gradient
 // texture, and three.js fogs that match X3D's at the visibility range.
 import { describe, expect, it } from 'vitest';
-import { EquirectangularReflectionMapping, Fog, FogExp2, SRGBColorSpace } from 'three';
+import {
+	Color,
+	EquirectangularReflectionMapping,
+	Fog,
+	FogExp2,
+	Group,
+	Scene,
+	SRGBColorSpace,
+} from 'three';
 import { X3DLoader, defineNode } from '@pointprops/x3d-loader';
 
 /** Loads a scene; `shared` is the build's result lists (fogs are not in the load result yet). */
@@ -114,5 +122,61 @@ describe('Fog', () => {
 		expect(result.warnings.map(String)).toEqual([
 			expect.stringMatching(/field fogType: fogType "FOGGY" is not LINEAR or EXPONENTIAL/),
 		]);
+	});
+});
+
+// three.js draws background and fog only of the scene given to renderer.render():
+// the README's `scene.add(result.scene)` must not lose them.
+describe('Background and Fog in the app’s scene', () => {
+	const body = `<Background skyColor='0.2 0.4 0.6'/><Fog visibilityRange='50' color='1 0 0'/>`;
+
+	it('pass on to the Scene result.scene is added to, and back when removed', async () => {
+		const result = await load(body);
+		const scene = new Scene();
+		scene.add(result.scene);
+		expect(scene.background).toBe(result.scene.background);
+		expect(scene.background.isColor).toBe(true);
+		expect(scene.fog).toBe(result.fog);
+		scene.remove(result.scene);
+		expect(scene.background).toBe(null);
+		expect(scene.fog).toBe(null);
+	});
+
+	it('pass on through a group already in the scene', async () => {
+		const result = await load(body);
+		const scene = new Scene();
+		const group = new Group();
+		scene.add(group);
+		group.add(result.scene);
+		expect(scene.background).toBe(result.scene.background);
+		expect(scene.fog).toBe(result.fog);
+	});
+
+	it("leave the app's own background and fog alone; applyEnvironment overrides them", async () => {
+		const result = await load(body);
+		const scene = new Scene();
+		const own = new Color(0x123456);
+		const ownFog = new Fog(0x00ff00, 1, 2);
+		scene.background = own;
+		scene.fog = ownFog;
+		scene.add(result.scene);
+		expect(scene.background).toBe(own);
+		expect(scene.fog).toBe(ownFog);
+		scene.remove(result.scene);
+		expect(scene.background).toBe(own);
+		expect(scene.fog).toBe(ownFog);
+		expect(result.applyEnvironment(scene)).toBe(scene);
+		expect(scene.background).toBe(result.scene.background);
+		expect(scene.fog).toBe(result.fog);
+	});
+
+	it('pass on nothing for a scene without Background and Fog, or a fully transparent Background', async () => {
+		for (const text of ['', `<Background skyColor='1 0 0' transparency='1'/>`]) {
+			const result = await load(text);
+			const scene = new Scene();
+			scene.add(result.scene);
+			expect(scene.background).toBe(null);
+			expect(scene.fog).toBe(null);
+		}
 	});
 });

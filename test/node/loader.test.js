@@ -79,6 +79,7 @@ describe('X3DLoader', () => {
 		expect(Object.keys(result).sort()).toEqual(
 			[
 				'animations',
+				'applyEnvironment',
 				'attachHeadlight',
 				'background',
 				'cameras',

@@ -2,8 +2,7 @@
 // (19775-1, 23.4): pose, X3D's smaller-side fieldOfView, order, clipping.
 import { describe, expect, it } from 'vitest';
 import { PerspectiveCamera, Vector3 } from 'three';
-import { X3DLoader } from '@pointprops/x3d-loader';
-import { applyViewpointAspect } from '../../packages/x3d-loader/src/three/handlers/Navigation/Viewpoint.js';
+import { X3DLoader, applyViewpointAspect } from '@pointprops/x3d-loader';
 
 const load = (body, url = 'viewpoints.x3d') =>
 	new X3DLoader().parse(`<X3D version='4.0'><Scene>${body}</Scene></X3D>`, '', url);

@@ -1,5 +1,5 @@
 // Compiled by `pnpm typecheck` (tsc): the loader's declarations describe the API as the README uses it.
-import { Camera, LoadingManager, PerspectiveCamera, WebGLRenderer } from 'three';
+import { Camera, LoadingManager, PerspectiveCamera, Scene, WebGLRenderer } from 'three';
 import {
 	X3DLOD,
 	X3DLoader,
@@ -22,6 +22,8 @@ async function loadExample(): Promise<X3DResult> {
 	const result = await loader.loadAsync('scene.x3d');
 	const camera: Camera = result.cameras[0] ?? new PerspectiveCamera();
 	result.attachHeadlight(camera);
+	const scene: Scene = result.applyEnvironment(new Scene());
+	void scene;
 	for (const warning of result.warnings)
 		console.warn(String(warning), warning.line, warning.column);
 	const points: number = result.stats.points;

@@ -10,6 +10,7 @@ import { fetchResource } from './three/fetch.js';
 import { gunzip, isGzip } from './three/handlers/X3DOM/binary/inflate.js';
 import { DEFAULT_LIMITS, limitOf } from './three/limits.js';
 import { computeStats } from './three/stats.js';
+import { carryEnvironment } from './three/environment.js';
 import { COLOR_MODELS } from './three/shading/color-model.js';
 import { originPolicy } from './three/origins.js';
 import { moveChildren } from './three/scene-graph.js';
@@ -265,6 +266,8 @@ export class X3DLoaderBase extends Loader {
 			pointClouds: shared.pointClouds,
 			/** Adds X3D's headlight (NavigationInfo headlight, on by default) to a camera; returns it, or null when off. */
 			attachHeadlight: (camera) => (headlightOn ? attachHeadlight(camera) : null),
+			/** Sets the bound Background and Fog on the Scene given to renderer.render() (done on scene.add when it has none). */
+			applyEnvironment: carryEnvironment(scene),
 		};
 	}
 
@@ -392,4 +395,5 @@ function asLoadError(error, url) {
  * @property {ReturnType<typeof computeStats>} stats
  * @property {(camera: import('three').Camera) => DirectionalLight | null} attachHeadlight
  * @property {import('./three/octree/StreamingPointCloud.js').StreamingPointCloud[]} pointClouds
+ * @property {(scene: Scene) => Scene} applyEnvironment
  */

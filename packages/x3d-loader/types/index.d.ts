@@ -343,7 +343,11 @@ export interface X3DTextInfo {
 	synthesizedItalic: boolean;
 }
 
-/** The bound Background (the first); the loader sets `scene.background` from it unless transparency is 1. */
+/**
+ * The bound Background (the first); the loader sets `result.scene.background` from it
+ * unless transparency is 1, and `scene.add(result.scene)` passes it on to a Scene that
+ * has no background (see X3DResult.applyEnvironment).
+ */
 export interface X3DBackground {
 	/** skyColor's first entry, linear. */
 	color: Color;
@@ -389,7 +393,7 @@ export interface X3DResult {
 	animations: AnimationClip[];
 	lights: Light[];
 	background: X3DBackground | null;
-	/** The bound Fog, also set as `scene.fog`. */
+	/** The bound Fog, also set as `scene.fog` (and passed on as `background` is). */
 	fog: Fog | FogExp2 | null;
 	navigationInfo: X3DNavigationInfo | null;
 	/** Every node or field ignored or repaired, with file, line, column and node path. */
@@ -400,6 +404,13 @@ export interface X3DResult {
 	attachHeadlight(camera: Camera): DirectionalLight | null;
 	/** The x3d-pack point octrees of the scene, streaming: call `update(camera, renderer)` on each per frame. */
 	pointClouds: StreamingPointCloud[];
+	/**
+	 * Sets `scene.background` and `scene.fog` to the loaded scene's (the bound Background
+	 * and Fog), which three.js draws only for the scene given to `renderer.render()`.
+	 * `scene.add(result.scene)` does this by itself for a Scene without a background
+	 * (fog) of its own; this overrides. Returns `scene`.
+	 */
+	applyEnvironment(scene: Scene): Scene;
 }
 
 /** The loader without node handlers: register the components a scene needs. */

@@ -1,9 +1,7 @@
 // Loads X3D text with the X3DLoader and renders it from its first Viewpoint,
 // still or at times of its animations (an AnimationMixer driven to each time).
-import { AnimationMixer } from 'three';
-import { X3DLoader } from '@pointprops/x3d-loader';
-import { applyViewpointAspect } from '../../../packages/x3d-loader/src/three/handlers/Navigation/Viewpoint.js';
-import { playX3DAnimations } from '../../../packages/x3d-loader/src/three/animation/play.js';
+import { AnimationMixer, Scene } from 'three';
+import { X3DLoader, applyViewpointAspect, playX3DAnimations } from '@pointprops/x3d-loader';
 import { expose, getRenderer, readPixels } from '../../harness/page.js';
 
 async function load(text, size, options = {}) {
@@ -16,10 +14,26 @@ async function load(text, size, options = {}) {
 }
 
 expose({
-	/** One frame; returns the pixels and the load's warnings. */
-	async renderStill(text, { size = 64, options } = {}) {
+	/** One frame; returns the pixels and the load's warnings. outputColorSpace: the renderer's, for this frame. */
+	async renderStill(text, { size = 64, options, outputColorSpace } = {}) {
 		const { result, renderer, camera } = await load(text, size, options);
-		renderer.render(result.scene, camera);
+		const output = renderer.outputColorSpace;
+		if (outputColorSpace) renderer.outputColorSpace = outputColorSpace;
+		try {
+			renderer.render(result.scene, camera);
+		} finally {
+			renderer.outputColorSpace = output;
+		}
+		return { image: readPixels(renderer), warnings: result.warnings.map(String) };
+	},
+
+	/** The README's usage: the loaded scene added to the app's own Scene, which is rendered. */
+	async renderInAppScene(text, { size = 16 } = {}) {
+		const { result, renderer, camera } = await load(text, size);
+		const scene = new Scene();
+		scene.add(result.scene);
+		result.attachHeadlight(camera);
+		renderer.render(scene, camera);
 		return { image: readPixels(renderer), warnings: result.warnings.map(String) };
 	},
 
