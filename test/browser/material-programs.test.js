@@ -130,8 +130,8 @@ describe('each feature brings its own code', () => {
 		expect(rgb.attributes.sort()).toEqual(['color', 'position']);
 		expect(rgb.vertex).toMatch(/\battribute\s+vec3\s+color\b/);
 		expect(rgba.vertex).toMatch(/\battribute\s+vec4\s+color\b/);
-		expect(rgb.vertex).not.toMatch(/sRGBToLinear/);
-		expect(srgb.vertex).toMatch(/sRGBToLinear/);
+		expect(rgb.vertex).not.toMatch(/x3dSRGBToLinear/);
+		expect(srgb.vertex).toMatch(/x3dSRGBToLinear/);
 	});
 
 	it('sphere depth: a gl_FragDepth write', async () => {

@@ -98,7 +98,13 @@ describe('bundles', () => {
 			"import { X3DLoader } from './index.js'; console.log(X3DLoader);",
 		);
 		const material = (path) => path.includes('pointprops-material/src/');
-		expect(entry.filter(material)).toEqual([]);
-		expect(lazy.some(material)).toBe(true);
+		// Only the sRGB transfer functions (the project's one copy in each language) are shared eagerly.
+		const shared = [
+			'packages/pointprops-material/src/reference.js',
+			'packages/pointprops-material/src/shaders/srgb.glsl.js',
+		];
+		expect(entry.filter(material).filter((path) => !shared.includes(path))).toEqual([]);
+		expect(lazy.some((path) => path.endsWith('PointPropertiesMaterial.js'))).toBe(true);
+		expect(lazy.some((path) => path.endsWith('pointprops.vert.glsl.js'))).toBe(true);
 	});
 });

@@ -54,7 +54,9 @@ export function isPointDrawn(clipPosition) {
 	return Math.abs(x) <= w && Math.abs(y) <= w && Math.abs(z) <= w;
 }
 
-// sRGB transfer functions with three.js's constants (ColorManagement.js, colorspace_pars_fragment).
+// sRGB transfer functions with three.js's constants (ColorManagement.js, colorspace_pars_fragment):
+// the project's one JavaScript copy (the loader's srgbToLinear is this one); the one GLSL
+// copy is shaders/srgb.glsl.js.
 
 export function srgbToLinear(c) {
 	return c < 0.04045 ? c * 0.0773993808 : Math.pow(c * 0.9478672986 + 0.0521327014, 2.4);

@@ -70,7 +70,7 @@ export const vertexMain = /* glsl */ `
 #endif
 
 #if defined( CLASSIFICATION_COLOR )
-	vAttributeColor = sRGBToLinear( classEntry.rgb );
+	vAttributeColor = x3dSRGBToLinear( classEntry.rgb );
 #elif defined( GRADIENT_STOPS )
 	#ifdef ELEVATION_COLOR
 		float scalarValue = dot( elevationAxisView, mvPosition.xyz ) + elevationOffset;
@@ -79,7 +79,7 @@ export const vertexMain = /* glsl */ `
 	#endif
 	float rampT = clamp( ( scalarValue - scalarRange.x ) * scalarRange.y, 0.0, 1.0 );
 	if ( scalarGamma != 1.0 ) rampT = pow( rampT, scalarGamma );
-	vAttributeColor = sRGBToLinear( gradientColor( rampT ) );
+	vAttributeColor = x3dSRGBToLinear( gradientColor( rampT ) );
 #endif
 `;
 

@@ -7,6 +7,7 @@ import * as attributeColors from './attribute_colors.glsl.js';
 import * as clipping from './clipping.glsl.js';
 import * as picking from './picking.glsl.js';
 import density from './pointprops_density.glsl.js';
+import { srgbTransferFunctions } from './srgb.glsl.js';
 
 export default /* glsl */ `
 ${common}
@@ -18,16 +19,8 @@ uniform vec3 attenuation;
 uniform float pixelRatio;
 uniform vec2 devicePointSizeRange;
 
-#if defined( USE_SRGB_VERTEX_COLORS ) || defined( USE_ATTRIBUTE_COLOR )
-	vec3 sRGBToLinear( vec3 c ) {
-		return mix( pow( c * 0.9478672986 + vec3( 0.0521327014 ), vec3( 2.4 ) ), c * 0.0773993808, vec3( lessThanEqual( c, vec3( 0.04045 ) ) ) );
-	}
-#endif
-
-#ifdef USE_LINEAR_VERTEX_COLORS
-	vec3 linearToSRGB( vec3 c ) {
-		return mix( pow( c, vec3( 0.4166666667 ) ) * 1.055 - vec3( 0.055 ), c * 12.92, vec3( lessThanEqual( c, vec3( 0.0031308 ) ) ) );
-	}
+#if defined( USE_SRGB_VERTEX_COLORS ) || defined( USE_LINEAR_VERTEX_COLORS ) || defined( USE_ATTRIBUTE_COLOR )
+${srgbTransferFunctions}
 #endif
 
 #ifdef USE_SPHERE_LIGHTING
@@ -95,10 +88,10 @@ void main() {
 
 	#include <color_vertex>
 	#ifdef USE_SRGB_VERTEX_COLORS
-		vColor.rgb = sRGBToLinear( vColor.rgb );
+		vColor.rgb = x3dSRGBToLinear( vColor.rgb );
 	#endif
 	#ifdef USE_LINEAR_VERTEX_COLORS
-		vColor.rgb = linearToSRGB( vColor.rgb );
+		vColor.rgb = x3dLinearToSRGB( vColor.rgb );
 	#endif
 	#include <begin_vertex>
 	#include <project_vertex>

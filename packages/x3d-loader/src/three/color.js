@@ -1,16 +1,15 @@
 // X3D colours are sRGB; three.js works in linear sRGB (ColorManagement). These
 // helpers convert at the boundary, once per value.
 import { Color, SRGBColorSpace } from 'three';
+import { srgbToLinear } from '@pointprops/pointprops-material/reference';
 
 /** An X3D SFColor ([r, g, b] in sRGB) as a three.js Color in the working (linear) space. */
 export function colorFromX3D(rgb) {
 	return new Color().setRGB(rgb[0], rgb[1], rgb[2], SRGBColorSpace);
 }
 
-/** sRGB → linear for one component in [0, 1] (the sRGB transfer function). */
-export function srgbToLinear(c) {
-	return c < 0.04045 ? c * 0.0773993808 : Math.pow(c * 0.9478672986 + 0.0521327014, 2.4);
-}
+/** sRGB → linear for one component in [0, 1]: the project's one JavaScript copy, with three.js's constants. */
+export { srgbToLinear };
 
 /**
  * Converts a flat array of sRGB colours (3 or 4 components; alpha stays linear) to linear, into a new Float32Array.

@@ -10,16 +10,9 @@
 // - lit: X3D's lighting equation (./x3d_lighting.glsl.js) replaces three's
 //   Blinn-Phong in MeshPhongMaterial, with the lights of ./x3d-lights.js.
 import { SRGBColorSpace } from 'three';
+import { srgbTransferFunctions } from '@pointprops/pointprops-material/shaders/srgb';
 import { lightingFragment, lightingPars } from './x3d_lighting.glsl.js';
 import { updateX3DLights, x3dLightUniforms } from './x3d-lights.js';
-
-const TRANSFER_FUNCTIONS = /* glsl */ `
-vec3 x3dSRGBToLinear( vec3 c ) {
-	return mix( c * 0.0773993808, pow( c * 0.9478672986 + 0.0521327014, vec3( 2.4 ) ), step( vec3( 0.04045 ), c ) );
-}
-vec3 x3dLinearToSRGB( vec3 c ) {
-	return mix( c * 12.92, pow( c, vec3( 0.4166666667 ) ) * 1.055 - 0.055, step( vec3( 0.0031308 ), c ) );
-}`;
 
 const PHONG_ACCUMULATION =
 	/#include <lights_phong_fragment>\s*#include <lights_fragment_begin>\s*#include <lights_fragment_maps>\s*#include <lights_fragment_end>/;
@@ -41,7 +34,7 @@ export function shadeAsX3D(
 		if (convertVertexColors) {
 			const convert = space === 'srgb' ? 'x3dLinearToSRGB' : 'x3dSRGBToLinear';
 			shader.vertexShader = shader.vertexShader
-				.replace('#include <common>', `#include <common>\n${TRANSFER_FUNCTIONS}`)
+				.replace('#include <common>', `#include <common>\n${srgbTransferFunctions}`)
 				.replace(
 					'#include <color_vertex>',
 					`#include <color_vertex>\n#if defined( USE_COLOR ) || defined( USE_COLOR_ALPHA )\n\tvColor.rgb = ${convert}( vColor.rgb );\n#endif`,
