@@ -381,19 +381,4 @@ function asLoadError(error, url) {
 
 /** @typedef {import('../types/index.js').NodeHandler} NodeHandler  declared once, in types/index.d.ts */
 
-/**
- * @typedef {object} X3DResult
- * @property {Scene} scene
- * @property {import('three').Camera[]} cameras
- * @property {import('three').AnimationClip[]} animations
- * @property {import('three').Light[]} lights
- * @property {object | null} background  the bound Background: { color, texture, skyColor, … }; also set as scene.background
- * @property {import('three').Fog | import('three').FogExp2 | null} fog  the bound Fog; also set as scene.fog
- * @property {object | null} navigationInfo
- * @property {import('./core/diagnostics.js').Diagnostic[]} warnings
- * @property {object} metadata
- * @property {ReturnType<typeof computeStats>} stats
- * @property {(camera: import('three').Camera) => DirectionalLight | null} attachHeadlight
- * @property {import('./three/octree/StreamingPointCloud.js').StreamingPointCloud[]} pointClouds
- * @property {(scene: Scene) => Scene} applyEnvironment
- */
+/** @typedef {import('../types/index.js').X3DResult} X3DResult  declared once, in types/index.d.ts */

@@ -45,6 +45,8 @@ export interface GeometryPart {
 	lit?: boolean;
 	/** Local matrix of the drawn object (BinaryGeometry's dequantisation, CoordinateDouble's offset). */
 	matrix?: Matrix4;
+	/** Splat sizes from the drawn levels' spacing (a streaming point octree's nodes). */
+	densitySize?: boolean;
 }
 
 /** A value, or a promise of it (the context awaits every handler). */

@@ -31,7 +31,7 @@ export function fieldValues(node) {
 /**
  * The material of a Shape's geometry part; one per (appearance, kind of part), shared by USEs.
  * @param {import('../core/node.js').X3DNode | null} appearance
- * @param {import('./BuildContext.js').GeometryPart} part
+ * @param {Omit<import('./BuildContext.js').GeometryPart, 'geometry'>} part  its flags (the geometry is not read)
  * @param {import('./BuildContext.js').BuildContext} context
  */
 export function shapeMaterial(appearance, part, context) {

@@ -74,12 +74,14 @@ export class StreamingPointCloud extends Group {
 	 * @param {object} o
 	 * @param {import('./format.js').PackInfo} o.info
 	 * @param {import('./format.js').OctreeNode} o.root
-	 * @param {import('three').Material} o.material  owned by the cloud (disposed with it)
+	 * @param {import('three').Material & { isPointPropertiesMaterial?: boolean, densitySize?: boolean, setDensityTree?: (tree: unknown, cubeFromWorld: import('three').Matrix4) => void }} o.material
+	 *   owned by the cloud (disposed with it)
 	 * @param {{ fetch: (url: string, type?: string) => Promise<ArrayBuffer | string>, abort: () => void }} o.fetcher
 	 * @param {(node: object | null, message: string, field?: string) => void} o.warn
 	 * @param {(text: string, url: string) => import('../../core/node.js').X3DNode | null} o.readChunk  a chunk's Group
 	 * @param {(url: string, base: string) => string} o.resolve  a chunk's URLs against the chunk
 	 * @param {Partial<typeof STREAMING_DEFAULTS>} [o.options]
+	 * @param {boolean} [o.keepData]  keep the CPU arrays after upload
 	 */
 	constructor({
 		info,
@@ -104,8 +106,16 @@ export class StreamingPointCloud extends Group {
 		this.readChunk = readChunk;
 		this.resolve = resolve;
 		this.keepData = keepData;
-		Object.assign(this, STREAMING_DEFAULTS, pick(options, Object.keys(STREAMING_DEFAULTS)));
-		this.attributes = [...this.attributes];
+		const settings = { ...STREAMING_DEFAULTS, ...pick(options, Object.keys(STREAMING_DEFAULTS)) };
+		this.pointBudget = settings.pointBudget;
+		this.memoryBudget = settings.memoryBudget;
+		this.minNodePixels = settings.minNodePixels;
+		this.maxRequests = settings.maxRequests;
+		this.maxBytesInFlight = settings.maxBytesInFlight;
+		this.maxUploadsPerFrame = settings.maxUploadsPerFrame;
+		this.densitySize = settings.densitySize;
+		/** @type {string[]} */
+		this.attributes = [...settings.attributes];
 		this.frame = 0;
 		this.disposed = false;
 		/** Nodes with a THREE.Points (fetched; on the GPU once drawn). */
@@ -292,7 +302,7 @@ export class StreamingPointCloud extends Group {
 			.sort((a, b) => (a.lastUsed ?? 0) - (b.lastUsed ?? 0));
 		for (const node of candidates) {
 			this.#unload(node);
-			this.dispatchEvent({ type: 'nodeevict', node });
+			this.dispatchEvent(/** @type {any} */ ({ type: 'nodeevict', node }));
 			if (this.residentBytes + this.bytesInFlight + bytes <= this.memoryBudget) return true;
 		}
 		return false;
@@ -330,7 +340,7 @@ export class StreamingPointCloud extends Group {
 			this.resident.add(node);
 			this.residentBytes += node.bytes;
 			if (!this.keepData) releaseAfterUpload(geometry);
-			this.dispatchEvent({ type: 'nodeload', node });
+			this.dispatchEvent(/** @type {any} */ ({ type: 'nodeload', node }));
 		} catch (error) {
 			if (this.disposed) return;
 			node.state = 'failed';
@@ -339,7 +349,7 @@ export class StreamingPointCloud extends Group {
 				node.geometry?.node ?? node.element,
 				`octree node ${node.name} skipped: ${error?.message ?? error}`,
 			);
-			this.dispatchEvent({ type: 'nodeerror', node, error });
+			this.dispatchEvent(/** @type {any} */ ({ type: 'nodeerror', node, error }));
 		} finally {
 			this.inFlight.delete(node);
 			this.bytesInFlight -= estimate;
@@ -357,7 +367,7 @@ export class StreamingPointCloud extends Group {
 				failures.push(`${url}: ${error?.message ?? error}`);
 				continue;
 			}
-			const group = this.readChunk(text, url);
+			const group = this.readChunk(/** @type {string} */ (text), url);
 			if (!group || !metadataSet(group, NODE_SET))
 				throw new Error(`hierarchy chunk ${url} holds no Group with ${NODE_SET} metadata`);
 			readContents(node, group, (relative) => this.resolve(relative, url));
@@ -439,7 +449,9 @@ function dequantisation({ position, size }) {
 	const largest = Math.max(...size) || 1;
 	// A flat axis keeps a non-zero scale, so that the matrix stays invertible (its values are 0).
 	const scale = size.map((s) => (s > 0 ? s : largest));
-	return new Matrix4().makeScale(...scale).setPosition(...position);
+	return new Matrix4()
+		.makeScale(scale[0], scale[1], scale[2])
+		.setPosition(position[0], position[1], position[2]);
 }
 
 function geometryBytes(geometry) {
@@ -450,10 +462,13 @@ function geometryBytes(geometry) {
 
 function releaseAfterUpload(geometry) {
 	for (const attribute of Object.values(geometry.attributes))
-		attribute.onUpload(function release() {
-			this.releasedByteLength = this.array.byteLength;
-			this.array = null;
-		});
+		attribute.onUpload(
+			/** @this {{ array: import('three').TypedArray | null, releasedByteLength?: number }} */
+			function release() {
+				this.releasedByteLength = this.array.byteLength;
+				this.array = null;
+			},
+		);
 }
 
 function pick(object, keys) {

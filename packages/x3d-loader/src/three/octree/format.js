@@ -230,13 +230,14 @@ function stemOf(url) {
 }
 
 /**
- * @typedef {{ layout: string, version: number, points: number, spacing: number, depth: number,
+ * @typedef {{ set: import('../../core/node.js').X3DNode, layout: string, version: number, points: number, spacing: number, depth: number,
  *   cube: { min: number[], size: number } | null, attributes: { name: string, type: string, components: number }[] }} PackInfo
  * @typedef {object} OctreeNode
  * @property {string} name  Potree's name: r, r4, r47…
  * @property {number} depth
  * @property {number} octant  index in its parent, (x << 2) | (y << 1) | z; −1 for the root
  * @property {OctreeNode | null} parent
+ * @property {string} [state]  how far its fetch is (set by StreamingPointCloud)
  * @property {{ min: number[], size: number }} cube
  * @property {{ min: number[], max: number[] }} box  the tight box of the subtree
  * @property {number} spacing

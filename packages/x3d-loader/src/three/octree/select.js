@@ -28,7 +28,7 @@ export function localView(camera, cloud, height, frustum, scratch) {
 	return {
 		frustum,
 		eye,
-		perspective: !camera.isOrthographicCamera,
+		perspective: !(/** @type {any} */ (camera).isOrthographicCamera),
 		// A length L at distance d covers L · pixelsPerUnit / d pixels (perspective), L · pixelsPerUnit (orthographic).
 		pixelsPerUnit: (camera.projectionMatrix.elements[5] * height) / 2,
 		scale: cloud.matrixWorld.getMaxScaleOnAxis(),
