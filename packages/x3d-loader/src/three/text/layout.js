@@ -191,6 +191,7 @@ function grow(bounds, [x0, y0, x1, y1]) {
 
 /** The ink box of a horizontal line (unscaled, from its pen start and baseline), or null. */
 function lineInk(font, chars, advances, k) {
+	/** @type {{ min: number[], max: number[] } | null} */
 	let box = null;
 	let pen = 0;
 	chars.forEach((char, i) => {

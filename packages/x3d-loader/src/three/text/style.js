@@ -61,13 +61,14 @@ const DEFAULTS = {
 /**
  * justify: [major, minor]; a missing or empty value is its default (BEGIN, FIRST).
  * X3DOM pages also write both in one unquoted value (`justify='MIDDLE MIDDLE'`).
+ * @returns {[string, string]}
  */
 function readJustify(values, warn) {
 	let list = [...values];
 	if (list.length === 1 && /\s/.test(list[0].trim())) list = list[0].trim().split(/\s+/);
 	if (list.length > 2) warn('justify', `justify has ${list.length} values; the first two are used`);
 	const defaults = ['BEGIN', 'FIRST'];
-	return defaults.map((fallback, i) => {
+	const [major, minor] = defaults.map((fallback, i) => {
 		const value = (list[i] ?? '').trim().replace(/^"|"$/g, '').toUpperCase();
 		if (value === '') return fallback;
 		if (JUSTIFY.includes(value)) return value;
@@ -77,4 +78,5 @@ function readJustify(values, warn) {
 		);
 		return fallback;
 	});
+	return [major, minor];
 }
