@@ -6,7 +6,7 @@
 // adaptive size does). Three-free: encodeDensityTree gives the texels.
 
 /** Texels per row of the tree texture. */
-export const DENSITY_TREE_WIDTH = 256;
+const DENSITY_TREE_WIDTH = 256;
 /** The deepest level the shader's walk descends to. */
 export const DENSITY_TREE_MAX_DEPTH = 24;
 

@@ -10,7 +10,7 @@ export const VERTEX_COLOR_SPACES = Object.freeze(['linear', 'srgb']);
 export const COLOR_SPACES = Object.freeze(['linear', 'srgb']);
 
 /** POINT_COLOR_MODE values; 3 is TEXTURE_AND_POINT_COLOR with the draft's additive rule. */
-export const COLOR_MODE_DEFINES = Object.freeze({
+const COLOR_MODE_DEFINES = Object.freeze({
 	POINT_COLOR: 0,
 	TEXTURE_COLOR: 1,
 	TEXTURE_AND_POINT_COLOR: 2,

@@ -10,7 +10,7 @@ import { documentOrder } from '../scene-graph.js';
 import { NOT_EXECUTED } from '../BuildContext.js';
 
 /** set_translation, translation_changed and translation all name the field translation (any case). */
-export const eventField = (name) =>
+const eventField = (name) =>
 	name
 		.toLowerCase()
 		.replace(/^set_/, '')

@@ -21,7 +21,7 @@ const scaledBy = (factor) => (values) => values.map((value) => value * factor);
 const oneMinus = (values) => values.map((value) => 1 - Math.min(1, Math.max(0, value)));
 
 /** Axis-angle rotations to quaternions, each on the same side as the one before (so slerp takes the short way). */
-export function rotationsToQuaternions(values) {
+function rotationsToQuaternions(values) {
 	const out = new Float32Array(values.length);
 	const q = new Quaternion();
 	const previous = new Quaternion();

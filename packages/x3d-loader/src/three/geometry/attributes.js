@@ -48,10 +48,13 @@ function finiteCenter(points) {
 }
 
 /**
- * Colours of `node.fields.color` (Color or ColorRGBA), converted from sRGB to linear.
+ * Colours of `node.fields.color` (Color or ColorRGBA): converted from sRGB to linear, or
+ * with `space` 'srgb' as the file gives them (no copy), for large point clouds whose
+ * shader decodes them instead of the CPU.
+ * @param {'linear' | 'srgb'} [space]
  * @returns {{ colors: Float32Array, components: 3 | 4, count: number, colorNode: object } | null}
  */
-export function readColors(node, context) {
+export function readColors(node, context, space = 'linear') {
 	const colorNode = node.fields.color;
 	if (!colorNode) return null;
 	if (colorNode.type !== 'Color' && colorNode.type !== 'ColorRGBA') {
@@ -61,28 +64,11 @@ export function readColors(node, context) {
 	const components = colorNode.type === 'ColorRGBA' ? 4 : 3;
 	const values = colorNode.fields.color;
 	return {
-		colors: linearColors(values, components),
+		colors: space === 'srgb' ? values : linearColors(values, components),
 		components,
 		count: values.length / components,
 		colorNode,
 	};
-}
-
-/**
- * Colours of `node.fields.color` as the file gives them (sRGB, no copy): for
- * large point clouds, where the shader decodes sRGB instead of the CPU.
- * @returns {{ colors: Float32Array, components: 3 | 4, count: number, colorNode: object } | null}
- */
-export function readRawColors(node, context) {
-	const colorNode = node.fields.color;
-	if (!colorNode) return null;
-	if (colorNode.type !== 'Color' && colorNode.type !== 'ColorRGBA') {
-		context.warn(colorNode, `${colorNode.type} cannot give colours to ${node.type}; left out`);
-		return null;
-	}
-	const components = colorNode.type === 'ColorRGBA' ? 4 : 3;
-	const values = colorNode.fields.color;
-	return { colors: values, components, count: values.length / components, colorNode };
 }
 
 /** Normal vectors of `node.fields.normal`, or null. */

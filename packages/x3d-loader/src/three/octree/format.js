@@ -5,7 +5,7 @@ import { parseBinaryURL } from '../handlers/X3DOM/binary/urls.js';
 
 export const PACK_SET = 'x3d-pack';
 export const NODE_SET = 'x3d-pack:node';
-export const ATTRIBUTES_SET = 'x3d-pack:attributes';
+const ATTRIBUTES_SET = 'x3d-pack:attributes';
 export const LAYOUTS = ['octree', 'single'];
 
 /** The values of a MetadataSet's members by name (typed arrays, string arrays). */

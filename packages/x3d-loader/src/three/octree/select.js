@@ -46,7 +46,7 @@ export function projectedRadius(node, view) {
 	return (radius * view.pixelsPerUnit) / distance;
 }
 
-export function inFrustum(node, view) {
+function inFrustum(node, view) {
 	_box.min.fromArray(node.box.min);
 	_box.max.fromArray(node.box.max);
 	return view.frustum.intersectsBox(_box);

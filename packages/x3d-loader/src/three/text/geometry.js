@@ -15,7 +15,7 @@ const FLATNESS = 1 / 1000;
 const triangulated = new WeakMap();
 
 /** A glyph's triangles in font units, or null for an empty glyph (space). */
-export function glyphTriangles(font, char) {
+function glyphTriangles(font, char) {
 	let byChar = triangulated.get(font.glyphs);
 	if (!byChar) triangulated.set(font.glyphs, (byChar = new Map()));
 	if (byChar.has(char)) return byChar.get(char);

@@ -209,7 +209,7 @@ const inks = new WeakMap();
  * A glyph's ink box in font units: the extremes of its outline's points (TrueType
  * outlines have points at their extremes), or null for a glyph without outline.
  */
-export function glyphInk(font, char) {
+function glyphInk(font, char) {
 	let byChar = inks.get(font.glyphs);
 	if (!byChar) inks.set(font.glyphs, (byChar = new Map()));
 	if (byChar.has(char)) return byChar.get(char);

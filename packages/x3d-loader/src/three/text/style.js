@@ -2,7 +2,7 @@
 // with a warning for each value that is out of range or not an X3D enumerant.
 import { JUSTIFY } from './layout.js';
 
-export const STYLES = ['PLAIN', 'BOLD', 'ITALIC', 'BOLDITALIC'];
+const STYLES = ['PLAIN', 'BOLD', 'ITALIC', 'BOLDITALIC'];
 
 /**
  * @param {import('../../core/node.js').X3DNode | null} fontStyle  Text's fontStyle (null: X3D's defaults)

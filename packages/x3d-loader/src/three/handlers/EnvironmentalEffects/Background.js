@@ -101,7 +101,7 @@ function bandColor({ colors, angles }, angle) {
  * is 1 at the top). The ground, where it has angles, covers the sky up to its last
  * angle from the nadir. Colours are interpolated in sRGB, as the file gives them.
  */
-export function gradientTexture(sky, ground) {
+function gradientTexture(sky, ground) {
 	const data = new Uint8Array(GRADIENT_ROWS * GRADIENT_COLUMNS * 4);
 	const groundEnd = ground.angles.length ? ground.angles[ground.angles.length - 1] : -1;
 	for (let row = 0; row < GRADIENT_ROWS; row++) {

@@ -7,7 +7,7 @@ import { colorFromX3D } from '../../color.js';
 import { isMainScene, sortBindables } from '../../scene-graph.js';
 
 /** What EXPONENTIAL fog leaves visible at visibilityRange (X3D: 0; one 8-bit step here). */
-export const EXPONENTIAL_VISIBILITY_AT_RANGE = 1 / 256;
+const EXPONENTIAL_VISIBILITY_AT_RANGE = 1 / 256;
 
 function build(node, context) {
 	const { color, visibilityRange } = node.fields;
@@ -43,7 +43,7 @@ function build(node, context) {
  * FogExp2, exp(−(density·d)²), never does. The density makes it leave
  * EXPONENTIAL_VISIBILITY_AT_RANGE of the colour at the range.
  */
-export function exponentialDensity(visibilityRange) {
+function exponentialDensity(visibilityRange) {
 	return Math.sqrt(-Math.log(EXPONENTIAL_VISIBILITY_AT_RANGE)) / visibilityRange;
 }
 

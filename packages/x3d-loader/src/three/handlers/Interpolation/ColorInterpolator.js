@@ -5,7 +5,7 @@
 import ColorInterpolatorType from '../../../core/nodes/Interpolation/ColorInterpolator.js';
 import { buildNothing, readKeyframes } from './keyframes.js';
 
-export const HSV_STEPS = 16;
+const HSV_STEPS = 16;
 
 function keyframes(node, context) {
 	const frames = readKeyframes(node, context, 3);
@@ -14,7 +14,7 @@ function keyframes(node, context) {
 }
 
 /** Keys and sRGB values with HSV_STEPS − 1 samples added inside each interval of different colours. */
-export function resampleHSV({ keys, values }) {
+function resampleHSV({ keys, values }) {
 	const outKeys = [keys[0]];
 	const outValues = [values[0], values[1], values[2]];
 	for (let i = 1; i < keys.length; i++) {
@@ -37,7 +37,7 @@ export function resampleHSV({ keys, values }) {
 }
 
 /** Hue in [0, 1), saturation, value. */
-export function rgbToHsv([r, g, b]) {
+function rgbToHsv([r, g, b]) {
 	const max = Math.max(r, g, b);
 	const delta = max - Math.min(r, g, b);
 	let h = 0;
@@ -50,7 +50,7 @@ export function rgbToHsv([r, g, b]) {
 	return [h, max > 0 ? delta / max : 0, max];
 }
 
-export function hsvToRgb([h, s, v]) {
+function hsvToRgb([h, s, v]) {
 	const sector = (((h % 1) + 1) % 1) * 6;
 	const i = Math.floor(sector);
 	const f = sector - i;

@@ -41,7 +41,7 @@ export function applyAttenuation(light, node, context) {
 }
 
 /** The three.js decay and intensity factor standing in for X3D's attenuation a b c. */
-export function attenuationToDecay(a, b, c) {
+function attenuationToDecay(a, b, c) {
 	// Subnormal coefficients would make the intensity infinite: 1e-300 is as bright as it gets.
 	if (c > 0) return { decay: 2, scale: 1 / Math.max(c, 1e-300) };
 	if (b > 0) return { decay: 1, scale: 1 / Math.max(b, 1e-300) };

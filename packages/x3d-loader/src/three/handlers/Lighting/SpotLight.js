@@ -30,7 +30,7 @@ function build(node, context) {
 }
 
 /** three.js's penumbra for X3D's beamWidth inside a cone of `angle` (beamWidth ≥ angle: a hard edge). */
-export function spotPenumbra(angle, beamWidth) {
+function spotPenumbra(angle, beamWidth) {
 	return Math.min(1, Math.max(0, (angle - beamWidth) / angle));
 }
 

@@ -7,7 +7,7 @@ import PointSetType from '../../../core/nodes/Rendering/PointSet.js';
 import {
 	requireCoordinates,
 	readNormals,
-	readRawColors,
+	readColors,
 	setFiniteBounds,
 } from '../../geometry/attributes.js';
 
@@ -19,7 +19,7 @@ async function geometry(node, context) {
 	result.setAttribute('position', new BufferAttribute(coords.positions, 3));
 	/** @type {import('../../../../types/index.js').GeometryPart} */
 	const part = { geometry: result, primitive: 'points', matrix: coords.matrix ?? undefined };
-	const colors = readRawColors(node, context);
+	const colors = readColors(node, context, 'srgb');
 	if (colors) {
 		if (colors.count === coords.count) {
 			result.setAttribute('color', new BufferAttribute(colors.colors, colors.components));

@@ -96,7 +96,7 @@ function triangleSetPart(node, context, coords, cornerCoord) {
 }
 
 /** What the triangle makers tell: index problems, and count problems as warnings. */
-export class Report {
+class Report {
 	constructor(context, node) {
 		this.context = context;
 		this.node = node;

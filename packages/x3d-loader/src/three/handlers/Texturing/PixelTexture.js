@@ -6,7 +6,7 @@ import PixelTextureType from '../../../core/nodes/Texturing/PixelTexture.js';
 import { applyTextureProperties } from './properties.js';
 
 /** SFImage pixels to RGBA8 rows, bottom row first (as DataTexture with flipY false expects). */
-export function imageToRGBA({ width, height, components, pixels }) {
+function imageToRGBA({ width, height, components, pixels }) {
 	const rgba = new Uint8Array(width * height * 4);
 	for (let i = 0; i < width * height; i++) {
 		const p = pixels[i] >>> 0;
