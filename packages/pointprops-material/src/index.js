@@ -6,7 +6,7 @@ export {
 	DEPTH_MODES,
 	VERTEX_COLOR_SPACES,
 } from './features.js';
-export { X3D_POINT_PROPERTIES, X3D_MATERIAL, X3D_UNLIT_MATERIAL } from './x3d.js';
+export { X3D_POINT_PROPERTIES, X3D_MATERIAL, X3D_UNLIT_MATERIAL, x3dPointLighting } from './x3d.js';
 export {
 	ClassificationPalette,
 	COLOR_BY,

@@ -32,17 +32,28 @@ export const X3D_UNLIT_MATERIAL = Object.freeze({
 /** X3DOM and the thesis alpha-test textured points at 0.5 instead of sorting them. */
 const SPRITE_ALPHA_TEST = 0.5;
 
-/** Builds constructor parameters for PointPropertiesMaterial.fromX3D (see README.md). */
+/**
+ * Builds constructor parameters for PointPropertiesMaterial.fromX3D (see README.md).
+ * `options.warn(message, field, node)` receives every problem with the values (`node`:
+ * 'pointProperties' or 'material'); without it they go to console.warn.
+ */
 export function x3dMaterialParameters(pointProperties, material, texture, options = {}) {
+	const warnOf = options.warn ?? consoleWarn;
 	const points = fieldsOf(pointProperties);
-	const appearance = materialParameters(material, options, colorIn(options.colorSpace ?? 'linear'));
+	const report = (message, field) => warnOf(message, field, 'pointProperties');
+	const appearance = materialParameters(
+		material,
+		options,
+		colorIn(options.colorSpace ?? 'linear'),
+		(message, field) => warnOf(message, field, 'material'),
+	);
 	const transparent = appearance.opacity < 1 || !!options.vertexAlpha;
 	return {
-		pointSizeScaleFactor: readNumber(points, 'pointSizeScaleFactor', X3D_POINT_PROPERTIES),
-		pointSizeMinValue: readNumber(points, 'pointSizeMinValue', X3D_POINT_PROPERTIES),
-		pointSizeMaxValue: readNumber(points, 'pointSizeMaxValue', X3D_POINT_PROPERTIES),
-		attenuation: readAttenuation(points),
-		colorMode: options.colorMode ?? readColorMode(points),
+		pointSizeScaleFactor: readNumber(points, 'pointSizeScaleFactor', X3D_POINT_PROPERTIES, report),
+		pointSizeMinValue: readNumber(points, 'pointSizeMinValue', X3D_POINT_PROPERTIES, report),
+		pointSizeMaxValue: readNumber(points, 'pointSizeMaxValue', X3D_POINT_PROPERTIES, report),
+		attenuation: readAttenuation(points, report),
+		colorMode: options.colorMode ?? readColorMode(points, report),
 		additiveColorMode: !!options.additiveColorMode,
 		map: texture ?? null,
 		vertexColors: !!options.vertexColors,
@@ -61,38 +72,55 @@ export function x3dMaterialParameters(pointProperties, material, texture, option
 const colorIn = (space) => (rgb) =>
 	space === 'srgb' ? new Color().setRGB(rgb[0], rgb[1], rgb[2], LinearSRGBColorSpace) : srgb(rgb);
 
-function materialParameters(material, options, color) {
+function materialParameters(material, options, color, report) {
+	const { lighting, problem } = x3dPointLighting({
+		lighting: options.lighting,
+		normals: !!options.normals,
+		materialType: material ? String(material.type ?? 'Material') : null,
+	});
+	if (problem) report(problem, 'lighting');
 	if (!material) {
 		// No Material: X3D turns lighting off and draws white (or the Color node's colours).
-		return { lighting: 'unlit', emissive: color([1, 1, 1]), opacity: 1 };
+		return { lighting, emissive: color([1, 1, 1]), opacity: 1 };
 	}
 	const fields = fieldsOf(material);
-	const type = String(material.type ?? 'Material').toLowerCase();
-	if (type === 'unlitmaterial') {
+	if (String(material.type ?? 'Material').toLowerCase() === 'unlitmaterial') {
 		return {
-			lighting: 'unlit',
-			emissive: color(readVector(fields, 'emissiveColor', X3D_UNLIT_MATERIAL)),
-			opacity: 1 - readNumber(fields, 'transparency', X3D_UNLIT_MATERIAL),
+			lighting,
+			emissive: color(readVector(fields, 'emissiveColor', X3D_UNLIT_MATERIAL, report)),
+			opacity: 1 - readNumber(fields, 'transparency', X3D_UNLIT_MATERIAL, report),
 		};
 	}
 	return {
-		lighting: chooseLighting(options),
-		color: color(readVector(fields, 'diffuseColor', X3D_MATERIAL)),
-		emissive: color(readVector(fields, 'emissiveColor', X3D_MATERIAL)),
-		specular: color(readVector(fields, 'specularColor', X3D_MATERIAL)),
-		shininess: readNumber(fields, 'shininess', X3D_MATERIAL),
-		ambientIntensity: readNumber(fields, 'ambientIntensity', X3D_MATERIAL),
-		opacity: 1 - readNumber(fields, 'transparency', X3D_MATERIAL),
+		lighting,
+		color: color(readVector(fields, 'diffuseColor', X3D_MATERIAL, report)),
+		emissive: color(readVector(fields, 'emissiveColor', X3D_MATERIAL, report)),
+		specular: color(readVector(fields, 'specularColor', X3D_MATERIAL, report)),
+		shininess: readNumber(fields, 'shininess', X3D_MATERIAL, report),
+		ambientIntensity: readNumber(fields, 'ambientIntensity', X3D_MATERIAL, report),
+		opacity: 1 - readNumber(fields, 'transparency', X3D_MATERIAL, report),
 	};
 }
 
-// X3D 4: points are lit only with normals; 'sphere' is this project's opt-in.
-function chooseLighting({ lighting, normals }) {
-	if (lighting === 'normals' && !normals) {
-		warn("lighting 'normals' needs a normal per point; drawing the points unlit");
-		return 'unlit';
-	}
-	return lighting ?? (normals ? 'normals' : 'unlit');
+/**
+ * How X3D points are lit: the project's one statement of the rule, applied where the
+ * material is chosen (the loader calls it before fromX3D; fromX3D applies it to what it
+ * is given, which changes nothing already decided). No Material or an UnlitMaterial:
+ * unlit (X3D). Otherwise the asked lighting — 'normals' only where there are normals —
+ * or, by default, lit by the normals where there are some (X3D 4), else unlit;
+ * 'sphere' is this project's opt-in.
+ * @param {{ lighting?: 'unlit' | 'sphere' | 'normals', normals: boolean, materialType: string | null }} facts
+ * @returns {{ lighting: 'unlit' | 'sphere' | 'normals', problem?: string }}
+ */
+export function x3dPointLighting({ lighting, normals, materialType }) {
+	if (materialType === null || materialType.toLowerCase() === 'unlitmaterial')
+		return { lighting: 'unlit' };
+	if (lighting === 'normals' && !normals)
+		return {
+			lighting: 'unlit',
+			problem: "lighting 'normals' needs a normal per point; drawing the points unlit",
+		};
+	return { lighting: lighting ?? (normals ? 'normals' : 'unlit') };
 }
 
 function srgb([r, g, b]) {
@@ -121,21 +149,24 @@ function toNumbers(value) {
 	return [NaN];
 }
 
-function readNumber(fields, name, defaults) {
+function readNumber(fields, name, defaults, report) {
 	const raw = fields.get(name.toLowerCase());
 	if (raw === undefined) return defaults[name];
 	const [value] = toNumbers(raw);
 	if (Number.isFinite(value)) return value;
-	warn(`${name} ${JSON.stringify(raw)} is not a number; using ${defaults[name]}`);
+	report(`${name} ${JSON.stringify(raw)} is not a number; using ${defaults[name]}`, name);
 	return defaults[name];
 }
 
-function readVector(fields, name, defaults) {
+function readVector(fields, name, defaults, report) {
 	const raw = fields.get(name.toLowerCase());
 	if (raw === undefined) return defaults[name];
 	const values = toNumbers(raw);
 	if (values.length === 3 && values.every(Number.isFinite)) return values;
-	warn(`${name} ${JSON.stringify(raw)} is not 3 numbers; using ${defaults[name].join(' ')}`);
+	report(
+		`${name} ${JSON.stringify(raw)} is not 3 numbers; using ${defaults[name].join(' ')}`,
+		name,
+	);
 	return defaults[name];
 }
 
@@ -145,9 +176,9 @@ function readVector(fields, name, defaults) {
  * fills every field with its default hands over attenuation 1 0 0 even for a file
  * that only has the draft name, so a default-valued attenuation gives way to it.
  */
-function readAttenuation(fields) {
+function readAttenuation(fields, report) {
 	const attenuation = fields.has('attenuation')
-		? readVector(fields, 'attenuation', X3D_POINT_PROPERTIES)
+		? readVector(fields, 'attenuation', X3D_POINT_PROPERTIES, report)
 		: X3D_POINT_PROPERTIES.attenuation;
 	const isDefault = attenuation.every((k, i) => k === X3D_POINT_PROPERTIES.attenuation[i]);
 	if (!isDefault || !fields.has('pointsizeattenuation')) return [...attenuation];
@@ -157,18 +188,19 @@ function readAttenuation(fields) {
 	);
 }
 
-function readColorMode(fields) {
+function readColorMode(fields, report) {
 	if (!fields.has('colormode')) return X3D_POINT_PROPERTIES.colorMode;
 	const raw = fields.get('colormode');
 	// SFString may still carry its quotes ('"POINT_COLOR"'); X3D enumerations are upper case.
 	const mode = String(raw).trim().replace(/^"|"$/g, '').toUpperCase();
 	if (COLOR_MODES.includes(mode)) return mode;
-	warn(
+	report(
 		`colorMode ${JSON.stringify(raw)} is not one of ${COLOR_MODES.join(', ')}; using ${X3D_POINT_PROPERTIES.colorMode}`,
+		'colorMode',
 	);
 	return X3D_POINT_PROPERTIES.colorMode;
 }
 
-function warn(message) {
+function consoleWarn(message) {
 	console.warn(`PointPropertiesMaterial.fromX3D: ${message}`);
 }

@@ -157,7 +157,25 @@ export interface FromX3DOptions {
 	depth?: PointDepth;
 	/** Density-following sizes (streaming octrees). */
 	densitySize?: boolean;
+	/**
+	 * Receives every problem with the values (a loader feeds its own warnings with it);
+	 * `node` says whose field it is. Default: console.warn.
+	 */
+	warn?: (message: string, field: string, node: 'pointProperties' | 'material') => void;
 }
+
+/**
+ * How X3D points are lit, the one rule (fromX3D applies it, and a loader where it
+ * chooses the material): unlit without a Material or with an UnlitMaterial; else the
+ * asked lighting ('normals' only with normals: else unlit, with a problem to report),
+ * by default 'normals' where there are normals, 'unlit' otherwise.
+ */
+export declare function x3dPointLighting(facts: {
+	lighting?: PointLighting;
+	normals: boolean;
+	/** The X3D material node's type, null without one. */
+	materialType: string | null;
+}): { lighting: PointLighting; problem?: string };
 
 export interface ClampedToDeviceRangeEvent {
 	type: 'clampedToDeviceRange';

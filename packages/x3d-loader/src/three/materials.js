@@ -272,12 +272,28 @@ function linesMaterial(node, part, appearance, context) {
 	return withTransparency(material, node?.fields?.transparency ?? 0, part, space);
 }
 
+/**
+ * Points: the one place where it is decided how they are lit. Geometry handlers report
+ * facts (`normals`: a normal per point; `lit: false`: the node turns lighting off); the
+ * loader's pointLighting option asks; the material's X3D rule (x3dPointLighting)
+ * decides. Without PointProperties, a texture, the option or density sizes, points are
+ * X3D's plain unlit 1 px points (PointsMaterial).
+ */
 async function pointsMaterial(appearance, materialNode, texture, part, context) {
 	const pointProperties = appearance?.fields.pointProperties ?? null;
-	const lighting = context.options.pointLighting;
-	if (pointProperties || lighting || texture || part.densitySize) {
+	const asked = context.options.pointLighting;
+	if (pointProperties || asked || texture || part.densitySize) {
 		// Loaded only for scenes that need it.
-		const { PointPropertiesMaterial } = await import('@pointprops/pointprops-material');
+		const { PointPropertiesMaterial, x3dPointLighting } =
+			await import('@pointprops/pointprops-material');
+		const normals = Boolean(part.normals);
+		const { lighting, problem } = x3dPointLighting({
+			lighting: part.lit === false ? 'unlit' : asked,
+			normals,
+			materialType: materialNode?.known ? materialNode.type : null,
+		});
+		if (problem) context.warn(pointProperties ?? materialNode, problem);
+		const nodes = { pointProperties, material: materialNode };
 		return PointPropertiesMaterial.fromX3D(
 			fieldValues(pointProperties),
 			fieldValues(materialNode),
@@ -287,9 +303,11 @@ async function pointsMaterial(appearance, materialNode, texture, part, context) 
 				vertexAlpha: Boolean(part.vertexAlpha),
 				vertexColorSpace: part.colorSpace ?? 'linear',
 				colorSpace: spaceOf(materialNode?.type, context),
-				normals: Boolean(part.normals),
-				lighting: part.lit === false ? 'unlit' : lighting,
+				normals,
+				lighting,
 				densitySize: Boolean(part.densitySize),
+				// The material's findings become the load's warnings (positioned; strict throws).
+				warn: (message, field, node) => context.warn(nodes[node], message, { field }),
 			},
 		);
 	}

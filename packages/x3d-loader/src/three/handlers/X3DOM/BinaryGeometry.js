@@ -224,10 +224,11 @@ function buildParts(layout, buffers, node, context) {
 	}
 
 	const groups = groupByPrimitive(ranges);
-	const pointLighting = context.options.pointLighting;
 	const has = (primitive) => groups.some((group) => group.primitive === primitive);
-	// X3DOM never lights POINTS; here they are lit by normals only when pointLighting asks.
-	const litPoints = f.lit && pointLighting === 'normals' && has('points');
+	// X3DOM never lights POINTS: their normals are read only when pointLighting asks for
+	// them (a cost the scene has not asked for otherwise). How points are lit is decided
+	// where their material is chosen (materials.js); this reports the facts.
+	const litPoints = f.lit && context.options.pointLighting === 'normals' && has('points');
 	// Normals only where something is lit by them (lines are unlit).
 	const fileNormals =
 		(f.lit && has('triangles')) || litPoints
@@ -266,7 +267,6 @@ function buildParts(layout, buffers, node, context) {
 			drawn.boundingBox = position.box.clone();
 			drawn.boundingSphere = position.sphere.clone();
 			if (vertexIds) drawn.userData.vertexIds = vertexIds;
-			const lit = litTriangles || (primitive === 'points' && f.lit && pointLighting !== undefined);
 			return {
 				geometry: drawn,
 				primitive,
@@ -275,7 +275,7 @@ function buildParts(layout, buffers, node, context) {
 				colorSpace: 'srgb', // the file's values, uploaded as they are
 				normals: Boolean(drawn.attributes.normal),
 				solid: f.solid,
-				lit: lit ? undefined : false,
+				lit: f.lit && primitive !== 'lines' ? undefined : false, // lines are unlit
 				matrix: position.matrix.clone(),
 			};
 		},
