@@ -4,7 +4,14 @@
 // geometry node.
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { X3DLoader } from '@pointprops/x3d-loader';
-import { PointPropertiesMaterial, x3dPointLighting } from '@pointprops/pointprops-material';
+import { allNodeTypes } from '@pointprops/x3d-loader/core';
+import {
+	PointPropertiesMaterial,
+	X3D_MATERIAL,
+	X3D_POINT_PROPERTIES,
+	X3D_UNLIT_MATERIAL,
+	x3dPointLighting,
+} from '@pointprops/pointprops-material';
 
 let consoleWarn;
 beforeEach(() => {
@@ -99,4 +106,28 @@ describe('point lighting, one rule', () => {
 		expect(await load('')).toBe('unlit');
 		expect(await load('', { pointLighting: 'sphere' })).toBe('sphere');
 	});
+});
+
+// The material stands alone (it knows no loader), so it states X3D's defaults itself;
+// they must be the core's, field by field.
+describe("X3D defaults: the material's and the core's agree", () => {
+	const byName = new Map(allNodeTypes.map((type) => [type.name, type]));
+	const cases = {
+		PointProperties: X3D_POINT_PROPERTIES,
+		Material: X3D_MATERIAL,
+		UnlitMaterial: X3D_UNLIT_MATERIAL,
+	};
+	for (const [name, defaults] of Object.entries(cases)) {
+		it(name, () => {
+			const type = byName.get(name);
+			for (const [field, value] of Object.entries(defaults)) {
+				expect(type.field(field), `${name}.${field} is declared`).toBeDefined();
+				const core = type.defaults[field];
+				expect(
+					Array.isArray(value) ? Array.from(core, (v) => Math.fround(v)) : core,
+					field,
+				).toEqual(Array.isArray(value) ? value.map((v) => Math.fround(v)) : value);
+			}
+		});
+	}
 });
