@@ -41,6 +41,17 @@ describe('the point material’s findings', () => {
 		expect(consoleWarn).not.toHaveBeenCalled();
 	});
 
+	it('a value the core repairs is reported once (by the core, where it is parsed)', async () => {
+		const text =
+			scene(`<Shape><Appearance><Material/><PointProperties pointSizeScaleFactor='abc'/></Appearance>
+<PointSet><Coordinate point='0 0 0'/></PointSet></Shape>`);
+		const result = await new X3DLoader().parse(text, '', 'once.x3d');
+		expect(pointsOf(result)[0].material.pointSizeScaleFactor).toBe(1);
+		expect(result.warnings).toHaveLength(1);
+		expect(String(result.warnings[0])).toMatch(/PointProperties.*pointSizeScaleFactor/);
+		expect(consoleWarn).not.toHaveBeenCalled();
+	});
+
 	it('are errors with strict: true', async () => {
 		const text =
 			scene(`<Shape><Appearance><Material/><PointProperties colorMode='FOO'/></Appearance>

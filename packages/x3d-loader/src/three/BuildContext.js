@@ -34,7 +34,7 @@ export class BuildContext {
 		/** @type {Map<import('../core/node.js').X3DNode, import('three').Object3D[]>} */
 		this.instances = new Map();
 		this.unsupported = new Set();
-		/** @type {string[] | undefined} the Inline files open above this scene, outermost first (set by Inline) */
+		/** @type {{ url: string, content: string }[] | undefined} the files open above this scene, the root first (set by the loader and Inline) */
 		this.inlineChain = undefined;
 	}
 

@@ -154,6 +154,7 @@ async function loadInline(node, url, context, chain) {
 		return { failure: 'unreadable' };
 	}
 	const root = new Group();
+	/** @type {((value: { root: import('three').Object3D }) => void) | undefined} */
 	let done;
 	if (!twin) built.set(key, { url, pending: new Promise((resolve) => (done = resolve)) });
 	try {

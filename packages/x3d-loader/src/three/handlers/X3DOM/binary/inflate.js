@@ -26,7 +26,7 @@ export async function gunzip(buffer, { maxBytes = Infinity, maxRatio = Infinity 
 	if (typeof DecompressionStream === 'undefined')
 		throw new Error('this runtime has no DecompressionStream to inflate gzip');
 	const limit = Math.min(maxBytes, Math.max(buffer.byteLength * maxRatio, 1 << 20));
-	const reader = new Blob([buffer])
+	const reader = new Blob([/** @type {BlobPart} */ (buffer)])
 		.stream()
 		.pipeThrough(new DecompressionStream('gzip'))
 		.getReader();
