@@ -3,7 +3,7 @@
 // and one file per extra attribute.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { gather } from './gather.js';
+import { scatter } from './gather.js';
 
 /** How 16-bit colour fields map to sRGB bytes, decided once over the whole input (see README). */
 export const COLOR_RULES = {
@@ -43,11 +43,11 @@ export function fileNameOf(name) {
  * @param {object} job  { outDir, origin, colorRule, schema, specs }
  * @param {string} name
  * @param {import('./columns.js').Columns} columns
- * @param {Uint32Array} order  the node's points in level order
- * @param {number[]} levelCounts
+ * @param {{ source: Uint32Array, target: Uint32Array, levelCounts: number[] }} order
+ *   the node's points, read in the order of `source`, each written to its place `target` (levelOrder)
  */
-export function writeNode(job, name, columns, order, levelCounts) {
-	const n = order.length;
+export function writeNode(job, name, columns, { source, target, levelCounts }) {
+	const n = source.length;
 	const position = columns.arrays.position;
 	const min = [Infinity, Infinity, Infinity];
 	const max = [-Infinity, -Infinity, -Infinity];
@@ -57,8 +57,8 @@ export function writeNode(job, name, columns, order, levelCounts) {
 		let lo = Infinity;
 		let hi = -Infinity;
 		for (let j = 0; j < n; j++) {
-			const p = position[order[j] * 3 + k] - o;
-			local[j * 3 + k] = p;
+			const p = position[source[j] * 3 + k] - o;
+			local[target[j] * 3 + k] = p;
 			if (p < lo) lo = p;
 			if (p > hi) hi = p;
 		}
@@ -94,10 +94,11 @@ export function writeNode(job, name, columns, order, levelCounts) {
 		const from = columns.arrays.color;
 		const rgb = new Uint8Array(n * 3);
 		for (let j = 0; j < n; j++) {
-			const i = order[j] * 3;
-			rgb[j * 3] = table[from[i]];
-			rgb[j * 3 + 1] = table[from[i + 1]];
-			rgb[j * 3 + 2] = table[from[i + 2]];
+			const i = source[j] * 3;
+			const o = target[j] * 3;
+			rgb[o] = table[from[i]];
+			rgb[o + 1] = table[from[i + 1]];
+			rgb[o + 2] = table[from[i + 2]];
 		}
 		writeFileSync(`${base}.rgb.bin`, rgb);
 		files.rgb = `n/${name}.rgb.bin`;
@@ -106,9 +107,10 @@ export function writeNode(job, name, columns, order, levelCounts) {
 		const from = columns.arrays.normal;
 		const out = new Int8Array(n * 3);
 		for (let j = 0; j < n; j++) {
-			const i = order[j] * 3;
+			const i = source[j] * 3;
+			const o = target[j] * 3;
 			const length = Math.hypot(from[i], from[i + 1], from[i + 2]) || 1;
-			for (let k = 0; k < 3; k++) out[j * 3 + k] = Math.round((from[i + k] / length) * 127);
+			for (let k = 0; k < 3; k++) out[o + k] = Math.round((from[i + k] / length) * 127);
 		}
 		writeFileSync(`${base}.nrm.bin`, out);
 		files.nrm = `n/${name}.nrm.bin`;
@@ -119,7 +121,7 @@ export function writeNode(job, name, columns, order, levelCounts) {
 		const from = columns.arrays[spec.key];
 		const c = spec.components;
 		const out = new spec.ArrayType(n * c);
-		gather(from, out, order, c);
+		scatter(from, out, source, target, c);
 		writeFileSync(`${base}.${job.attributeFiles[attribute]}.bin`, out);
 	}
 	return { name, count: n, levelCounts, min, max, error, files };

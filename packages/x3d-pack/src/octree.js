@@ -242,13 +242,18 @@ function digits(prefix, length) {
  * coarser sub-level), for k = 0 … levels − 1. Points left after the last
  * sub-level (closer together than its cells) join the last; sub-levels
  * after the last that holds a point are left out.
+ *
+ * The result is a permutation in two halves, so that a writer reads the
+ * columns in the order of `source` (ascending when `indices` is: memory in
+ * order) and writes each point to its place `target` in the node's file.
  * @param {Float64Array} position
  * @param {Uint32Array} indices  the node's points
  * @param {{ min: number[], size: number }} box
  * @param {number} levels  ≤ KEY_BITS
  * @param {Float64Array} [sortedKeys]  the points' keys of `levels` bits per axis over the box, when
  *   `indices` are sorted by them already (cells are then compared on these)
- * @returns {{ order: Uint32Array, levelCounts: number[] }}  point indices in level order; cumulative counts
+ * @returns {{ source: Uint32Array, target: Uint32Array, levelCounts: number[] }}
+ *   point `source[j]` goes to place `target[j]` of the level order; cumulative counts per sub-level
  */
 export function levelOrder(position, indices, box, levels, sortedKeys) {
 	const m = indices.length;
@@ -263,12 +268,21 @@ export function levelOrder(position, indices, box, levels, sortedKeys) {
 		sorted = indices.slice();
 		radixSort(keys, sorted);
 	}
+	// The node's points relative to its box, gathered once: every sub-level then reads them in order.
+	const local = new Float64Array(m * 3);
+	const [x0, y0, z0] = box.min;
+	for (let j = 0; j < m; j++) {
+		const i = sorted[j] * 3;
+		local[j * 3] = position[i] - x0;
+		local[j * 3 + 1] = position[i + 1] - y0;
+		local[j * 3 + 2] = position[i + 2] - z0;
+	}
 	const level = new Uint8Array(m).fill(255);
 	let left = m;
 	for (let k = 0; k < levels && left > 0; k++) {
 		const bits = k + 1;
 		const scale = 2 ** -(3 * (levels - bits));
-		const cells = 2 ** bits;
+		const f = 2 ** bits / box.size;
 		for (let start = 0; start < m;) {
 			const cell = Math.floor(keys[start] * scale);
 			let end = start;
@@ -276,9 +290,16 @@ export function levelOrder(position, indices, box, levels, sortedKeys) {
 			let best = -1;
 			let bestDistance = Infinity;
 			for (; end < m && Math.floor(keys[end] * scale) === cell; end++) {
-				if (level[end] < k) covered = true;
-				else if (!covered && level[end] === 255) {
-					const distance = cellDistance(position, sorted[end], box.min, box.size, cells);
+				const l = level[end];
+				if (l < k) covered = true;
+				else if (!covered && l === 255) {
+					const u = local[end * 3] * f;
+					const v = local[end * 3 + 1] * f;
+					const w = local[end * 3 + 2] * f;
+					const a = u - Math.floor(u) - 0.5;
+					const b = v - Math.floor(v) - 0.5;
+					const c = w - Math.floor(w) - 0.5;
+					const distance = a * a + b * b + c * c;
 					if (distance < bestDistance) {
 						bestDistance = distance;
 						best = end;
@@ -307,8 +328,9 @@ export function levelOrder(position, indices, box, levels, sortedKeys) {
 		sum += counts[k];
 		levelCounts.push(sum);
 	}
-	const order = new Uint32Array(m);
-	for (let j = 0; j < m; j++) order[starts[level[j]]++] = sorted[j];
+	// slot[p]: the point (index into `sorted`) at place p.
+	const slot = new Uint32Array(m);
+	for (let j = 0; j < m; j++) slot[starts[level[j]]++] = j;
 	// Within a sub-level, a fixed shuffle: a prefix that ends inside it is spread over the
 	// whole node (in Morton order it would be one corner of it).
 	let seed = 0x9e3779b9;
@@ -316,9 +338,11 @@ export function levelOrder(position, indices, box, levels, sortedKeys) {
 		for (let j = levelCounts[k] - 1; j > from; j--) {
 			seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0;
 			const r = from + (seed % (j - from + 1));
-			const t = order[j];
-			order[j] = order[r];
-			order[r] = t;
+			const t = slot[j];
+			slot[j] = slot[r];
+			slot[r] = t;
 		}
-	return { order, levelCounts };
+	const target = new Uint32Array(m);
+	for (let p = 0; p < m; p++) target[slot[p]] = p;
+	return { source: sorted, target, levelCounts };
 }

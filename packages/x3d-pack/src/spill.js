@@ -2,7 +2,7 @@
 // (a block: count (u32), 4 zero bytes, then each column's values, padded to 8
 // bytes). Writers buffer up to a byte budget and append; readers read a
 // bucket's blocks straight into the target typed arrays.
-import { appendFileSync, closeSync, openSync, readSync, fstatSync } from 'node:fs';
+import { closeSync, openSync, readSync, fstatSync, writeSync } from 'node:fs';
 import { join } from 'node:path';
 import { allocateColumns } from './columns.js';
 import { gather } from './gather.js';
@@ -26,6 +26,8 @@ export class SpillWriter {
 		this.pendingBytes = 0;
 		/** @type {Map<string, number>} points written per bucket since the last take() */
 		this.counts = new Map();
+		/** @type {Map<string, number>} open file descriptors, one per bucket (opening per flush costs more than writing) */
+		this.fds = new Map();
 	}
 
 	fileOf(bucket) {
@@ -38,14 +40,16 @@ export class SpillWriter {
 		if (count === 0) return;
 		let size = 8;
 		for (const s of this.specs) size += pad8(count * s.components * s.ArrayType.BYTES_PER_ELEMENT);
-		const block = Buffer.alloc(size);
+		const block = Buffer.allocUnsafe(size);
 		block.writeUInt32LE(count, 0);
+		block.writeUInt32LE(0, 4);
 		let at = 8;
 		for (const s of this.specs) {
 			const c = s.components;
 			const bytes = count * c * s.ArrayType.BYTES_PER_ELEMENT;
 			const out = new s.ArrayType(block.buffer, block.byteOffset + at, count * c);
 			gather(columns.arrays[s.key], out, indices, c);
+			block.fill(0, at + bytes, at + pad8(bytes));
 			at += pad8(bytes);
 		}
 		if (!this.pending.has(bucket)) this.pending.set(bucket, []);
@@ -56,10 +60,24 @@ export class SpillWriter {
 	}
 
 	flush() {
-		for (const [bucket, blocks] of this.pending)
-			appendFileSync(this.fileOf(bucket), Buffer.concat(blocks));
+		for (const [bucket, blocks] of this.pending) {
+			let fd = this.fds.get(bucket);
+			if (fd === undefined) this.fds.set(bucket, (fd = openSync(this.fileOf(bucket), 'a')));
+			for (const block of blocks)
+				for (let at = 0; at < block.length;) at += writeSync(fd, block, at, block.length - at);
+		}
 		this.pending.clear();
 		this.pendingBytes = 0;
+	}
+
+	/** Writes what is pending and closes the files. */
+	end() {
+		try {
+			this.flush();
+		} finally {
+			for (const fd of this.fds.values()) closeSync(fd);
+			this.fds.clear();
+		}
 	}
 
 	/** Points per bucket appended since the last call, with their files. */

@@ -24,6 +24,7 @@ let decodeWriter = null;
 
 const handlers = {
 	init(message) {
+		decodeWriter?.end();
 		job = { ...message, specs: columnSpecs(message.schema) };
 		decodeWriter = new SpillWriter(job.spillDir, `w${index}`, job.specs, job.spillBudget);
 		return {};
@@ -44,16 +45,19 @@ const handlers = {
 	},
 
 	flush() {
-		decodeWriter.flush();
+		decodeWriter.end();
 		return {};
 	},
 
 	split({ bucket, files, levels, cube, tag }) {
 		const writer = new SpillWriter(job.spillDir, tag, job.specs, job.spillBudget);
-		forEachBlock(files, job.specs, (columns) =>
-			bucketize(columns, { cube, depth: bucket.length - 1 + levels, within: bucket }, writer),
-		);
-		writer.flush();
+		try {
+			forEachBlock(files, job.specs, (columns) =>
+				bucketize(columns, { cube, depth: bucket.length - 1 + levels, within: bucket }, writer),
+			);
+		} finally {
+			writer.end();
+		}
 		return { buckets: writer.take() };
 	},
 
@@ -80,18 +84,12 @@ const handlers = {
 				const levels = leaf ? below : GRID_BITS;
 				nodeKeys(keys, below, levels);
 				const box = nodeBox(cube, name);
-				const { order, levelCounts } = levelOrder(
-					columns.arrays.position,
-					indices,
-					box,
-					levels,
-					keys,
-				);
-				nodes.push(writeNode(job, name, columns, order, levelCounts));
+				const order = levelOrder(columns.arrays.position, indices, box, levels, keys);
+				nodes.push(writeNode(job, name, columns, order));
 			},
 			columns.keys,
 		);
-		writer.flush();
+		writer.end();
 		for (const [name, { count: n, file }] of Object.entries(writer.take()))
 			ancestors[name] = { count: n, file };
 		return { nodes, ancestors };
@@ -101,13 +99,8 @@ const handlers = {
 		const columns = readSpill(files, job.specs, count);
 		const all = new Uint32Array(count);
 		for (let i = 0; i < count; i++) all[i] = i;
-		const { order, levelCounts } = levelOrder(
-			columns.arrays.position,
-			all,
-			nodeBox(cube, name),
-			levels,
-		);
-		return { nodes: [writeNode(job, name, columns, order, levelCounts)] };
+		const order = levelOrder(columns.arrays.position, all, nodeBox(cube, name), levels);
+		return { nodes: [writeNode(job, name, columns, order)] };
 	},
 };
 
