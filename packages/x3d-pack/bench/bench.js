@@ -174,6 +174,12 @@ function bigInput(points) {
 	return file;
 }
 
+/** CPU seconds of the whole process (every thread) since `from` (process.cpuUsage()). */
+const cpuSeconds = (from) => {
+	const { user, system } = process.cpuUsage(from);
+	return (user + system) / 1e6;
+};
+
 async function decodeOnly(file) {
 	const info = await openInput(file);
 	const pool = new WorkerPool(workers);
@@ -188,8 +194,12 @@ async function decodeOnly(file) {
 			origin: [0, 0, 0],
 		});
 		const started = performance.now();
+		const cpu = process.cpuUsage();
 		await Promise.all(info.chunks.map((chunk) => pool.run('decodeOnly', { chunk })));
-		return info.pointCount / ((performance.now() - started) / 1000);
+		return {
+			rate: info.pointCount / ((performance.now() - started) / 1000),
+			cpu: cpuSeconds(cpu) / info.pointCount,
+		};
 	} finally {
 		await pool.close();
 	}
@@ -202,13 +212,23 @@ async function throughput(points) {
 	const out = mkdtempSync(join(tmpdir(), 'x3d-pack-throughput-'));
 	try {
 		const started = performance.now();
+		const cpu = process.cpuUsage();
 		const report = await pack(file, { output: join(out, 'o'), workers });
 		const endToEnd = points / ((performance.now() - started) / 1000);
-		console.log(`   decode only (laz-perf, raw records):  ${m(decode)} points/s`);
+		const endToEndCpu = cpuSeconds(cpu) / points;
+		const us = (s) => `${(s * 1e6).toFixed(2)} µs`;
 		console.log(
-			`   LAZ → X3D, end to end:                ${m(endToEnd)} points/s  (decode + spill ${report.seconds.decode.toFixed(1)} s, build ${report.seconds.build.toFixed(1)} s, ${report.nodes} nodes)`,
+			`   decode only (laz-perf, to columns):   ${m(decode.rate)} points/s, CPU ${us(decode.cpu)} per point`,
 		);
-		console.log(`   ratio: ${(endToEnd / decode).toFixed(2)} × (target ≥ 0.7)\n`);
+		console.log(
+			`   LAZ → X3D, end to end:                ${m(endToEnd)} points/s, CPU ${us(endToEndCpu)} per point  (decode + spill ${report.seconds.decode.toFixed(1)} s, build ${report.seconds.build.toFixed(1)} s, ${report.nodes} nodes)`,
+		);
+		console.log(
+			`   ratio: ${(endToEnd / decode.rate).toFixed(2)} × by wall time, ${(decode.cpu / endToEndCpu).toFixed(2)} × by CPU time (target ≥ 0.7;`,
+		);
+		console.log(
+			'   on shared cores the CPU ratio is the steadier one: it is what the wall ratio would be on idle cores if every core is busy)\n',
+		);
 	} finally {
 		rmSync(out, { recursive: true, force: true });
 	}

@@ -38,6 +38,50 @@ export function fileNameOf(name) {
 	return name.replace(/[^A-Za-z0-9_-]/g, '_');
 }
 
+/** local[target[j]·3 + k] = position[source[j]·3 + k] − origin; returns [min, max] of those. */
+function relativeAxis(position, source, target, k, origin, local) {
+	let lo = Infinity;
+	let hi = -Infinity;
+	for (let j = 0; j < source.length; j++) {
+		const p = position[source[j] * 3 + k] - origin;
+		local[target[j] * 3 + k] = p;
+		if (p < lo) lo = p;
+		if (p > hi) hi = p;
+	}
+	return [lo, hi];
+}
+
+/** Axis k of `local` quantised over [center − size/2, center + size/2] into `coords`; returns the largest error. */
+function quantizeAxis(local, k, center, size, coords) {
+	const n = local.length / 3;
+	let error = 0;
+	if (!(size > 0)) {
+		for (let j = 0; j < n; j++) error = Math.max(error, Math.abs(local[j * 3 + k] - center));
+		return error;
+	}
+	const f = 32767 / size;
+	const g = size / 32767;
+	for (let j = 0; j < n; j++) {
+		const p = local[j * 3 + k];
+		const v = Math.round((p - center) * f);
+		coords[j * 3 + k] = v;
+		const e = Math.abs(center + v * g - p);
+		if (e > error) error = e;
+	}
+	return error;
+}
+
+/** rgb[target[j]] = table[color[source[j]]], per channel. */
+function mapColors(from, rgb, source, target, table) {
+	for (let j = 0; j < source.length; j++) {
+		const i = source[j] * 3;
+		const o = target[j] * 3;
+		rgb[o] = table[from[i]];
+		rgb[o + 1] = table[from[i + 1]];
+		rgb[o + 2] = table[from[i + 2]];
+	}
+}
+
 /**
  * Writes the node's files under `dir/n/` and returns its summary.
  * @param {object} job  { outDir, origin, colorRule, schema, specs }
@@ -48,44 +92,19 @@ export function fileNameOf(name) {
  */
 export function writeNode(job, name, columns, { source, target, levelCounts }) {
 	const n = source.length;
-	const position = columns.arrays.position;
-	const min = [Infinity, Infinity, Infinity];
-	const max = [-Infinity, -Infinity, -Infinity];
+	// Each loop in a function of its own: V8 compiles small functions' loops far better.
 	const local = new Float64Array(n * 3);
+	const min = [0, 0, 0];
+	const max = [0, 0, 0];
 	for (let k = 0; k < 3; k++) {
-		const o = job.origin[k];
-		let lo = Infinity;
-		let hi = -Infinity;
-		for (let j = 0; j < n; j++) {
-			const p = position[source[j] * 3 + k] - o;
-			local[target[j] * 3 + k] = p;
-			if (p < lo) lo = p;
-			if (p > hi) hi = p;
-		}
-		min[k] = lo;
-		max[k] = hi;
+		const range = relativeAxis(columns.arrays.position, source, target, k, job.origin[k], local);
+		min[k] = range[0];
+		max[k] = range[1];
 	}
-	const center = min.map((m, k) => (m + max[k]) / 2);
-	const size = min.map((m, k) => max[k] - m);
 	const coords = new Int16Array(n * 3);
 	let error = 0;
-	for (let k = 0; k < 3; k++) {
-		const s = size[k];
-		const c = center[k];
-		if (!(s > 0)) {
-			for (let j = 0; j < n; j++) error = Math.max(error, Math.abs(local[j * 3 + k] - c));
-			continue;
-		}
-		const f = 32767 / s;
-		const g = s / 32767;
-		for (let j = 0; j < n; j++) {
-			const p = local[j * 3 + k];
-			const v = Math.round((p - c) * f);
-			coords[j * 3 + k] = v;
-			const e = Math.abs(c + v * g - p);
-			if (e > error) error = e;
-		}
-	}
+	for (let k = 0; k < 3; k++)
+		error = Math.max(error, quantizeAxis(local, k, (min[k] + max[k]) / 2, max[k] - min[k], coords));
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };
@@ -93,13 +112,7 @@ export function writeNode(job, name, columns, { source, target, levelCounts }) {
 		const table = colorTable(job.colorRule);
 		const from = columns.arrays.color;
 		const rgb = new Uint8Array(n * 3);
-		for (let j = 0; j < n; j++) {
-			const i = source[j] * 3;
-			const o = target[j] * 3;
-			rgb[o] = table[from[i]];
-			rgb[o + 1] = table[from[i + 1]];
-			rgb[o + 2] = table[from[i + 2]];
-		}
+		mapColors(from, rgb, source, target, table);
 		writeFileSync(`${base}.rgb.bin`, rgb);
 		files.rgb = `n/${name}.rgb.bin`;
 	}

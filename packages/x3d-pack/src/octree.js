@@ -92,12 +92,27 @@ export function radixSort(keys, values) {
 	}
 }
 
-/** Squared distance of point i from the centre of its cell on a grid of `cells` per axis over [min, min + size). */
-function cellDistance(position, i, min, size, cells) {
-	const f = cells / size;
-	const u = (position[i * 3] - min[0]) * f;
-	const v = (position[i * 3 + 1] - min[1]) * f;
-	const w = (position[i * 3 + 2] - min[2]) * f;
+/** Positions of the points `indices`, relative to `min`, in that order. */
+function relativePositions(position, indices, min) {
+	const m = indices.length;
+	const local = new Float64Array(m * 3);
+	const x0 = min[0];
+	const y0 = min[1];
+	const z0 = min[2];
+	for (let j = 0; j < m; j++) {
+		const i = indices[j] * 3;
+		local[j * 3] = position[i] - x0;
+		local[j * 3 + 1] = position[i + 1] - y0;
+		local[j * 3 + 2] = position[i + 2] - z0;
+	}
+	return local;
+}
+
+/** Squared distance of point j of `local` (coordinates relative to the box) from the centre of its cell, f = cells per axis / box size (in cell units). */
+function localDistance(local, j, f) {
+	const u = local[j * 3] * f;
+	const v = local[j * 3 + 1] * f;
+	const w = local[j * 3 + 2] * f;
 	const a = u - Math.floor(u) - 0.5;
 	const b = v - Math.floor(v) - 0.5;
 	const c = w - Math.floor(w) - 0.5;
@@ -155,71 +170,108 @@ export function sampleBucket(
 	let n = count;
 	const taken = new Uint8Array(count);
 	const selected = new Uint32Array(count);
+	const cells = { alive, keys: aliveKeys, position, min: box.min, size: box.size, selected };
 	for (let d = 0; n > 0; d++) {
 		const bits = GRID_BITS + d - P; // bits per axis of this depth's cells, relative to the bucket
 		const last = d >= maxDepth || bits >= KEY_BITS;
 		const scale = 2 ** -(3 * (KEY_BITS - bits));
-		const cells = 2 ** bits;
-		// One point per occupied cell of [start, end) into selected[m…]; returns the new m.
-		const sample = (start, end, m) => {
-			while (start < end) {
-				const cell = Math.floor(aliveKeys[start] * scale);
-				let best = start;
-				let bestDistance = cellDistance(position, alive[start], box.min, box.size, cells);
-				let j = start + 1;
-				for (; j < end && Math.floor(aliveKeys[j] * scale) === cell; j++) {
-					const distance = cellDistance(position, alive[j], box.min, box.size, cells);
-					if (distance < bestDistance) {
-						bestDistance = distance;
-						best = j;
-					}
-				}
-				selected[m++] = best;
-				start = j;
-			}
-			return m;
-		};
-		const indicesOf = (from, to) => {
-			const indices = new Uint32Array(to - from);
-			for (let j = from; j < to; j++) indices[j - from] = alive[selected[j]];
-			return indices;
-		};
-		const keysOf = (from, to) => {
-			const out = new Float64Array(to - from);
-			for (let j = from; j < to; j++) out[j - from] = aliveKeys[selected[j]];
-			return out;
-		};
+		const f = 2 ** bits / box.size;
 		let m = 0;
 		if (d < P) {
-			m = sample(0, n, 0);
-			emit(d, bucket.slice(0, d + 1), indicesOf(0, m), false);
+			m = sampleCells(cells, scale, f, 0, n, 0);
+			emit(d, bucket.slice(0, d + 1), indicesOf(alive, selected, 0, m), false);
 		} else {
 			const nodeScale = 2 ** -(3 * (KEY_BITS - (d - P)));
 			for (let start = 0; start < n;) {
-				const prefix = Math.floor(aliveKeys[start] * nodeScale);
-				let end = start + 1;
-				while (end < n && Math.floor(aliveKeys[end] * nodeScale) === prefix) end++;
+				const end = rangeEnd(aliveKeys, nodeScale, start, n);
 				const from = m;
 				const leaf = last || end - start <= leafPoints;
 				if (leaf) for (let j = start; j < end; j++) selected[m++] = j;
-				else m = sample(start, end, m);
-				emit(d, bucket + digits(prefix, d - P), indicesOf(from, m), leaf, keysOf(from, m));
+				else m = sampleCells(cells, scale, f, start, end, m);
+				const prefix = Math.floor(aliveKeys[start] * nodeScale);
+				emit(
+					d,
+					bucket + digits(prefix, d - P),
+					indicesOf(alive, selected, from, m),
+					leaf,
+					keysOf(aliveKeys, selected, from, m),
+				);
 				start = end;
 			}
 		}
-		for (let j = 0; j < m; j++) taken[selected[j]] = 1;
-		let kept = 0;
-		for (let j = 0; j < n; j++) {
-			if (taken[j]) {
-				taken[j] = 0;
-				continue;
-			}
-			alive[kept] = alive[j];
-			aliveKeys[kept] = aliveKeys[j];
-			kept++;
-		}
-		n = kept;
+		n = removeSelected(alive, aliveKeys, n, selected, m, taken);
 	}
+}
+
+// sampleBucket's loops, each in a function of its own (V8 compiles small functions' loops far better).
+
+/** The end of the run of keys from `start` that share key · scale's integer part. */
+function rangeEnd(keys, scale, start, n) {
+	const prefix = Math.floor(keys[start] * scale);
+	let end = start + 1;
+	while (end < n && Math.floor(keys[end] * scale) === prefix) end++;
+	return end;
+}
+
+/**
+ * One point per occupied cell (key · scale's integer part) of the alive points [start, end): the one
+ * nearest the cell's centre (f = cells per axis / box size), into selected[m…]; returns the new m.
+ */
+function sampleCells({ alive, keys, position, min, selected }, scale, f, start, end, m) {
+	const x0 = min[0];
+	const y0 = min[1];
+	const z0 = min[2];
+	while (start < end) {
+		const cell = Math.floor(keys[start] * scale);
+		let best = start;
+		let bestDistance = Infinity;
+		let j = start;
+		for (; j < end && Math.floor(keys[j] * scale) === cell; j++) {
+			const i = alive[j] * 3;
+			const u = (position[i] - x0) * f;
+			const v = (position[i + 1] - y0) * f;
+			const w = (position[i + 2] - z0) * f;
+			const a = u - Math.floor(u) - 0.5;
+			const b = v - Math.floor(v) - 0.5;
+			const c = w - Math.floor(w) - 0.5;
+			const distance = a * a + b * b + c * c;
+			if (distance < bestDistance) {
+				bestDistance = distance;
+				best = j;
+			}
+		}
+		selected[m++] = best;
+		start = j;
+	}
+	return m;
+}
+
+function indicesOf(alive, selected, from, to) {
+	const indices = new Uint32Array(to - from);
+	for (let j = from; j < to; j++) indices[j - from] = alive[selected[j]];
+	return indices;
+}
+
+function keysOf(keys, selected, from, to) {
+	const out = new Float64Array(to - from);
+	for (let j = from; j < to; j++) out[j - from] = keys[selected[j]];
+	return out;
+}
+
+/** Removes the points selected[0…m) from the alive ones (kept in order); returns how many are left. */
+function removeSelected(alive, keys, n, selected, m, taken) {
+	for (let j = 0; j < m; j++) taken[selected[j]] = 1;
+	let kept = 0;
+	for (let j = 0; j < n; j++) {
+		if (taken[j]) {
+			taken[j] = 0;
+			continue;
+		}
+		alive[kept] = alive[j];
+		keys[kept] = keys[j];
+		kept++;
+	}
+	return kept;
 }
 
 /** The Morton keys of a bucket's points over the bucket's box (sampleBucket's keys). */
@@ -269,14 +321,7 @@ export function levelOrder(position, indices, box, levels, sortedKeys) {
 		radixSort(keys, sorted);
 	}
 	// The node's points relative to its box, gathered once: every sub-level then reads them in order.
-	const local = new Float64Array(m * 3);
-	const [x0, y0, z0] = box.min;
-	for (let j = 0; j < m; j++) {
-		const i = sorted[j] * 3;
-		local[j * 3] = position[i] - x0;
-		local[j * 3 + 1] = position[i + 1] - y0;
-		local[j * 3 + 2] = position[i + 2] - z0;
-	}
+	const local = relativePositions(position, sorted, box.min);
 	const level = new Uint8Array(m).fill(255);
 	let left = m;
 	for (let k = 0; k < levels && left > 0; k++) {
@@ -293,13 +338,7 @@ export function levelOrder(position, indices, box, levels, sortedKeys) {
 				const l = level[end];
 				if (l < k) covered = true;
 				else if (!covered && l === 255) {
-					const u = local[end * 3] * f;
-					const v = local[end * 3 + 1] * f;
-					const w = local[end * 3 + 2] * f;
-					const a = u - Math.floor(u) - 0.5;
-					const b = v - Math.floor(v) - 0.5;
-					const c = w - Math.floor(w) - 0.5;
-					const distance = a * a + b * b + c * c;
+					const distance = localDistance(local, end, f);
 					if (distance < bestDistance) {
 						bestDistance = distance;
 						best = end;
