@@ -180,6 +180,30 @@ describe('x3d-pack: LAS and LAZ round trips against laspy', { timeout: 60_000 },
 		checkLevelOrder(seen);
 	});
 
+	it('a cluster denser than a bucket at depth 7: split on, one level at a time, never loaded whole', async () => {
+		// 6,000 points spread over a 1000-unit cube, 24,000 in a cube of 0.5 units (inside one depth-7 bucket).
+		let seed = 12345;
+		const random = () => (seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 2 ** 32;
+		const count = 30_000;
+		const positions = new Float64Array(count * 3);
+		for (let i = 0; i < count; i++)
+			for (let k = 0; k < 3; k++)
+				positions[i * 3 + k] = i < 6000 ? random() * 1000 : 500.3 + random() * 0.5;
+		const maxBucketPoints = 4000;
+		const { out, report, loaded, points } = await packAndLoad(
+			{ positions },
+			{ bucketPoints: 1000, maxBucketPoints, leafPoints: 300 },
+		);
+		outputs.push(out);
+		expect(report.largestBucket).toBeLessThanOrEqual(maxBucketPoints);
+		expect(report.depth).toBeGreaterThan(8);
+		expect(points.count).toBe(count);
+		const { unmatched, first, match } = matchPoints({ count, positions, attributes: {} }, points);
+		expect(first).toBe(null);
+		expect(unmatched).toBe(0);
+		checkLevelOrder({ loaded, points, match, positions });
+	});
+
 	it('append-bug (LAZ 1.4, format 8, byte·256 colours, NIR, two Extra Bytes VLRs)', async () => {
 		const seen = await roundTrip(join(fixtures, 'append-bug.laz'), { leafPoints: 2000 });
 		expect(seen.report.attributes.map((a) => a.name)).toEqual(

@@ -171,7 +171,9 @@ export function sampleBucket(
 	const taken = new Uint8Array(count);
 	const selected = new Uint32Array(count);
 	const cells = { alive, keys: aliveKeys, position, min: box.min, size: box.size, selected };
-	for (let d = 0; n > 0; d++) {
+	// A bucket deeper than GRID_BITS lies inside one cell of the ancestors above depth P − GRID_BITS:
+	// their points were taken out when the bucket was split off (worker.js, split).
+	for (let d = Math.max(0, P - GRID_BITS); n > 0; d++) {
 		const bits = GRID_BITS + d - P; // bits per axis of this depth's cells, relative to the bucket
 		const last = d >= maxDepth || bits >= KEY_BITS;
 		const scale = 2 ** -(3 * (KEY_BITS - bits));

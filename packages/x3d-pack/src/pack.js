@@ -31,7 +31,6 @@ import { colorRuleOf, fileNameOf } from './node-files.js';
 import { GRID, GRID_BITS, KEY_BITS } from './octree.js';
 import { htmlPage, sceneFiles } from './x3d.js';
 
-const MAX_BUCKET_DEPTH = 7; // buckets deeper than this would cut their ancestors' cells (see octree.js)
 const SINGLE_LIMIT = 40_000_000;
 
 /**
@@ -164,6 +163,7 @@ export async function pack(input, options = {}) {
 		const ancestors = new Map();
 		let built = 0;
 		let tag = 0;
+		let largestBucket = 0; // points, of the largest bucket a worker loaded
 		bar?.start('build', total);
 		const buildStarted = performance.now();
 		const removeFiles = (files) => files.forEach((f) => rmSync(f, { force: true }));
@@ -179,15 +179,22 @@ export async function pack(input, options = {}) {
 			nodes.push(...r.nodes);
 			removeFiles(bucket.files);
 			built = total;
+			largestBucket = total;
 		} else {
 			const handle = async (bucket) => {
 				abort();
 				const depth = bucket.name.length - 1;
-				if (bucket.count > o.maxBucketPoints && depth < MAX_BUCKET_DEPTH) {
-					const levels = Math.min(
-						MAX_BUCKET_DEPTH - depth,
-						Math.max(1, Math.ceil(Math.log(bucket.count / o.bucketPoints) / Math.log(4))),
-					);
+				if (bucket.count > o.maxBucketPoints && depth < maxDepth) {
+					// Down to depth GRID_BITS a bucket holds whole cells of every ancestor; a split past it
+					// goes one level at a time and takes out the point of the one cell it cuts first
+					// (worker.js, split), so that any density splits down to maxBucketPoints.
+					const levels =
+						depth >= GRID_BITS
+							? 1
+							: Math.min(
+									GRID_BITS - depth,
+									Math.max(1, Math.ceil(Math.log(bucket.count / o.bucketPoints) / Math.log(4))),
+								);
 					const r = await pool.run('split', {
 						bucket: bucket.name,
 						files: bucket.files,
@@ -196,12 +203,15 @@ export async function pack(input, options = {}) {
 						tag: `s${tag++}`,
 					});
 					removeFiles(bucket.files);
+					for (const [ancestor, { count, file }] of Object.entries(r.ancestors))
+						addBucket(ancestors, ancestor, count, file);
 					const children = new Map();
 					for (const [child, { count, file }] of Object.entries(r.buckets))
 						addBucket(children, child, count, file);
 					await Promise.all([...children.values()].sort((a, b) => b.count - a.count).map(handle));
 					return;
 				}
+				largestBucket = Math.max(largestBucket, bucket.count);
 				const r = await pool.run('build', {
 					bucket: bucket.name,
 					files: bucket.files,
@@ -285,6 +295,7 @@ export async function pack(input, options = {}) {
 			})),
 			crs: info.crs ?? {},
 			notes: info.notes,
+			largestBucket,
 			seconds: {
 				decode: decodeSeconds,
 				build: buildSeconds,

@@ -89,8 +89,9 @@ export class SpillWriter {
 	}
 }
 
-/** Calls `onBlock(columns)` for each block of each file, one block in memory at a time. */
+/** Calls `onBlock(columns, block)` for each block of each file (numbered from 0), one block in memory at a time. */
 export function forEachBlock(files, specs, onBlock) {
+	let block = 0;
 	for (const file of files) {
 		const fd = openSync(file, 'r');
 		try {
@@ -112,7 +113,7 @@ export function forEachBlock(files, specs, onBlock) {
 					);
 					at += pad8(array.byteLength);
 				}
-				onBlock(columns);
+				onBlock(columns, block++);
 			}
 		} finally {
 			closeSync(fd);

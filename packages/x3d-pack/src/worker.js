@@ -51,14 +51,25 @@ const handlers = {
 
 	split({ bucket, files, levels, cube, tag }) {
 		const writer = new SpillWriter(job.spillDir, tag, job.specs, job.spillBudget);
+		const ancestorWriter = new SpillWriter(job.ancestorDir, tag, job.specs, job.spillBudget);
+		const depth = bucket.length - 1;
 		try {
-			forEachBlock(files, job.specs, (columns) =>
-				bucketize(columns, { cube, depth: bucket.length - 1 + levels, within: bucket }, writer),
-			);
+			// Past depth GRID_BITS, the bucket is one cell of its ancestor at depth − GRID_BITS (the
+			// coarser ancestors' points are out already): that cell's point, the one nearest its
+			// centre, goes to the ancestor, before the children cut the cell.
+			const cut = depth >= GRID_BITS ? nearestToCentre(files, nodeBox(cube, bucket)) : null;
+			const ancestor = bucket.slice(0, depth - GRID_BITS + 1);
+			forEachBlock(files, job.specs, (columns, block) => {
+				const exclude = cut?.block === block ? cut.index : -1;
+				if (exclude >= 0) ancestorWriter.append(ancestor, columns, Uint32Array.of(exclude));
+				const partition = { cube, depth: depth + levels, within: bucket };
+				bucketize(columns, partition, writer, exclude);
+			});
 		} finally {
 			writer.end();
+			ancestorWriter.end();
 		}
-		return { buckets: writer.take() };
+		return { buckets: writer.take(), ancestors: ancestorWriter.take() };
 	},
 
 	build({ bucket, files, count, cube, maxDepth, leafPoints, tag }) {
@@ -182,29 +193,56 @@ function checkLazBounds(stats, source, chunk) {
 	}
 }
 
+/** The point of the spill files nearest the centre of `box` (block and index in it; the first of equals). */
+function nearestToCentre(files, box) {
+	let best = null;
+	let bestDistance = Infinity;
+	forEachBlock(files, job.specs, (columns, block) => {
+		const p = columns.arrays.position;
+		const f = 1 / box.size; // a grid of one cell: the formula of sampleBucket's cells
+		for (let i = 0; i < columns.count; i++) {
+			let distance = 0;
+			for (let k = 0; k < 3; k++) {
+				const u = (p[i * 3 + k] - box.min[k]) * f;
+				const a = u - Math.floor(u) - 0.5;
+				distance += a * a;
+			}
+			if (distance < bestDistance) {
+				bestDistance = distance;
+				best = { block, index: i };
+			}
+		}
+	});
+	return best;
+}
+
 /**
- * Sends each point to the bucket (node of depth `partition.depth`) it lies in;
- * without a partition (the root cube not known yet) everything goes to 'r'.
+ * Sends each point (but `exclude`, when ≥ 0) to the bucket (node of depth `partition.depth`)
+ * it lies in; without a partition (the root cube not known yet) everything goes to 'r'.
  */
-function bucketize(columns, partition, writer) {
+function bucketize(columns, partition, writer, exclude = -1) {
 	const n = columns.count;
+	const order = new Uint32Array(n);
+	for (let i = 0; i < n; i++) order[i] = i;
+	// The excluded point swapped to the end, and left out.
+	const kept = exclude >= 0 ? n - 1 : n;
+	if (exclude >= 0) {
+		order[exclude] = n - 1;
+		order[n - 1] = exclude;
+	}
 	if (!partition || partition.depth === 0) {
-		const all = new Uint32Array(n);
-		for (let i = 0; i < n; i++) all[i] = i;
-		writer.append(partition?.within ?? 'r', columns, all);
+		writer.append(partition?.within ?? 'r', columns, order.subarray(0, kept));
 		return;
 	}
 	const { cube, depth } = partition;
 	const within = partition.within ?? 'r';
 	const box = nodeBox(cube, within);
 	const levels = depth - (within.length - 1);
-	const keys = mortonKeys(columns.arrays.position, null, n, box.min, box.size, levels);
-	const order = new Uint32Array(n);
-	for (let i = 0; i < n; i++) order[i] = i;
-	radixSort(keys, order);
-	for (let start = 0; start < n;) {
+	const keys = mortonKeys(columns.arrays.position, order, kept, box.min, box.size, levels);
+	radixSort(keys, order.subarray(0, kept));
+	for (let start = 0; start < kept;) {
 		let end = start + 1;
-		while (end < n && keys[end] === keys[start]) end++;
+		while (end < kept && keys[end] === keys[start]) end++;
 		let name = within;
 		for (let i = levels - 1; i >= 0; i--) name += Math.floor(keys[start] / 8 ** i) % 8;
 		writer.append(name, columns, order.subarray(start, end));

@@ -98,6 +98,8 @@ export interface PackResult {
 	crs: { wkt?: string; geoKeys?: number[]; geoDoubleParams?: number[]; geoAsciiParams?: string };
 	/** What was read differently from what the input holds (waveforms ignored, bytes skipped, …). */
 	notes: string[];
+	/** Points of the largest bucket one worker loaded whole (at most `maxBucketPoints`, but for duplicates at the deepest depth). */
+	largestBucket: number;
 	seconds: { decode: number; build: number; total: number };
 }
 
