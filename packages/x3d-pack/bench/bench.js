@@ -256,7 +256,7 @@ if (run('rss')) {
 	for (const points of sizes) {
 		const r = rss(points);
 		console.log(
-			`   ${m(points).padStart(8)} points: peak RSS ${(r.maxRSS / 1024).toFixed(0)} MB, ${r.seconds.toFixed(1)} s, ${m(points / r.seconds)} points/s (target < 1.5 GB, flat)`,
+			`   ${m(points).padStart(8)} points: peak RSS ${(r.maxRSS / 1024).toFixed(0)} MB, ${r.seconds.toFixed(1)} s, ${m(points / r.seconds)} points/s, ${r.nodes} nodes, largest bucket ${m(r.largestBucket)} points (target < 1.5 GB, flat)`,
 		);
 	}
 }
