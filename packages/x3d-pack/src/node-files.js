@@ -3,7 +3,7 @@
 // and one file per extra attribute.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { gather } from './gather.js';
+import { scatter } from './gather.js';
 
 /** How 16-bit colour fields map to sRGB bytes, decided once over the whole input (see README). */
 export const COLOR_RULES = {
@@ -38,54 +38,73 @@ export function fileNameOf(name) {
 	return name.replace(/[^A-Za-z0-9_-]/g, '_');
 }
 
+/** local[target[j]·3 + k] = position[source[j]·3 + k] − origin; returns [min, max] of those. */
+function relativeAxis(position, source, target, k, origin, local) {
+	let lo = Infinity;
+	let hi = -Infinity;
+	for (let j = 0; j < source.length; j++) {
+		const p = position[source[j] * 3 + k] - origin;
+		local[target[j] * 3 + k] = p;
+		if (p < lo) lo = p;
+		if (p > hi) hi = p;
+	}
+	return [lo, hi];
+}
+
+/** Axis k of `local` quantised over [center − size/2, center + size/2] into `coords`; returns the largest error. */
+function quantizeAxis(local, k, center, size, coords) {
+	const n = local.length / 3;
+	let error = 0;
+	if (!(size > 0)) {
+		for (let j = 0; j < n; j++) error = Math.max(error, Math.abs(local[j * 3 + k] - center));
+		return error;
+	}
+	const f = 32767 / size;
+	const g = size / 32767;
+	for (let j = 0; j < n; j++) {
+		const p = local[j * 3 + k];
+		const v = Math.round((p - center) * f);
+		coords[j * 3 + k] = v;
+		const e = Math.abs(center + v * g - p);
+		if (e > error) error = e;
+	}
+	return error;
+}
+
+/** rgb[target[j]] = table[color[source[j]]], per channel. */
+function mapColors(from, rgb, source, target, table) {
+	for (let j = 0; j < source.length; j++) {
+		const i = source[j] * 3;
+		const o = target[j] * 3;
+		rgb[o] = table[from[i]];
+		rgb[o + 1] = table[from[i + 1]];
+		rgb[o + 2] = table[from[i + 2]];
+	}
+}
+
 /**
  * Writes the node's files under `dir/n/` and returns its summary.
  * @param {object} job  { outDir, origin, colorRule, schema, specs }
  * @param {string} name
  * @param {import('./columns.js').Columns} columns
- * @param {Uint32Array} order  the node's points in level order
- * @param {number[]} levelCounts
+ * @param {{ source: Uint32Array, target: Uint32Array, levelCounts: number[] }} order
+ *   the node's points, read in the order of `source`, each written to its place `target` (levelOrder)
  */
-export function writeNode(job, name, columns, order, levelCounts) {
-	const n = order.length;
-	const position = columns.arrays.position;
-	const min = [Infinity, Infinity, Infinity];
-	const max = [-Infinity, -Infinity, -Infinity];
+export function writeNode(job, name, columns, { source, target, levelCounts }) {
+	const n = source.length;
+	// Each loop in a function of its own: V8 compiles small functions' loops far better.
 	const local = new Float64Array(n * 3);
+	const min = [0, 0, 0];
+	const max = [0, 0, 0];
 	for (let k = 0; k < 3; k++) {
-		const o = job.origin[k];
-		let lo = Infinity;
-		let hi = -Infinity;
-		for (let j = 0; j < n; j++) {
-			const p = position[order[j] * 3 + k] - o;
-			local[j * 3 + k] = p;
-			if (p < lo) lo = p;
-			if (p > hi) hi = p;
-		}
-		min[k] = lo;
-		max[k] = hi;
+		const range = relativeAxis(columns.arrays.position, source, target, k, job.origin[k], local);
+		min[k] = range[0];
+		max[k] = range[1];
 	}
-	const center = min.map((m, k) => (m + max[k]) / 2);
-	const size = min.map((m, k) => max[k] - m);
 	const coords = new Int16Array(n * 3);
 	let error = 0;
-	for (let k = 0; k < 3; k++) {
-		const s = size[k];
-		const c = center[k];
-		if (!(s > 0)) {
-			for (let j = 0; j < n; j++) error = Math.max(error, Math.abs(local[j * 3 + k] - c));
-			continue;
-		}
-		const f = 32767 / s;
-		const g = s / 32767;
-		for (let j = 0; j < n; j++) {
-			const p = local[j * 3 + k];
-			const v = Math.round((p - c) * f);
-			coords[j * 3 + k] = v;
-			const e = Math.abs(c + v * g - p);
-			if (e > error) error = e;
-		}
-	}
+	for (let k = 0; k < 3; k++)
+		error = Math.max(error, quantizeAxis(local, k, (min[k] + max[k]) / 2, max[k] - min[k], coords));
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };
@@ -93,12 +112,7 @@ export function writeNode(job, name, columns, order, levelCounts) {
 		const table = colorTable(job.colorRule);
 		const from = columns.arrays.color;
 		const rgb = new Uint8Array(n * 3);
-		for (let j = 0; j < n; j++) {
-			const i = order[j] * 3;
-			rgb[j * 3] = table[from[i]];
-			rgb[j * 3 + 1] = table[from[i + 1]];
-			rgb[j * 3 + 2] = table[from[i + 2]];
-		}
+		mapColors(from, rgb, source, target, table);
 		writeFileSync(`${base}.rgb.bin`, rgb);
 		files.rgb = `n/${name}.rgb.bin`;
 	}
@@ -106,9 +120,10 @@ export function writeNode(job, name, columns, order, levelCounts) {
 		const from = columns.arrays.normal;
 		const out = new Int8Array(n * 3);
 		for (let j = 0; j < n; j++) {
-			const i = order[j] * 3;
+			const i = source[j] * 3;
+			const o = target[j] * 3;
 			const length = Math.hypot(from[i], from[i + 1], from[i + 2]) || 1;
-			for (let k = 0; k < 3; k++) out[j * 3 + k] = Math.round((from[i + k] / length) * 127);
+			for (let k = 0; k < 3; k++) out[o + k] = Math.round((from[i + k] / length) * 127);
 		}
 		writeFileSync(`${base}.nrm.bin`, out);
 		files.nrm = `n/${name}.nrm.bin`;
@@ -119,7 +134,7 @@ export function writeNode(job, name, columns, order, levelCounts) {
 		const from = columns.arrays[spec.key];
 		const c = spec.components;
 		const out = new spec.ArrayType(n * c);
-		gather(from, out, order, c);
+		scatter(from, out, source, target, c);
 		writeFileSync(`${base}.${job.attributeFiles[attribute]}.bin`, out);
 	}
 	return { name, count: n, levelCounts, min, max, error, files };
