@@ -65,6 +65,9 @@ importers:
       '@pointprops/x3d-loader':
         specifier: workspace:^
         version: link:../../packages/x3d-loader
+      '@pointprops/x3d-pack':
+        specifier: workspace:^
+        version: link:../../packages/x3d-pack
       three:
         specifier: 'catalog:'
         version: 0.187.0

@@ -1,16 +1,16 @@
-// Streaming point octrees in a real browser, on clouds the test writes
-// (docs/point-octree.md): the point budget holds in every frame as the renderer
+// Streaming point octrees in a real browser, on clouds the test packs with
+// x3d-pack (docs/point-octree.md): the point budget holds in every frame as the renderer
 // counts it, nodes arrive coarse to fine, the last node is drawn as a prefix,
 // a small memory budget evicts, broken nodes are skipped with a warning and
 // nothing stays "loading", dispose frees the GPU and stops fetching, and
 // density-following sizes leave no holes on a plane the full cloud covers.
-import { mkdtemp, mkdir, rm, truncate, unlink, writeFile } from 'node:fs/promises';
+import { mkdtemp, rm, truncate, unlink } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
-import { dirname, join } from 'node:path';
+import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openHarness, Pixels } from '@pointprops/test/harness';
 import { densityPointSize, drawnSpacing } from '@pointprops/pointprops-material/reference';
-import { planeOctree } from '../support/octree-clouds.js';
+import { packPlane } from '../support/octree-clouds.js';
 
 let harness;
 let root;
@@ -23,39 +23,41 @@ afterAll(async () => {
 	if (root) await rm(root, { recursive: true, force: true });
 });
 
-async function write(folder, files) {
-	for (const [name, data] of Object.entries(files)) {
-		const path = join(root, folder, name);
-		await mkdir(dirname(path), { recursive: true });
-		await writeFile(path, data);
-	}
-	return `${harness.url}${folder}/`;
+/** Packs a plane cloud into `folder` of the served root; its URL, and what x3d-pack wrote. */
+async function packed(folder, count, cloudOptions, packOptions) {
+	const octree = await packPlane(join(root, folder), count, cloudOptions, {
+		name: 'plane',
+		...packOptions,
+	});
+	return { base: `${harness.url}${folder}/`, octree };
 }
 
 // Above the middle of a 100 × 100 plane, looking down: the view lies inside the plane.
 const ABOVE = { position: [0, 0, 80], target: [0, 0, 0] };
 const STREAM = { minNodePixels: 0 };
+const BUDGET = 100000;
 
 describe('streaming point octrees in the browser', () => {
 	it('draws the root first, then nodes coarse to fine, within the budget in every frame and to the point at the end', async () => {
-		const octree = planeOctree(40000, { seed: 3 }, { name: 'plane', maxDepth: 5 });
-		const base = await write('budget', octree.files);
+		// x3d-pack's root: one point per cell of cube / 128, about 16,000 of these 200,000.
+		const { base, octree } = await packed('budget', 200000, { seed: 3 });
+		expect(octree.nodes.get('r').count).toBeLessThan(BUDGET);
 		const opened = await harness.call('open', {
 			url: `${base}plane.x3d`,
-			options: { pointBudget: 7000, streaming: STREAM },
+			options: { pointBudget: BUDGET, streaming: STREAM },
 			camera: ABOVE,
 		});
 		expect(opened.warnings).toEqual([]);
 		expect(opened.first.drawn.map((d) => d.name)).toEqual(['r']);
-		expect(opened.first.rendered).toBe(octree.nodes.get('r').order.length);
+		expect(opened.first.rendered).toBe(octree.nodes.get('r').count);
 		const { frames, events } = await harness.call('frames');
 		for (const f of frames) {
-			expect(f.rendered).toBeLessThanOrEqual(7000);
+			expect(f.rendered).toBeLessThanOrEqual(BUDGET);
 			expect(f.rendered).toBe(f.shown);
 		}
 		const last = frames.at(-1);
 		expect(last.loading).toBe(false);
-		expect(last.rendered).toBe(7000);
+		expect(last.rendered).toBe(BUDGET);
 		// The budget ends inside a node: a prefix of it, the nodes before it whole.
 		const prefix = last.drawn.at(-1);
 		expect(prefix.count).toBeLessThan(prefix.of);
@@ -71,13 +73,17 @@ describe('streaming point octrees in the browser', () => {
 		const all = await harness.call('frames', {
 			camera: { position: [0, 0, 300], target: [0, 0, 0] },
 		});
-		expect(all.frames.at(-1).rendered).toBe(40000);
-		expect(all.frames.at(-1).total).toBe(40000);
+		expect(all.frames.at(-1).rendered).toBe(200000);
+		expect(all.frames.at(-1).total).toBe(200000);
 	});
 
 	it('draws a prefix of a single-layout cloud under the budget', async () => {
-		const octree = planeOctree(20000, { seed: 4 }, { name: 'single', layout: 'single' });
-		const base = await write('single', octree.files);
+		const { base } = await packed(
+			'single',
+			20000,
+			{ seed: 4 },
+			{ name: 'single', layout: 'single' },
+		);
 		const opened = await harness.call('open', {
 			url: `${base}single.x3d`,
 			options: { pointBudget: 1234 },
@@ -89,12 +95,14 @@ describe('streaming point octrees in the browser', () => {
 	});
 
 	it('keeps GPU bytes under a small memory budget by evicting the least recently drawn nodes', async () => {
-		const octree = planeOctree(40000, { seed: 5 }, { name: 'plane', maxDepth: 5 });
-		const base = await write('evict', octree.files);
-		const memoryBudget = 60000; // 9 bytes a point: about a sixth of the cloud
+		const { base, octree } = await packed('evict', 100000, { seed: 5 }, { leafPoints: 2000 });
+		// 9 bytes a point: about a third of the cloud, the root (always kept) and two quadrants' nodes.
+		const memoryBudget = 300000;
+		const pointBudget = 25000;
+		expect(octree.nodes.get('r').count).toBeLessThan(pointBudget / 1.2);
 		await harness.call('open', {
 			url: `${base}plane.x3d`,
-			options: { pointBudget: 4000, pointMemoryBudget: memoryBudget, streaming: STREAM },
+			options: { pointBudget, pointMemoryBudget: memoryBudget, streaming: STREAM },
 			camera: { position: [-30, -30, 25], target: [-30, -30, 0] },
 		});
 		const corners = [
@@ -115,17 +123,16 @@ describe('streaming point octrees in the browser', () => {
 		for (const f of frames) {
 			expect(f.gpuBytes).toBeLessThanOrEqual(memoryBudget);
 			expect(f.bytes).toBeLessThanOrEqual(memoryBudget);
-			expect(f.rendered).toBeLessThanOrEqual(4000);
+			expect(f.rendered).toBeLessThanOrEqual(pointBudget);
 		}
 		expect(events.some((e) => e.type === 'nodeevict')).toBe(true);
 		// Each corner was drawn from its own nodes after the earlier ones were evicted.
-		expect(frames.at(-1).rendered).toBeGreaterThan(1000);
+		expect(frames.at(-1).rendered).toBeGreaterThan(octree.nodes.get('r').count + 1000);
 		expect(frames.at(-1).loading).toBe(false);
 	});
 
 	it('skips a missing and a corrupt node with warnings; the rest streams and nothing stays loading', async () => {
-		const octree = planeOctree(20000, { seed: 6 }, { name: 'plane', maxDepth: 4 });
-		const base = await write('broken', octree.files);
+		const { base, octree } = await packed('broken', 20000, { seed: 6 }, { leafPoints: 1000 });
 		const [missing, corrupt] = [...octree.nodes.values()].filter((n) => n.depth === 1);
 		await unlink(join(root, 'broken', `n/${missing.name}.pos.bin`));
 		await truncate(join(root, 'broken', `n/${corrupt.name}.rgb.bin`), 10);
@@ -152,13 +159,12 @@ describe('streaming point octrees in the browser', () => {
 			/has 10 bytes, not \d+/,
 		);
 		// Everything else is drawn, the broken nodes' descendants included.
-		const skipped = missing.order.length + corrupt.order.length;
+		const skipped = missing.count + corrupt.count;
 		expect(last.rendered).toBe(20000 - skipped);
 	});
 
 	it('frees the GPU buffers and stops fetching when disposed mid-stream', async () => {
-		const octree = planeOctree(40000, { seed: 7 }, { name: 'plane', maxDepth: 5 });
-		const base = await write('dispose', octree.files);
+		const { base } = await packed('dispose', 40000, { seed: 7 }, { leafPoints: 1000 });
 		await harness.call('open', {
 			url: `${base}plane.x3d`,
 			options: { pointBudget: 1e9, streaming: { ...STREAM, maxUploadsPerFrame: 1 } },
@@ -206,10 +212,8 @@ describe('density-following sizes', () => {
 
 	it('leaves no holes on a plane the full cloud covers, where fixed sizes do', async () => {
 		// Squares of 3 px over 100,000 points cover every pixel of this view at the full draw.
-		const appearance =
-			"<PointProperties pointSizeScaleFactor='3' pointSizeMinValue='3' pointSizeMaxValue='3'/>";
-		const octree = planeOctree(100000, { seed: 8 }, { name: 'plane', maxDepth: 6, appearance });
-		const base = await write('holes', octree.files);
+		const { base } = await packed('holes', 100000, { seed: 8 });
+		const pointSize = { pointSizeScaleFactor: 3, pointSizeMinValue: 3, pointSizeMaxValue: 3 };
 		const holes = async (pointBudget, densitySize) => {
 			await harness.call('setBudget', { pointBudget, densitySize });
 			const { frames } = await harness.call('frames');
@@ -224,6 +228,7 @@ describe('density-following sizes', () => {
 			url: `${base}plane.x3d`,
 			options: { pointBudget: 1e9, densitySize: true, streaming: STREAM },
 			camera: ABOVE,
+			material: pointSize,
 		});
 		const full = await holes(1e9, false);
 		expect(full.rendered).toBeGreaterThan(40000);

@@ -3,14 +3,14 @@
 // scene file puts it, the GUI has the PointProperties controls and moving them
 // changes the picture, and dropped files with companions, warnings and errors
 // reach the page.
-import { mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
+import { mkdtemp, readFile, rm } from 'node:fs/promises';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
-import { dirname, join } from 'node:path';
+import { join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchBrowser, Pixels, startServer } from '@pointprops/test/harness';
-import { planeOctree } from '../support/octree-clouds.js';
+import { packPlane } from '../support/octree-clouds.js';
 
 const VIEWER_DIR = fileURLToPath(new URL('../../apps/viewer/', import.meta.url));
 const WIDTH = 320;
@@ -281,11 +281,7 @@ describe('viewer app', () => {
 	});
 
 	it('streams a point octree: a budget slider, and points shown / loaded / total in the status line', async () => {
-		const octree = planeOctree(30000, { seed: 9 }, { name: 'plane', maxDepth: 5 });
-		for (const [name, data] of Object.entries(octree.files)) {
-			await mkdir(dirname(join(outDir, 'stream', name)), { recursive: true });
-			await writeFile(join(outDir, 'stream', name), data);
-		}
+		await packPlane(join(outDir, 'stream'), 30000, { seed: 9 }, { name: 'plane' });
 		await page.evaluate(() => window.viewer.openURL('stream/plane.x3d'));
 		const status = () => page.evaluate(() => document.getElementById('info').textContent);
 		await page.waitForFunction(

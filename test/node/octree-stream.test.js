@@ -1,10 +1,12 @@
-// Streaming point octrees in Node: the hierarchy read from the X3D text, the
-// root node first, selection under the budget with a prefix, chunks on demand.
+// Streaming point octrees in Node, on clouds x3d-pack writes: the hierarchy read
+// from the X3D text, the root node first, selection under the budget with a
+// prefix, chunks on demand.
+import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PerspectiveCamera } from 'three';
 import { X3DLoader } from '@pointprops/x3d-loader';
 import { openSite } from '../support/binary-serve.js';
-import { planeOctree } from '../support/octree-clouds.js';
+import { packPlane } from '../support/octree-clouds.js';
 
 let site;
 beforeAll(async () => {
@@ -24,27 +26,27 @@ const settle = async (cloud, camera, frames = 200) => {
 
 describe('streaming point octrees', () => {
 	it('loads the root first and streams the rest under the budget', async () => {
-		const octree = planeOctree(
-			20000,
+		// x3d-pack's root holds one point per cell of cube / 128: about 15,000 of these 40,000.
+		const octree = await packPlane(
+			join(site.root, 'a'),
+			40000,
 			{ center: [636500, 849100, 400] },
-			{ name: 'plane', maxDepth: 4 },
+			{ name: 'plane', leafPoints: 1000 },
 		);
-		await site.write(
-			Object.fromEntries(Object.entries(octree.files).map(([k, v]) => [`a/${k}`, v])),
-		);
+		expect(octree.nodes.get('r').count).toBeLessThan(20000);
 		const result = await new X3DLoader()
-			.setOptions({ pointBudget: 5000 })
+			.setOptions({ pointBudget: 20000 })
 			.loadAsync(`${site.url}a/plane.x3d`);
 		expect(result.warnings.map(String)).toEqual([]);
 		expect(result.pointClouds).toHaveLength(1);
 		const cloud = result.pointClouds[0];
 		expect(cloud.stats.nodesLoaded).toBe(1);
-		expect(cloud.stats.total).toBe(20000);
+		expect(cloud.stats.total).toBe(40000);
 		const camera = new PerspectiveCamera(45, 16 / 9, 1, 10000);
 		camera.position.set(636500, 849100, 400 + 150);
 		camera.lookAt(636500, 849100, 400);
 		const stats = await settle(cloud, camera);
-		expect(stats.shown).toBe(5000);
+		expect(stats.shown).toBe(20000);
 		expect(stats.nodesLoaded).toBeGreaterThan(1);
 		cloud.dispose();
 	});
@@ -52,22 +54,28 @@ describe('streaming point octrees', () => {
 
 describe('point octrees, static and chunked', () => {
 	it("builds the plain X3D scene graph with pointOctrees: 'static'", async () => {
-		const octree = planeOctree(6000, {}, { name: 'plane', maxDepth: 3, hierarchyStep: 2 });
-		await site.write(
-			Object.fromEntries(Object.entries(octree.files).map(([k, v]) => [`b/${k}`, v])),
+		const octree = await packPlane(
+			join(site.root, 'b'),
+			20000,
+			{},
+			{ name: 'plane', leafPoints: 1000, hierarchyStep: 2 },
 		);
+		expect(octree.chunks).toBeGreaterThan(0);
 		const result = await new X3DLoader()
 			.setOptions({ pointOctrees: 'static' })
 			.loadAsync(`${site.url}b/plane.x3d`);
 		expect(result.pointClouds).toEqual([]);
-		expect(result.stats.points).toBe(6000);
+		expect(result.stats.points).toBe(20000);
 	});
 
 	it('fetches hierarchy chunks on demand and resolves their URLs against the chunk', async () => {
-		const octree = planeOctree(6000, {}, { name: 'plane', maxDepth: 3, hierarchyStep: 2 });
-		await site.write(
-			Object.fromEntries(Object.entries(octree.files).map(([k, v]) => [`c/${k}`, v])),
+		const octree = await packPlane(
+			join(site.root, 'c'),
+			20000,
+			{},
+			{ name: 'plane', leafPoints: 1000, hierarchyStep: 2 },
 		);
+		expect(octree.chunks).toBeGreaterThan(0);
 		const result = await new X3DLoader()
 			.setOptions({ pointBudget: 1e6, streaming: { minNodePixels: 0 } })
 			.loadAsync(`${site.url}c/plane.x3d`);
@@ -77,7 +85,7 @@ describe('point octrees, static and chunked', () => {
 		camera.lookAt(0, 0, 0);
 		const stats = await settle(cloud, camera);
 		expect(result.warnings.map(String)).toEqual([]);
-		expect(stats.shown).toBe(6000);
+		expect(stats.shown).toBe(20000);
 		expect(stats.nodesLoaded).toBe(octree.nodes.size);
 		cloud.dispose();
 		expect(cloud.stats.nodesLoaded).toBe(0);
@@ -86,14 +94,11 @@ describe('point octrees, static and chunked', () => {
 
 describe('cancelling', () => {
 	it('abort() stops a load under way (it rejects with an AbortError); the loader stays usable', async () => {
-		const octree = planeOctree(6000, {}, { name: 'plane', maxDepth: 3 });
-		await site.write(
-			Object.fromEntries(Object.entries(octree.files).map(([k, v]) => [`d/${k}`, v])),
-		);
+		const octree = await packPlane(join(site.root, 'd'), 6000, {}, { name: 'plane' });
 		const loader = new X3DLoader();
 		const clouds = [];
 		loader.setOptions({ onWarning: () => {} });
-		const text = octree.files['plane.x3d'];
+		const text = octree.text;
 		const loading = loader
 			.parse(text, `${site.url}d/`, `${site.url}d/plane.x3d`)
 			.then((result) => clouds.push(...result.pointClouds));

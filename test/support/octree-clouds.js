@@ -1,6 +1,10 @@
-// Point clouds the streaming tests write: a seeded, level-ordered octree of a
-// plane or a box of points, as docs/point-octree.md lays it out.
-import { writeOctree } from './octree-writer.js';
+// Point clouds the streaming tests write: a seeded plane of points, packed by
+// x3d-pack (the one writer of docs/point-octree.md) into a folder, and what the
+// tests need to know about the nodes it wrote, read from the files themselves
+// (a node's point count is its n/<node>.pos.bin's size / 6: Int16 x y z).
+import { readdir, readFile, stat } from 'node:fs/promises';
+import { basename, join } from 'node:path';
+import { pack } from '@pointprops/x3d-pack';
 
 /** A small seedable PRNG (mulberry32). */
 export function seeded(seed) {
@@ -38,7 +42,38 @@ export function planeCloud(
 	return { positions, colors };
 }
 
-/** writeOctree of a plane cloud; see octree-writer.js for the options. */
-export function planeOctree(count, cloudOptions = {}, octreeOptions = {}) {
-	return writeOctree(planeCloud(count, cloudOptions), octreeOptions);
+/**
+ * Packs `cloud` with x3d-pack into `output` (one worker: the tests run side by
+ * side) and lists the nodes it wrote.
+ * @param {{ positions: Float64Array, colors?: Uint8Array }} cloud
+ * @param {string} output  a new or empty folder
+ * @param {import('@pointprops/x3d-pack').PackOptions | object} [options]  x3d-pack's, without output
+ * @returns {Promise<import('@pointprops/x3d-pack').PackResult & { root: string, text: string,
+ *   nodes: Map<string, { name: string, depth: number, count: number }> }>}
+ */
+export async function packCloud(cloud, output, options = {}) {
+	const result = await pack(cloud, { name: 'cloud', workers: 1, ...options, output });
+	return {
+		...result,
+		root: basename(result.scene),
+		text: await readFile(result.scene, 'utf8'),
+		nodes: await writtenNodes(output),
+	};
+}
+
+/** packCloud of a plane cloud. */
+export function packPlane(output, count, cloudOptions = {}, packOptions = {}) {
+	return packCloud(planeCloud(count, cloudOptions), output, packOptions);
+}
+
+/** The nodes of an x3d-pack output, by name, from its n/<node>.pos.bin files. */
+export async function writtenNodes(output) {
+	const nodes = new Map();
+	for (const file of (await readdir(join(output, 'n'))).sort()) {
+		const match = /^(r[0-7]*)\.pos\.bin$/.exec(file);
+		if (!match) continue;
+		const { size } = await stat(join(output, 'n', file));
+		nodes.set(match[1], { name: match[1], depth: match[1].length - 1, count: size / 6 });
+	}
+	return nodes;
 }

@@ -3,12 +3,11 @@
 // along the thesis's camera path, each frame timed and compared with the full
 // draw (every point, one BinaryGeometry), with and without density-following
 // sizes. Prints the targets of the streaming issue.
-import { mkdir, writeFile } from 'node:fs/promises';
-import { dirname, join } from 'node:path';
+import { mkdir, rm, writeFile } from 'node:fs/promises';
+import { join } from 'node:path';
+import { pack } from '@pointprops/x3d-pack';
 import { dequantize, INT16_PRECISION, meanSpacing, resampleSurvey } from './cloud.js';
 import { summarize } from './stats/descriptive.js';
-// Until x3d-pack's function API is on main, the octree comes from the tests' writer of the same format.
-import { writeOctree } from '../../../test/support/octree-writer.js';
 
 /** The thesis's largest grid count, and the issue's budgets for it. */
 export const FULL_BUDGET_POINTS = 11462229;
@@ -29,30 +28,22 @@ export async function writeBudgetCloud(dir, survey, { count, seed }) {
 	await mkdir(dir, { recursive: true });
 	await writeFile(join(dir, 'full-coord.bin'), codes);
 	await writeFile(join(dir, 'full-color.bin'), colors);
+	// x3d-pack's octree of the same decoded points, with its defaults (root spacing cube / 128,
+	// leaves of up to 8192 points); the page draws it with the full draw's PointProperties.
+	const output = join(dir, 'octree');
+	await rm(output, { recursive: true, force: true });
 	const started = performance.now();
-	const octree = writeOctree(
+	const packed = await pack(
 		{ positions: dequantize(codes, survey.box), colors },
-		{
-			name: 'octree',
-			// Potree's root spacing (cube / 128) for the thesis's count; coarser for small clouds,
-			// so that the root stays below the smallest budget.
-			cells: Math.max(32, Math.round(128 * Math.sqrt(count / FULL_BUDGET_POINTS))),
-			leafPoints: 20000,
-			maxDepth: 12,
-			appearance:
-				"<PointProperties pointSizeScaleFactor='1' pointSizeMinValue='1' pointSizeMaxValue='1' attenuation='1 0 0.01'/>",
-		},
+		{ output, name: 'octree' },
 	);
 	const packMs = performance.now() - started;
-	for (const [name, data] of Object.entries(octree.files)) {
-		await mkdir(dirname(join(dir, 'octree', name)), { recursive: true });
-		await writeFile(join(dir, 'octree', name), data);
-	}
 	return {
 		coord: 'budget/full-coord.bin',
 		color: 'budget/full-color.bin',
 		octree: 'budget/octree/octree.x3d',
-		nodes: octree.nodes.size,
+		nodes: packed.nodes,
+		depth: packed.depth,
 		packMs,
 	};
 }

@@ -1,4 +1,4 @@
-// Streams point octrees written by the test with X3DLoader and renders frames
+// Streams point octrees the test packed with X3DLoader and renders frames
 // the way an app does (cloud.update, then render), recording per frame what the
 // renderer drew (renderer.info), what the cloud says, and the nodes' events.
 import * as THREE from 'three';
@@ -43,7 +43,8 @@ function frame() {
 }
 
 expose({
-	async open({ url, options = {}, camera, width = 128, height = 128 }) {
+	/** Loads `url`; `material` sets properties of the cloud's material (e.g. PointProperties' sizes). */
+	async open({ url, options = {}, camera, material = {}, width = 128, height = 128 }) {
 		state.cloud?.dispose();
 		state.events = [];
 		state.renderer = getRenderer({ width, height });
@@ -54,6 +55,7 @@ expose({
 		state.cloud = state.result.pointClouds[0] ?? null;
 		state.camera = makeCamera(camera, width / height);
 		if (!state.cloud) return { clouds: 0, warnings: state.result.warnings.map(String) };
+		Object.assign(state.cloud.material, material);
 		for (const type of ['nodeload', 'nodeevict', 'nodeerror'])
 			state.cloud.addEventListener(type, ({ node }) =>
 				state.events.push({ type, name: node.name, depth: node.depth }),

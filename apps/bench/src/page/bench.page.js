@@ -279,6 +279,11 @@ function variantError({ variant, size, ...options }) {
 // ---------------------------------------------------------------- budget sweep
 
 const budget = { view: null, full: null, cloud: null, result: null, references: [] };
+/** Both drawings' PointProperties: 1 px points (the sweep's attenuation does not matter at min = max). */
+const FULL_POINT_PROPERTIES = {
+	material: { pointSizeScaleFactor: 1, pointSizeMinValue: 1, pointSizeMaxValue: 1 },
+	attenuation: [1, 0, 0.01],
+};
 const pause = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
 /**
@@ -315,6 +320,9 @@ async function budgetSetup({
 	const cloud = result.pointClouds[0];
 	if (!cloud) throw new Error(`bench: X3DLoader streamed no point cloud from ${octree}`);
 	cloud.minNodePixels = minNodePixels;
+	// The full draw's PointProperties (x3d-pack writes its own Appearance).
+	Object.assign(cloud.material, FULL_POINT_PROPERTIES.material);
+	cloud.material.attenuation = FULL_POINT_PROPERTIES.attenuation;
 	cloud.material.densitySizeScale = densityScale;
 	budgetTime(0);
 	cloud.update(rig.camera, renderer);
@@ -328,12 +336,7 @@ async function budgetSetup({
 	const colors = await fetchBinary(color, Uint8Array);
 	const part = quantizedPoints(codes, colors, box);
 	const material = PointPropertiesMaterial.fromX3D(
-		{
-			pointSizeScaleFactor: 1,
-			pointSizeMinValue: 1,
-			pointSizeMaxValue: 1,
-			attenuation: [1, 0, 0.01],
-		},
+		{ ...FULL_POINT_PROPERTIES.material, attenuation: FULL_POINT_PROPERTIES.attenuation },
 		null,
 		null,
 		{ vertexColors: true, vertexColorSpace: 'srgb' },
