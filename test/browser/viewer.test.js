@@ -1,15 +1,17 @@
 // The viewer app, built with Vite as `pnpm build` builds it, in headless Chromium:
 // the default scene (the Autzen LiDAR cloud beside meshes) is drawn where the
 // scene file puts it, the GUI has the PointProperties controls and moving them
-// changes the picture, and dropped files with companions, warnings and errors
-// reach the page.
-import { mkdtemp, readFile, rm } from 'node:fs/promises';
+// changes the picture, dropped files with companions, warnings and errors
+// reach the page, and point octrees stream (x3d-pack's output of a real survey
+// opened by ?url=).
+import { copyFile, mkdtemp, readFile, rm } from 'node:fs/promises';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchBrowser, Pixels, startServer } from '@pointprops/test/harness';
+import { pack } from '@pointprops/x3d-pack';
 import { packPlane } from '../support/octree-clouds.js';
 
 const VIEWER_DIR = fileURLToPath(new URL('../../apps/viewer/', import.meta.url));
@@ -308,6 +310,50 @@ describe('viewer app', () => {
 		});
 		expect(cloud).toEqual({ budget: 1000, density: true });
 		expect(pageErrors).toEqual([]);
+	});
+
+	it('opens an x3d-pack output of a real survey from ?url= and streams it', async () => {
+		const survey = join(outDir, 'autzen_trim.laz');
+		await copyFile(
+			fileURLToPath(new URL('../fixtures/las/autzen_trim.laz', import.meta.url)),
+			survey,
+		);
+		await pack(survey, { output: join(outDir, 'packed'), workers: 1 });
+		const opened = await launched.browser.newPage();
+		const errors = [];
+		opened.on('pageerror', (error) => errors.push(String(error?.stack ?? error)));
+		try {
+			await opened.setViewport({ width: WIDTH, height: HEIGHT });
+			await opened.goto(`${server.url}?url=packed/autzen_trim.x3d`, { waitUntil: 'load' });
+			await opened.waitForFunction(() => window.viewerReady === true, { timeout: 60_000 });
+			expect(await opened.evaluate(() => window.viewerError ?? null)).toBe(null);
+			await opened.waitForFunction(
+				() => /loaded for this view/.test(document.getElementById('info').textContent),
+				{ timeout: 60_000 },
+			);
+			const status = await opened.evaluate(() => document.getElementById('info').textContent);
+			const [, shown] = status
+				.match(/points ([\d,]+) shown \/ [\d,]+ loaded \(\d+ %\) \/ 110,000 total/)
+				.map((n) => Number(String(n).replace(/,/g, '')));
+			expect(shown).toBeGreaterThan(1000);
+			// The cloud's pixels: the frame with the streaming cloud shown, against it hidden.
+			const frame = async (visible) => {
+				await opened.evaluate((v) => {
+					for (const cloud of window.viewer.result.pointClouds) cloud.visible = v;
+				}, visible);
+				return new Pixels(await opened.evaluate(renderAndReadCanvas));
+			};
+			const hidden = await frame(false);
+			const shownFrame = await frame(true);
+			let differing = 0;
+			for (let i = 0; i < hidden.data.length; i += 4)
+				if (hidden.data.subarray(i, i + 3).some((v, k) => v !== shownFrame.data[i + k]))
+					differing++;
+			expect(differing).toBeGreaterThan(0.05 * WIDTH * HEIGHT);
+			expect(errors).toEqual([]);
+		} finally {
+			await opened.close();
+		}
 	});
 
 	it('shows an error and keeps the last scene when a file is not X3D', async () => {

@@ -47,6 +47,7 @@ expose({
 	async open({ url, options = {}, camera, material = {}, width = 128, height = 128 }) {
 		state.cloud?.dispose();
 		state.events = [];
+		const requestsBefore = state.requests.length;
 		state.renderer = getRenderer({ width, height });
 		state.renderer.setClearColor(0x000000, 1);
 		const started = performance.now();
@@ -60,9 +61,12 @@ expose({
 			state.cloud.addEventListener(type, ({ node }) =>
 				state.events.push({ type, name: node.name, depth: node.depth }),
 			);
+		// What the load fetched: all the first frame draws (its update starts fetching more).
+		const requests = state.requests.slice(requestsBefore);
 		const first = frame();
 		return {
 			clouds: state.result.pointClouds.length,
+			requests,
 			loadMs,
 			first,
 			material: state.cloud.material.type,
@@ -82,8 +86,9 @@ expose({
 		return { frames, events: state.events, warnings: state.result.warnings.map(String) };
 	},
 
-	setBudget({ pointBudget, memoryBudget, densitySize }) {
+	setBudget({ pointBudget, memoryBudget, densitySize, minNodePixels }) {
 		if (pointBudget !== undefined) state.cloud.pointBudget = pointBudget;
+		if (minNodePixels !== undefined) state.cloud.minNodePixels = minNodePixels;
 		if (memoryBudget !== undefined) state.cloud.memoryBudget = memoryBudget;
 		if (densitySize !== undefined) state.cloud.densitySize = densitySize;
 		return frame();
