@@ -1,12 +1,7 @@
 import {
 	Color,
-	DataTexture,
-	Matrix4,
-	NearestFilter,
-	RGBAIntegerFormat,
 	SRGBColorSpace,
 	ShaderMaterial,
-	UnsignedIntType,
 	UniformsLib,
 	UniformsUtils,
 	Vector2,
@@ -28,16 +23,17 @@ import {
 	featureDefines,
 } from './features.js';
 import { devicePointSizeRange } from './device-range.js';
-import { encodeDensityTree } from './density-tree.js';
 import { x3dMaterialParameters } from './x3d.js';
 import { attributeColors } from './attribute-colors.js';
+import { densitySize } from './density-size.js';
 
 /**
  * Feature modules that add properties, uniforms and defines of their own (kept
  * apart so that each lives in one module): { uniforms(), init(material),
- * defines(material), onBeforeRender(material, ...), copy(material, source), install(prototype) }.
+ * defines(material), onBeforeRender(material, ...), copy(material, source), dispose?(material),
+ * install(prototype) }.
  */
-const MODULES = [attributeColors];
+const MODULES = [attributeColors, densitySize];
 
 /** Number-valued properties, each proxying the uniform of its name. */
 const NUMBER_UNIFORMS = [
@@ -47,8 +43,6 @@ const NUMBER_UNIFORMS = [
 	'shininess',
 	'ambientIntensity',
 	'opacity',
-	'densitySizeScale',
-	'densitySizeMax',
 ];
 
 /** Colour properties (three.js names) and their uniforms, in the linear working space. */
@@ -73,21 +67,7 @@ function ownUniforms() {
 		opacity: { value: 1 },
 		map: { value: null },
 		alphaTest: { value: 0 },
-		densityTree: { value: null },
-		densityCubeFromView: { value: new Matrix4() },
-		densitySizeScale: { value: 2 },
-		densitySizeMax: { value: 64 },
 	};
-}
-
-/** The tree texture of encodeDensityTree's texels. */
-function densityTexture({ data, width, height }) {
-	const texture = new DataTexture(data, width, height, RGBAIntegerFormat, UnsignedIntType);
-	texture.internalFormat = 'RGBA32UI';
-	texture.minFilter = texture.magFilter = NearestFilter;
-	texture.generateMipmaps = false;
-	texture.needsUpdate = true;
-	return texture;
 }
 
 /**
@@ -122,11 +102,8 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 			vertexColorSpace: 'linear',
 			colorSpace: 'linear',
 			outputSRGB: true,
-			densitySize: false,
 		};
 		for (const module of MODULES) module.init(this);
-		/** densitySize: from world coordinates to the octree's root cube, [0, 1]³ (see setDensityTree). */
-		this.densityCubeFromWorld = new Matrix4();
 		// X3D's defaults: unlit points show UnlitMaterial's white emissive colour, lit
 		// ones Material's black (diffuse 0.8, specular 0, shininess 0.2, ambient 0.2).
 		const lighting = parameters.lighting ?? 'unlit';
@@ -226,47 +203,8 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 		this._setFeature('colorSpace', checkChoice('colorSpace', value, COLOR_SPACES));
 	}
 
-	/**
-	 * Density-following sizes: each splat at least densitySizeScale × the spacing of
-	 * the finest level drawn where it lies (setDensityTree), projected to pixels.
-	 * Off by default: PointProperties' size alone, exactly as X3D says.
-	 */
-	get densitySize() {
-		return this._features.densitySize;
-	}
-	set densitySize(value) {
-		// Until setDensityTree: one node of spacing 0, so PointProperties' size alone.
-		if (value && !this.uniforms.densityTree.value) this.setDensityTree({ spacing: 0 });
-		this._setFeature('densitySize', !!value);
-	}
-
-	/**
-	 * The drawn octree for densitySize: `root` is `{ spacing, children: [{ octant, spacing,
-	 * children }, …] }` (spacings in world units), `cubeFromWorld` maps world
-	 * coordinates to its root cube [0, 1]³. A single `{ spacing }` gives every point that spacing.
-	 * @param {import('./density-tree.js').DensityTreeNode} root
-	 * @param {Matrix4} [cubeFromWorld]
-	 */
-	setDensityTree(root, cubeFromWorld) {
-		const encoded = encodeDensityTree(root);
-		const texture = this.uniforms.densityTree.value;
-		if (
-			texture &&
-			texture.image.width === encoded.width &&
-			texture.image.height === encoded.height
-		) {
-			texture.image.data.set(encoded.data);
-			texture.needsUpdate = true;
-		} else {
-			texture?.dispose();
-			this.uniforms.densityTree.value = densityTexture(encoded);
-		}
-		if (cubeFromWorld) this.densityCubeFromWorld.copy(cubeFromWorld);
-		return this;
-	}
-
 	dispose() {
-		this.uniforms.densityTree.value?.dispose();
+		for (const module of MODULES) module.dispose?.(this);
 		super.dispose();
 	}
 
@@ -300,14 +238,8 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 				'outputSRGB',
 				renderer.getRenderTarget() === null && renderer.outputColorSpace === SRGBColorSpace,
 			);
-		if (this._features.depth === 'sphere' || this._features.densitySize) {
-			this.uniforms.viewportHeight.value = renderer.getCurrentViewport(_viewport).w;
-		}
-		if (this._features.densitySize && camera)
-			this.uniforms.densityCubeFromView.value.multiplyMatrices(
-				this.densityCubeFromWorld,
-				camera.matrixWorld,
-			);
+		// Sphere depth and density sizes need it; it costs nothing to keep current for the rest.
+		this.uniforms.viewportHeight.value = renderer.getCurrentViewport(_viewport).w;
 		this._checkDeviceClamp(this.largestPointSize() * pixelRatio, range);
 	}
 
@@ -325,12 +257,6 @@ export class PointPropertiesMaterial extends ShaderMaterial {
 		super.copy(source);
 		this._features = { ...source._features };
 		for (const module of MODULES) module.copy(this, source);
-		this.densityCubeFromWorld = source.densityCubeFromWorld.clone();
-		// Its own tree texture: the cloned uniform would share the source's texels.
-		const tree = source.uniforms.densityTree.value;
-		this.uniforms.densityTree.value = tree
-			? densityTexture({ ...tree.image, data: tree.image.data.slice() })
-			: null;
 		this.clampedToDeviceRange = false;
 		this._warnedDeviceClamp = false;
 		this._updateFeatures();

@@ -1,4 +1,4 @@
-// Density-following point sizes (the material's `densitySize`): the splat size
+// Density-following point sizes (density-size.js, the material's `densitySize`): the splat size
 // follows the spacing of the finest octree level drawn where a point lies, so
 // that a smaller point budget draws larger splats and leaves no holes. The
 // drawn nodes go to the GPU as a tree in a small integer texture, which the

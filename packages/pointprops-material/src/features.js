@@ -21,7 +21,7 @@ export const COLOR_MODES = Object.freeze(Object.keys(COLOR_MODE_DEFINES));
 /**
  * @param {{ hasMap: boolean, colorMode: string, additiveColorMode: boolean, shape: string,
  *   lighting: string, depth: string, vertexColors: boolean, vertexColorSpace: string,
- *   colorSpace: string, outputSRGB: boolean, densitySize?: boolean }} features
+ *   colorSpace: string, outputSRGB: boolean }} features
  *   outputSRGB: the renderer draws to the sRGB canvas (not a linear render target).
  * @returns {Record<string, string>}
  */
@@ -38,7 +38,6 @@ export function featureDefines(features) {
 	if (features.lighting === 'sphere') defines.USE_SPHERE_LIGHTING = '';
 	if (features.lighting === 'normals') defines.USE_NORMAL_LIGHTING = '';
 	if (features.depth === 'sphere') defines.USE_SPHERE_DEPTH = '';
-	if (features.densitySize) defines.USE_DENSITY_SIZE = '';
 	const space = features.colorSpace ?? 'linear';
 	if (features.vertexColors && features.vertexColorSpace !== space) {
 		// Converted per vertex, so colours are interpolated in the working space.

@@ -6,7 +6,7 @@ import lighting from './pointprops_lighting.glsl.js';
 import * as attributeColors from './attribute_colors.glsl.js';
 import * as clipping from './clipping.glsl.js';
 import * as picking from './picking.glsl.js';
-import density from './pointprops_density.glsl.js';
+import * as densitySize from './density_size.glsl.js';
 
 export default /* glsl */ `
 ${common}
@@ -53,9 +53,7 @@ uniform vec2 devicePointSizeRange;
 	flat varying float vRoundLimit2;
 #endif
 
-#ifdef USE_DENSITY_SIZE
-	${density}
-#endif
+${densitySize.vertexPars}
 
 #include <common>
 #include <color_pars_vertex>
@@ -116,10 +114,7 @@ void main() {
 	float distanceToEye = min( length( mvPosition.xyz ), MAX_DISTANCE );
 	// GLES leaves sizes <= 0 undefined: clamp to the device's range ourselves.
 	gl_PointSize = clamp( attenuatedPointSize( distanceToEye ) * pixelRatio, devicePointSizeRange.x, devicePointSizeRange.y );
-	#ifdef USE_DENSITY_SIZE
-		// Never smaller than PointProperties' size; large enough to close the drawn level's gaps.
-		gl_PointSize = min( max( gl_PointSize, densityPointSize( mvPosition.xyz, gl_Position.w ) ), devicePointSizeRange.y );
-	#endif
+	${densitySize.vertexMain}
 
 	#if defined( USE_SPHERE_LIGHTING ) || defined( USE_NORMAL_LIGHTING )
 		vec3 viewDirection = directionToEye( mvPosition.xyz );
