@@ -9,7 +9,11 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openHarness, Pixels } from '@pointprops/test/harness';
-import { densityPointSize, drawnSpacing } from '@pointprops/pointprops-material/reference';
+import {
+	densityPointSize,
+	drawnNode,
+	drawnSpacing,
+} from '@pointprops/pointprops-material/reference';
 import { packPlane } from '../support/octree-clouds.js';
 
 let harness;
@@ -184,10 +188,13 @@ describe('streaming point octrees in the browser', () => {
 describe('density-following sizes', () => {
 	it('sizes each splat by the finest drawn level where it lies, as the float64 reference says', async () => {
 		// The root cube spans x, y ∈ [−4, 4], z ∈ [−12, −4]; its octant 0 (lower x, y, z) is drawn finer,
-		// and in there octant 7 finer still.
+		// and in there octant 7 finer still; its octant 4 grows no more than 3 × PointProperties' size.
 		const tree = {
 			spacing: 0.5,
-			children: [{ octant: 0, spacing: 0.2, children: [{ octant: 7, spacing: 0.1 }] }],
+			children: [
+				{ octant: 0, spacing: 0.2, children: [{ octant: 7, spacing: 0.1 }] },
+				{ octant: 4, spacing: 0.5, growth: 3 },
+			],
 		};
 		const cubeFromWorld = [1 / 8, 0, 0, 0, 0, 1 / 8, 0, 0, 0, 0, 1 / 8, 0, 0.5, 0.5, 1.5, 1];
 		const points = [
@@ -204,9 +211,23 @@ describe('density-following sizes', () => {
 		points.forEach((p, i) => {
 			const cube = [(p[0] + 4) / 8, (p[1] + 4) / 8, (p[2] + 12) / 8];
 			const spacing = drawnSpacing(tree, cube);
-			const expected = densityPointSize({ spacing, projection, viewportHeight: 64, clipW: -p[2] });
+			const { growth } = drawnNode(tree, cube);
+			const expected = densityPointSize({
+				spacing,
+				growth,
+				projection,
+				viewportHeight: 64,
+				clipW: -p[2],
+			});
 			expect(spacing).toBe([0.5, 0.2, 0.1, 0.5][i]);
 			expect(Math.abs(widths[i] - expected)).toBeLessThanOrEqual(1);
+			// The growth limits the last splat: 3 px where the spacing alone gives more.
+			if (i === 3) {
+				expect(
+					densityPointSize({ spacing, projection, viewportHeight: 64, clipW: -p[2] }),
+				).toBeGreaterThan(4);
+				expect(expected).toBe(3);
+			}
 		});
 	});
 

@@ -265,6 +265,21 @@ describe('PNG, image error, Pareto front, baseline ratios', () => {
 		expect(() => createImageError().add(image, reference.subarray(4))).toThrow();
 	});
 
+	it('image error on a black background: foreground RMSE, holes and spill', () => {
+		// Four pixels: drawn in both (differing by 3 0 0), a hole, spill, black in both.
+		const reference = new Uint8Array([
+			10, 10, 10, 255, 50, 60, 70, 255, 0, 0, 0, 255, 0, 0, 0, 255,
+		]);
+		const image = new Uint8Array([13, 10, 10, 255, 0, 0, 0, 255, 1, 0, 0, 255, 0, 0, 0, 255]);
+		const error = createImageError().add(image, reference).result();
+		const squared = 9 + 50 ** 2 + 60 ** 2 + 70 ** 2 + 1;
+		expect(error.rmse).toBeCloseTo(Math.sqrt(squared / 12), 12);
+		expect(error.foregroundRmse).toBeCloseTo(Math.sqrt(squared / 9), 12);
+		expect(error.foregroundPsnr).toBeCloseTo(psnr(error.foregroundRmse), 12);
+		expect(error.holes).toBe(0.5); // of the reference's 2 drawn pixels, 1 is black here
+		expect(error.spill).toBe(0.5); // 1 pixel drawn where the reference is black, per reference pixel
+	});
+
 	it('image error: PSNR from the RMSE, and SSIM: 1 for equal frames, the closed form for a flat shift', () => {
 		expect(psnr(255)).toBe(0);
 		expect(psnr(2.55)).toBeCloseTo(40, 12);

@@ -52,6 +52,65 @@ describe('streaming point octrees', () => {
 	});
 });
 
+describe('density-following sizes: the tree the material gets', () => {
+	it('growth 1 everywhere in a full draw; √(whole / drawn) points where a budget thins them', async () => {
+		const octree = await packPlane(
+			join(site.root, 'g'),
+			40000,
+			{},
+			{ name: 'plane', leafPoints: 1000 },
+		);
+		const result = await new X3DLoader()
+			.setOptions({ pointBudget: 1e9, densitySize: true, streaming: { minNodePixels: 0 } })
+			.loadAsync(`${site.url}g/plane.x3d`);
+		const cloud = result.pointClouds[0];
+		let tree;
+		const setDensityTree = cloud.material.setDensityTree.bind(cloud.material);
+		cloud.material.setDensityTree = (root, matrix) => {
+			tree = root;
+			return setDensityTree(root, matrix);
+		};
+		const camera = new PerspectiveCamera(45, 1, 0.1, 1000);
+		camera.position.set(0, 0, 150);
+		camera.lookAt(0, 0, 0);
+		const entries = (node, list = []) => {
+			list.push(node);
+			for (const child of node.children ?? []) entries(child, list);
+			return list;
+		};
+		expect((await settle(cloud, camera)).shown).toBe(40000);
+		const full = entries(tree);
+		expect(full.length).toBe(octree.nodes.size);
+		for (const entry of full) expect(entry.growth).toBe(1);
+
+		// The root alone, a quarter of it: its points are 4 × sparser (2 × the spacing) where
+		// nothing else is drawn, and the children's regions have their subtrees' points too.
+		const root = octree.nodes.get('r');
+		const shown = Math.floor(root.count / 4);
+		cloud.pointBudget = shown;
+		expect(cloud.update(camera, null).shown).toBe(shown);
+		expect(tree.growth).toBeCloseTo(Math.sqrt(root.count / shown), 12);
+		expect(tree.growth).toBeCloseTo(2, 3);
+		const children = [...octree.nodes.values()].filter((n) => n.depth === 1);
+		expect(tree.children.map((c) => c.octant).sort()).toEqual(
+			children.map((c) => Number(c.name.at(-1))).sort(),
+		);
+		const below = 40000 - root.count;
+		for (const entry of tree.children) {
+			const child = children.find((c) => Number(c.name.at(-1)) === entry.octant);
+			const subtree = [...octree.nodes.values()]
+				.filter((n) => n.name.startsWith(child.name))
+				.reduce((sum, n) => sum + n.count, 0);
+			const share = subtree / below;
+			const whole = root.count * share + subtree;
+			const drawn = shown * share;
+			expect(entry.growth).toBeCloseTo(Math.sqrt(whole / drawn), 9);
+			expect(entry.children ?? []).toEqual([]);
+		}
+		cloud.dispose();
+	});
+});
+
 describe('point octrees, static and chunked', () => {
 	it("builds the plain X3D scene graph with pointOctrees: 'static'", async () => {
 		const octree = await packPlane(

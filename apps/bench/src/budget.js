@@ -9,6 +9,9 @@ import { pack } from '@pointprops/x3d-pack';
 import { dequantize, INT16_PRECISION, meanSpacing, resampleSurvey } from './cloud.js';
 import { summarize } from './stats/descriptive.js';
 
+/** Constant sizes (px) of the random-subset comparison. */
+const RANDOM_SIZES = [1, 2, 3];
+
 /** The thesis's largest grid count, and the issue's budgets for it. */
 export const FULL_BUDGET_POINTS = 11462229;
 export const FULL_BUDGETS = Object.freeze([250000, 500000, 1000000, 2000000, 4000000]);
@@ -66,21 +69,37 @@ export async function runBudgetSweep(call, files, survey, path, options, log) {
 		width: options.budgetWidth,
 		height: options.budgetHeight,
 		densityScale: options.densityScale,
+		densityGrowth: options.densityGrowth,
 		minNodePixels: options.minNodePixels,
 	});
 	log(
 		`bench: budget sweep, ${options.budgetPoints} points, first frame ${setup.firstFrameMs.toFixed(0)} ms`,
 	);
-	const full = await call('budgetFull', { times, repeats: options.budgetRepeats });
+	const full = await call('budgetFull', {
+		times,
+		repeats: options.budgetRepeats,
+		keepImage: options.images,
+	});
 	log(`bench: full draw: median ${median(full.wall).toFixed(0)} ms`);
+	// What a uniform random subset of each budget's size gives at constant sizes (no octree).
+	const random = await call('budgetRandom', {
+		counts: options.budgets,
+		sizes: RANDOM_SIZES,
+		times,
+	});
+	for (const r of random)
+		log(
+			`bench: random subset ${r.count}, ${r.size} px: PSNR ${r.psnr.toFixed(1)} dB (foreground ${r.foregroundPsnr.toFixed(1)}, holes ${(r.holes * 100).toFixed(1)} %, spill ${(r.spill * 100).toFixed(1)} %)`,
+		);
 	const conditions = [];
-	for (const densitySize of [false, true]) {
+	for (const densitySize of options.densitySizes ?? [false, true]) {
 		for (const budget of [...options.budgets, Infinity]) {
 			const measured = await call('budgetMeasure', {
 				budget: Number.isFinite(budget) ? budget : 1e12,
 				densitySize,
 				times,
 				repeats: options.budgetRepeats,
+				keepImage: options.images,
 			});
 			conditions.push({ budget, densitySize, ...measured });
 			log(
@@ -95,10 +114,12 @@ export async function runBudgetSweep(call, files, survey, path, options, log) {
 		width: options.budgetWidth,
 		height: options.budgetHeight,
 		densityScale: options.densityScale,
+		densityGrowth: setup.densityGrowth,
 		minNodePixels: options.minNodePixels,
 		times,
 		setup,
 		full,
+		random,
 		conditions,
 		nodes: files.nodes,
 		packMs: files.packMs,

@@ -2,8 +2,12 @@
 // the 8-bit sRGB values the canvas shows: the root-mean-square difference over
 // the RGB channels (0–255), and the fraction of pixels where some channel differs
 // by more than `threshold` (2, i.e. 2/255, by default), PSNR from that RMSE, and
-// SSIM (Wang et al. 2004) on the luma, for frames of a known width. Runs in the
-// page and in Node.
+// SSIM (Wang et al. 2004) on the luma, for frames of a known width. On a black
+// background (the bench's) it also tells where the error is: RMSE and PSNR over
+// the foreground only (pixels that either frame draws, so that an empty sky
+// does not dilute the error), holes (reference pixels the frame leaves black)
+// and spill (pixels the frame draws where the reference is black), both as
+// fractions of the reference's drawn pixels. Runs in the page and in Node.
 
 /**
  * Accumulates the error over several frame pairs (RGBA8, same size).
@@ -16,6 +20,11 @@ export function createImageError(threshold = 2, { width = 0 } = {}) {
 	let channels = 0;
 	let differing = 0;
 	let pixels = 0;
+	let foregroundSquared = 0;
+	let foreground = 0;
+	let drawn = 0;
+	let holes = 0;
+	let spill = 0;
 	return {
 		add(image, reference) {
 			if (image.length !== reference.length) {
@@ -25,8 +34,19 @@ export function createImageError(threshold = 2, { width = 0 } = {}) {
 				const dr = image[i] - reference[i];
 				const dg = image[i + 1] - reference[i + 1];
 				const db = image[i + 2] - reference[i + 2];
-				squared += dr * dr + dg * dg + db * db;
+				const d2 = dr * dr + dg * dg + db * db;
+				squared += d2;
 				if (Math.max(Math.abs(dr), Math.abs(dg), Math.abs(db)) > threshold) differing++;
+				const lit = image[i] > 0 || image[i + 1] > 0 || image[i + 2] > 0;
+				const referenceLit = reference[i] > 0 || reference[i + 1] > 0 || reference[i + 2] > 0;
+				if (lit || referenceLit) {
+					foregroundSquared += d2;
+					foreground++;
+				}
+				if (referenceLit) {
+					drawn++;
+					if (!lit) holes++;
+				} else if (lit) spill++;
 			}
 			channels += (image.length / 4) * 3;
 			pixels += image.length / 4;
@@ -37,16 +57,22 @@ export function createImageError(threshold = 2, { width = 0 } = {}) {
 			return this;
 		},
 		/**
-		 * @returns {{ rmse: number, psnr: number, ssim: number, differing: number }} differing as a
+		 * @returns {{ rmse: number, psnr: number, ssim: number, differing: number,
+		 *   foregroundRmse: number, foregroundPsnr: number, holes: number, spill: number }} differing as a
 		 *   fraction of pixels; PSNR in dB (Infinity for equal images); SSIM the mean over frames (NaN without a width)
 		 */
 		result() {
 			const rmse = channels ? Math.sqrt(squared / channels) : NaN;
+			const foregroundRmse = foreground ? Math.sqrt(foregroundSquared / (foreground * 3)) : 0;
 			return {
 				rmse,
 				psnr: psnr(rmse),
 				ssim: ssimFrames ? ssimSum / ssimFrames : NaN,
 				differing: pixels ? differing / pixels : NaN,
+				foregroundRmse,
+				foregroundPsnr: psnr(foregroundRmse),
+				holes: drawn ? holes / drawn : 0,
+				spill: drawn ? spill / drawn : 0,
 			};
 		},
 	};

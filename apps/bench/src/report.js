@@ -47,6 +47,13 @@ export async function writeReport(out, run) {
 	if (budget) {
 		sections.push(budgetSection(budget, run.budget));
 		files['budget.csv'] = budgetCSV(budget);
+		const png = (image) => encodePNG(image.width, image.height, Buffer.from(image.data, 'base64'));
+		if (run.budget.full.image) files['budget-full.png'] = png(run.budget.full.image);
+		for (const c of run.budget.conditions)
+			if (c.image)
+				files[
+					`budget-${Number.isFinite(c.budget) ? c.budget : 'none'}-density-${c.densitySize ? 'on' : 'off'}.png`
+				] = png(c.image);
 		if (!run.sweep) Object.assign(files, sweepFigures([], budget));
 	}
 	if (run.baselines) {
@@ -245,15 +252,38 @@ function budgetSection(summary, sweep) {
 		fixed(r.psnr, 1),
 		fixed(r.ssim, 3),
 		fixed(r.differing * 100, 1),
+		fixed(r.foregroundPsnr, 1),
+		fixed(r.holes * 100, 1),
+		fixed(r.spill * 100, 1),
 	]);
+	const noise = sweep.full.noise;
+	const noiseLine = noise
+		? `Noise floor (the full draw of the same points in another order, against the full draw): RMSE ${fixed(noise.rmse)}, PSNR ${fixed(noise.psnr, 1)} dB, SSIM ${fixed(noise.ssim, 3)}, foreground PSNR ${fixed(noise.foregroundPsnr, 1)} dB, holes ${fixed(noise.holes * 100, 1)} %, spill ${fixed(noise.spill * 100, 1)} %.`
+		: '';
+	const randomRows = (sweep.random ?? []).map((r) => [
+		r.count.toLocaleString('en-US'),
+		r.size,
+		fixed(r.psnr, 1),
+		fixed(r.ssim, 3),
+		fixed(r.foregroundPsnr, 1),
+		fixed(r.holes * 100, 1),
+		fixed(r.spill * 100, 1),
+	]);
+	const randomSection = randomRows.length
+		? `\n\nFor comparison, a uniform random subset of the same points (the first of the shuffled order, no octree) at constant sizes, against the full draw:\n\n${table(['points', 'size px', 'PSNR dB', 'SSIM', 'foreground PSNR dB', '% holes', '% spill'], randomRows)}`
+		: '';
 	const targets = summary.targets.map((t) => `- ${t.met ? '✅' : '❌'} ${t.name}: ${t.value}`);
 	return `## Point budget (streaming octree, ${sweep.points.toLocaleString('en-US')} points, ${sweep.width}×${sweep.height})
 
-X3DLoader streams an x3d-pack octree (${sweep.nodes} nodes, written in ${(sweep.packMs / 1000).toFixed(1)} s) of the same points the full draw draws as one buffer, along the thesis's camera path at ${sweep.times.length} times. A frame is cloud.update + render + 1×1 readPixels, after the nodes the view wants are in and uploaded (the full draw: render + readPixels). Error against the full draw at the same times: RMSE and PSNR over the sRGB channels, SSIM on the luma (8×8 windows). PointProperties 1 px (min 1, max 1, attenuation 1 0 0.01), square splats; density sizes: each splat at least ${sweep.densityScale} spacings of the finest level drawn there. Nodes projecting below ${sweep.minNodePixels} px are not drawn; budget none: every node that allows.
+X3DLoader streams an x3d-pack octree (${sweep.nodes} nodes, written in ${(sweep.packMs / 1000).toFixed(1)} s) of the same points the full draw draws as one buffer, along the thesis's camera path at ${sweep.times.length} times. A frame is cloud.update + render + 1×1 readPixels, after the nodes the view wants are in and uploaded (the full draw: render + readPixels). Error against the full draw at the same times: RMSE and PSNR over the sRGB channels, SSIM on the luma (8×8 windows). PointProperties 1 px (min 1, max 1, attenuation 1 0 0.01), square splats; density sizes: each splat at most ${sweep.densityScale} spacings of the finest level drawn there and at most 1 + ${sweep.densityGrowth ?? 1} · (growth − 1) times PointProperties' size (growth: how much sparser the drawn points are there than the whole cloud's), never below PointProperties' size. Nodes projecting below ${sweep.minNodePixels} px are not drawn; budget none: every node that allows.
 
 Full draw: median ${fixed(summary.fullMedian)} ms (${sweep.full.wall.length} frames). First frame (load start → the root drawn): ${fixed(sweep.setup.firstFrameMs, 0)} ms.
 
-${table(['budget', 'density sizes', 'frames', 'median ms', '× full draw', 'points shown', 'GPU MiB', 'RMSE', 'PSNR dB', 'SSIM', '% px > 2/255'], body)}
+${noiseLine}
+
+${table(['budget', 'density sizes', 'frames', 'median ms', '× full draw', 'points shown', 'GPU MiB', 'RMSE', 'PSNR dB', 'SSIM', '% px > 2/255', 'foreground PSNR dB', '% holes', '% spill'], body)}
+
+Foreground: the pixels either frame draws (the black sky left out). Holes: pixels of the full draw this frame leaves black; spill: pixels this frame draws where the full draw is black; both per pixel of the full draw.${randomSection}
 
 Targets (ratios within this run):
 
@@ -274,6 +304,9 @@ function budgetCSV(summary) {
 			'psnr',
 			'ssim',
 			'differing',
+			'foregroundPsnr',
+			'holes',
+			'spill',
 		],
 		summary.rows.map((r) => [
 			Number.isFinite(r.budget) ? r.budget : 'none',
@@ -287,6 +320,9 @@ function budgetCSV(summary) {
 			r.psnr,
 			r.ssim,
 			r.differing,
+			r.foregroundPsnr,
+			r.holes,
+			r.spill,
 		]),
 	);
 }

@@ -45,6 +45,8 @@ const OPTIONS = {
 	'budget-size': { type: 'string' },
 	'density-scale': { type: 'string' },
 	'min-node-pixels': { type: 'string' },
+	'density-growth': { type: 'string' },
+	'density-sizes': { type: 'string' },
 	cloud: { type: 'string' },
 	'metres-per-unit': { type: 'string' },
 	seed: { type: 'string' },
@@ -79,12 +81,14 @@ export const USAGE = `pnpm bench [-- options]
   --budget-size WxH      the budget sweep's canvas (default 1280x720)
   --density-scale k      density sizes: splats of k spacings (default 2, the material's)
   --min-node-pixels n    nodes projecting smaller are not drawn (default 50, the loader's)
+  --density-growth b     density sizes: at most 1 + b · (growth − 1) × PointProperties' size (the material's default)
+  --density-sizes list   off,on (default both)
   --cloud file.x3d       another survey: an X3D scene with a POINTS BinaryGeometry
                          (tools/ply-to-binarygeometry.js makes one from a PLY)
   --metres-per-unit k    its unit (default 1; the default Autzen survey is in feet)
   --seed n               seed of the subsampling and jitter (default 1)
   --out dir              report folder (default apps/bench/results/<timestamp>)
-  --images               also save every reference frame as PNG
+  --images               also save every reference frame as PNG (and the budget sweep's middle frames)
 ${PEER_USAGE}`;
 
 const list = (text) =>
@@ -142,6 +146,8 @@ function budgetOptions(values) {
 		budgetHeight: height,
 		densityScale: Number(values['density-scale'] ?? 2),
 		minNodePixels: Number(values['min-node-pixels'] ?? 50),
+		densityGrowth: values['density-growth'] === undefined ? null : Number(values['density-growth']),
+		densitySizes: (values['density-sizes'] ?? 'off,on').split(',').map((v) => v.trim() === 'on'),
 	};
 }
 

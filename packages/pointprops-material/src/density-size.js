@@ -36,6 +36,7 @@ export const densitySize = {
 			densityCubeFromView: { value: new Matrix4() },
 			densitySizeScale: { value: 2 },
 			densitySizeMax: { value: 64 },
+			densityGrowthScale: { value: 1 },
 		};
 	},
 
@@ -95,6 +96,7 @@ export const densitySize = {
 			},
 			densitySizeScale: uniformProperty('densitySizeScale'),
 			densitySizeMax: uniformProperty('densitySizeMax'),
+			densityGrowthScale: uniformProperty('densityGrowthScale'),
 		});
 
 		/**

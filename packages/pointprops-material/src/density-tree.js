@@ -14,7 +14,8 @@ export const DENSITY_TREE_MAX_DEPTH = 24;
  * The tree as RGBA32UI texels, breadth first (so the children of a node are
  * consecutive, in octant order): R the child mask (bit `octant` set for each
  * child in the tree, octant = (x << 2) | (y << 1) | z), G the index of its first
- * child, B the bits of its spacing (float32, in view units), A 0.
+ * child, B the bits of its spacing (float32, in view units), A the bits of its
+ * growth (float32; 0 for none given: no limit).
  * @param {DensityTreeNode} root
  * @returns {{ data: Uint32Array, width: number, height: number, entries: number }}
  */
@@ -39,11 +40,17 @@ export function encodeDensityTree(root) {
 		data[i * 4] = mask;
 		data[i * 4 + 1] = mask ? next : 0;
 		floats[i * 4 + 2] = node.spacing;
+		floats[i * 4 + 3] = node.growth > 0 ? node.growth : 0;
 		next += node.children?.length ?? 0;
 	});
 	return { data, width, height, entries: order.length };
 }
 
 /**
- * @typedef {{ spacing: number, octant?: number, children?: DensityTreeNode[] }} DensityTreeNode
+ * @typedef {object} DensityTreeNode
+ * @property {number} spacing  of the finest level drawn here, world units
+ * @property {number} [growth]  the splat here is at most this many times PointProperties' size
+ *   (how much sparser the drawn points are than the whole cloud's; none: no limit)
+ * @property {number} [octant]  index in the parent, (x << 2) | (y << 1) | z
+ * @property {DensityTreeNode[]} [children]
  */

@@ -374,6 +374,11 @@ export function keptByClipping(worldPosition, planes, mode = 'inside') {
  * the octants that hold `cubePosition` (the point in the root cube, [0, 1]³).
  */
 export function drawnSpacing(tree, cubePosition) {
+	return drawnNode(tree, cubePosition).spacing;
+}
+
+/** densitySize: the drawn octree's node whose region holds `cubePosition` (see drawnSpacing). */
+export function drawnNode(tree, cubePosition) {
 	let t = cubePosition.map((v) => Math.min(Math.max(v, 0), 1 - 1e-7));
 	let node = tree;
 	for (let depth = 0; depth < 24 && node.children?.length; depth++) {
@@ -385,13 +390,16 @@ export function drawnSpacing(tree, cubePosition) {
 		if (!child) break;
 		node = child;
 	}
-	return node.spacing;
+	return node;
 }
 
 /**
  * densitySize's splat in device pixels: max(PointProperties' size, min(scale ·
- * spacing · P[1][1] · viewportHeight / 2 / clipW, max · pixelRatio)), clamped to the device range.
- * `projection` is column-major (three.js's elements); clipW is 1 for orthographic cameras.
+ * spacing · P[1][1] · viewportHeight / 2 / clipW, (1 + growthScale · (growth − 1)) ·
+ * PointProperties' size, max · pixelRatio)), clamped to the device range (growth 0 or
+ * none: no such limit).
+ * `projection` is column-major (three.js's elements); clipW is 1 for orthographic cameras;
+ * attenuatedSize is PointProperties' size in device pixels.
  */
 export function densityPointSize(
 	{
@@ -403,12 +411,13 @@ export function densityPointSize(
 		attenuatedSize = 1,
 		max = 64,
 		pixelRatio = 1,
+		growth = 0,
+		growthScale = 1,
 	},
 	deviceRange = [1, Infinity],
 ) {
-	const density = Math.min(
-		(scale * spacing * projection[5] * viewportHeight) / 2 / clipW,
-		max * pixelRatio,
-	);
+	let density = (scale * spacing * projection[5] * viewportHeight) / 2 / clipW;
+	if (growth > 0) density = Math.min(density, (1 + growthScale * (growth - 1)) * attenuatedSize);
+	density = Math.min(density, max * pixelRatio);
 	return Math.min(Math.max(attenuatedSize, density, deviceRange[0]), deviceRange[1]);
 }

@@ -99,11 +99,18 @@ export interface PointPropertiesMaterialParameters extends Omit<
 	densitySizeScale?: number;
 	/** densitySize: the largest size it gives, CSS pixels. Default 64. */
 	densitySizeMax?: number;
+	/** densitySize: where the tree gives a growth g, splats of at most 1 + this · (g − 1) × PointProperties' size. Default 1. */
+	densityGrowthScale?: number;
 }
 
 /** A node of the drawn octree for densitySize: its spacing in world units and its drawn children. */
 export interface DensityTreeNode {
 	spacing: number;
+	/**
+	 * At most this many times PointProperties' size here: how much sparser the drawn points
+	 * are than the whole cloud's (so that a budget keeps the full draw's look). 0 or none: no limit.
+	 */
+	growth?: number;
 	/** Index in the parent, (x << 2) | (y << 1) | z. */
 	octant?: number;
 	children?: DensityTreeNode[];
@@ -205,6 +212,7 @@ export declare class PointPropertiesMaterial extends ShaderMaterial {
 	densitySize: boolean;
 	densitySizeScale: number;
 	densitySizeMax: number;
+	densityGrowthScale: number;
 	/** densitySize: world coordinates to the octree's root cube [0, 1]³. */
 	readonly densityCubeFromWorld: Matrix4;
 	/** The drawn octree for densitySize; `{ spacing }` alone gives every point that spacing. */

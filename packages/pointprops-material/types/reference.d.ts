@@ -178,12 +178,20 @@ export declare function keptByClipping(
 /** A node of the drawn octree (as PointPropertiesMaterial.setDensityTree takes it). */
 export interface DensityTreeNode {
 	spacing: number;
+	/** At most this many times PointProperties' size here (0 or none: no limit). */
+	growth?: number;
 	octant?: number;
 	children?: DensityTreeNode[];
 }
 
 /** densitySize: the spacing of the finest drawn level where a point lies (cubePosition in the root cube, [0, 1]³). */
 export function drawnSpacing(tree: DensityTreeNode, cubePosition: [number, number, number]): number;
+
+/** densitySize: the drawn octree's node whose region holds cubePosition. */
+export function drawnNode(
+	tree: DensityTreeNode,
+	cubePosition: [number, number, number],
+): DensityTreeNode;
 
 /** densitySize's splat in device pixels. */
 export function densityPointSize(
@@ -196,6 +204,8 @@ export function densityPointSize(
 		attenuatedSize?: number;
 		max?: number;
 		pixelRatio?: number;
+		growth?: number;
+		growthScale?: number;
 	},
 	deviceRange?: [number, number],
 ): number;

@@ -301,6 +301,7 @@ async function budgetSetup({
 	width,
 	height,
 	densityScale,
+	densityGrowth,
 	minNodePixels,
 }) {
 	disposeView();
@@ -324,6 +325,8 @@ async function budgetSetup({
 	Object.assign(cloud.material, FULL_POINT_PROPERTIES.material);
 	cloud.material.attenuation = FULL_POINT_PROPERTIES.attenuation;
 	cloud.material.densitySizeScale = densityScale;
+	if (densityGrowth !== null && densityGrowth !== undefined)
+		cloud.material.densityGrowthScale = densityGrowth;
 	budgetTime(0);
 	cloud.update(rig.camera, renderer);
 	renderer.render(result.scene, rig.camera);
@@ -346,8 +349,23 @@ async function budgetSetup({
 	points.matrix.copy(part.matrix);
 	const scene = new Scene();
 	scene.add(points);
-	budget.full = { scene, points };
-	return { firstFrameMs, total: cloud.stats.total, material: cloud.material.type };
+	// The noise floor: the same points in another (seeded) order, drawn the same way.
+	const order = shuffledPoints(codes, colors);
+	const shuffled = new Points(
+		quantizedPoints(order.codes, order.colors, box).geometry,
+		material.clone(),
+	);
+	shuffled.matrixAutoUpdate = false;
+	shuffled.matrix.copy(part.matrix);
+	const shuffledScene = new Scene();
+	shuffledScene.add(shuffled);
+	budget.full = { scene, points, shuffledScene, shuffled };
+	return {
+		firstFrameMs,
+		total: cloud.stats.total,
+		material: cloud.material.type,
+		densityGrowth: cloud.material.densityGrowthScale,
+	};
 }
 
 function budgetTime(time) {
@@ -380,25 +398,61 @@ function timedFrames(draw, repeats) {
 	return wall;
 }
 
-/** The full draw at every time: frame times, and the reference frames. */
-async function budgetFull({ times, repeats }) {
-	const { scene } = budget.full;
+/** Points in a seeded random order (Fisher–Yates on the indices). */
+function shuffledPoints(codes, colors) {
+	const n = codes.length / 3;
+	const order = Uint32Array.from({ length: n }, (_, i) => i);
+	let seed = 12345;
+	for (let i = n - 1; i > 0; i--) {
+		seed = (Math.imul(seed, 1103515245) + 12345) >>> 0;
+		const j = Math.floor((seed / 4294967296) * (i + 1));
+		const swap = order[i];
+		order[i] = order[j];
+		order[j] = swap;
+	}
+	const outCodes = new Int16Array(codes.length);
+	const outColors = new Uint8Array(colors.length);
+	for (let i = 0; i < n; i++)
+		for (let k = 0; k < 3; k++) {
+			outCodes[i * 3 + k] = codes[order[i] * 3 + k];
+			outColors[i * 3 + k] = colors[order[i] * 3 + k];
+		}
+	return { codes: outCodes, colors: outColors };
+}
+
+/**
+ * The full draw at every time: frame times, and the reference frames; and the
+ * noise floor, the same points in another order against those references.
+ */
+async function budgetFull({ times, repeats, keepImage }) {
+	const { scene, shuffledScene } = budget.full;
 	const camera = budget.view.camera;
 	budget.references = [];
 	const wall = [];
+	const noise = createImageError(2, { width: state.gl.drawingBufferWidth });
 	const draw = () => state.renderer.render(scene, camera);
+	let image = null;
 	times.forEach((time, i) => {
 		budgetTime(time);
 		if (i === 0) draw(); // uploads 9 bytes a point, compiles the shader
 		wall.push(...timedFrames(draw, repeats));
 		draw();
-		budget.references.push(state.frames.readFrame());
+		const reference = state.frames.readFrame();
+		budget.references.push(reference);
+		if (keepImage && i === Math.floor(times.length / 2)) image = topDown(reference);
+		state.renderer.render(shuffledScene, camera);
+		noise.add(state.frames.readFrame(), reference);
 	});
-	return { wall, shown: budget.full.points.geometry.attributes.position.count };
+	return {
+		wall,
+		shown: budget.full.points.geometry.attributes.position.count,
+		noise: noise.result(),
+		image,
+	};
 }
 
 /** One budget × density size: frame times (update + render + readPixels), error against the full draw. */
-async function budgetMeasure({ budget: pointBudget, densitySize, times, repeats }) {
+async function budgetMeasure({ budget: pointBudget, densitySize, times, repeats, keepImage }) {
 	const { cloud } = budget;
 	const camera = budget.view.camera;
 	cloud.pointBudget = pointBudget;
@@ -413,6 +467,7 @@ async function budgetMeasure({ budget: pointBudget, densitySize, times, repeats 
 		cloud.update(camera, state.renderer);
 		state.renderer.render(budget.result.scene, camera);
 	};
+	let image = null;
 	for (const [i, time] of times.entries()) {
 		budgetTime(time);
 		await settle();
@@ -420,9 +475,39 @@ async function budgetMeasure({ budget: pointBudget, densitySize, times, repeats 
 		shown.push(cloud.stats.shown);
 		gpuBytes.push(cloud.stats.gpuBytes);
 		draw();
-		error.add(state.frames.readFrame(), budget.references[i]);
+		const frame = state.frames.readFrame();
+		error.add(frame, budget.references[i]);
+		if (keepImage && i === Math.floor(times.length / 2)) image = topDown(frame);
 	}
-	return { wall, shown, gpuBytes, error: error.result() };
+	return { wall, shown, gpuBytes, error: error.result(), image };
+}
+
+/**
+ * The oracle subsample: the first `count` of the shuffled points (a uniform random
+ * subset, no octree) at a constant `size` px, against the full draw.
+ */
+function budgetRandom({ counts, sizes, times }) {
+	const { shuffledScene, shuffled } = budget.full;
+	const camera = budget.view.camera;
+	const rows = [];
+	for (const count of counts)
+		for (const size of sizes) {
+			shuffled.geometry.setDrawRange(0, count);
+			Object.assign(shuffled.material, {
+				pointSizeScaleFactor: size,
+				pointSizeMinValue: size,
+				pointSizeMaxValue: size,
+			});
+			const error = createImageError(2, { width: state.gl.drawingBufferWidth });
+			times.forEach((time, i) => {
+				budgetTime(time);
+				state.renderer.render(shuffledScene, camera);
+				error.add(state.frames.readFrame(), budget.references[i]);
+			});
+			rows.push({ count, size, ...error.result() });
+		}
+	shuffled.geometry.dispose(); // not needed again
+	return rows;
 }
 
 function budgetDispose() {
@@ -437,6 +522,7 @@ expose({
 	budgetSetup,
 	budgetFull,
 	budgetMeasure,
+	budgetRandom,
 	budgetDispose,
 	setup,
 	environment,

@@ -8,6 +8,7 @@ export const vertexPars = /* glsl */ `
 	uniform mat4 densityCubeFromView;
 	uniform float densitySizeScale;
 	uniform float densitySizeMax;
+	uniform float densityGrowthScale;
 	#ifndef USE_SPHERE_DEPTH
 		uniform float viewportHeight;
 	#endif
@@ -17,8 +18,8 @@ export const vertexPars = /* glsl */ `
 		return texelFetch( densityTree, ivec2( index % width, index / width ), 0 );
 	}
 
-	// Walks the drawn nodes from the root down the octants that hold the point.
-	float drawnSpacing( vec3 viewPosition ) {
+	// Walks the drawn nodes from the root down the octants that hold the point: its entry.
+	uvec4 drawnEntry( vec3 viewPosition ) {
 		vec3 t = clamp( ( densityCubeFromView * vec4( viewPosition, 1.0 ) ).xyz, 0.0, 0.9999999 );
 		uvec4 entry = densityTreeEntry( 0u );
 		for ( int depth = 0; depth < ${DENSITY_TREE_MAX_DEPTH}; depth ++ ) {
@@ -35,13 +36,17 @@ export const vertexPars = /* glsl */ `
 			below = ( below + ( below >> 4u ) ) & 0x0fu;
 			entry = densityTreeEntry( entry.y + below );
 		}
-		return uintBitsToFloat( entry.z );
+		return entry;
 	}
 
-	// densitySizeScale spacings at this point's depth, in device pixels (clipW is 1 for orthographic
-	// cameras), at most densitySizeMax CSS pixels.
-	float densityPointSize( vec3 viewPosition, float clipW ) {
-		float size = densitySizeScale * drawnSpacing( viewPosition ) * projectionMatrix[ 1 ][ 1 ] * 0.5 * viewportHeight / clipW;
+	// densitySizeScale spacings (B) at this point's depth, in device pixels (clipW is 1 for
+	// orthographic cameras), at most densitySizeMax CSS pixels and, where the tree gives a growth
+	// g (A, > 0), at most 1 + densityGrowthScale · (g − 1) times PointProperties' size.
+	float densityPointSize( vec3 viewPosition, float clipW, float pointSize ) {
+		uvec4 entry = drawnEntry( viewPosition );
+		float size = densitySizeScale * uintBitsToFloat( entry.z ) * projectionMatrix[ 1 ][ 1 ] * 0.5 * viewportHeight / clipW;
+		float growth = uintBitsToFloat( entry.w );
+		if ( growth > 0.0 ) size = min( size, ( 1.0 + densityGrowthScale * ( growth - 1.0 ) ) * pointSize );
 		return min( size, densitySizeMax * pixelRatio );
 	}
 #endif
@@ -50,6 +55,6 @@ export const vertexPars = /* glsl */ `
 // After PointProperties' gl_PointSize: never smaller than it, large enough to close the drawn level's gaps.
 export const vertexMain = /* glsl */ `
 #ifdef USE_DENSITY_SIZE
-	gl_PointSize = min( max( gl_PointSize, densityPointSize( mvPosition.xyz, gl_Position.w ) ), devicePointSizeRange.y );
+	gl_PointSize = min( max( gl_PointSize, densityPointSize( mvPosition.xyz, gl_Position.w, gl_PointSize ) ), devicePointSizeRange.y );
 #endif
 `;

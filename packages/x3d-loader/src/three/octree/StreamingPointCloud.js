@@ -226,9 +226,15 @@ export class StreamingPointCloud extends Group {
 		this.drawn = drawn;
 	}
 
-	/** The drawn nodes as PointPropertiesMaterial's density tree, spacings in world units. */
+	/**
+	 * The drawn nodes as PointPropertiesMaterial's density tree: spacings in world units
+	 * (the splats close the drawn level's gaps), and growths (the splats grow no more than
+	 * the drawn points are sparser than the whole cloud's, so that the full draw's look is
+	 * kept: a node drawn whole where nothing finer exists keeps PointProperties' size).
+	 */
 	#updateDensityTree(drawn, scale) {
 		const entries = new Map();
+		const drawnCount = new Map();
 		const entryOf = (node, spacing) => {
 			let entry = entries.get(node);
 			if (!entry) {
@@ -243,6 +249,7 @@ export class StreamingPointCloud extends Group {
 			return entry;
 		};
 		for (const { node, count } of drawn) {
+			drawnCount.set(node, count);
 			// A prefix is as fine as its finest whole sub-level; around it, the parent's points are drawn too.
 			let spacing = (count >= node.count ? node.spacing : prefixSpacing(node, count)) * scale;
 			const around = node.parent && entries.get(node.parent)?.spacing;
@@ -250,9 +257,10 @@ export class StreamingPointCloud extends Group {
 			if (!Number.isFinite(spacing)) spacing = 2 * node.levelSpacing[0] * scale;
 			entryOf(node, spacing).spacing = spacing;
 		}
-		const root = entries.get(this.root) ?? { spacing: 0 };
+		const root = entries.get(this.root);
+		if (root) addGrowths(this.root, root, entries, drawnCount, { whole: 0, drawn: 0 });
 		_matrix.copy(this.matrixWorld).invert();
-		this.material.setDensityTree?.(root, _matrix.premultiply(this.cubeFromLocal));
+		this.material.setDensityTree?.(root ?? { spacing: 0 }, _matrix.premultiply(this.cubeFromLocal));
 	}
 
 	/** Starts fetching a node if the limits allow; false when no more may start this frame. */
@@ -421,6 +429,43 @@ export class StreamingPointCloud extends Group {
 		this.material.dispose();
 		this.dispatchEvent({ type: 'dispose' });
 	}
+}
+
+/**
+ * Growths of the density tree, top down. In a node's cube the whole cloud has the
+ * node's subtree and its ancestors' share of points there, the drawn points are
+ * the node's drawn ones and the same share of its ancestors' drawn ones; a
+ * survey is a surface, so spacing goes as 1 / √points and the growth is
+ * √(whole / drawn). An ancestor's points are shared among its children as its
+ * descendants are (subtreePoints). A child not drawn gets an entry of its own
+ * (its region has its subtree's points besides the drawn ones), so a node drawn
+ * whole keeps growth 1 where it has no children.
+ * @param {{ whole: number, drawn: number }} above  the ancestors' points in the node's cube
+ */
+function addGrowths(node, entry, entries, drawnCount, above) {
+	const whole = above.whole + node.count;
+	const drawn = above.drawn + (drawnCount.get(node) ?? 0); // nothing of a skipped (failed) node
+	entry.growth = growthOf(whole, drawn);
+	const below = node.subtreePoints - node.count;
+	if (!(below > 0)) return;
+	for (const child of node.children) {
+		const share = child.subtreePoints / below;
+		const childAbove = { whole: whole * share, drawn: drawn * share };
+		const childEntry = entries.get(child);
+		if (childEntry) addGrowths(child, childEntry, entries, drawnCount, childAbove);
+		else
+			entry.children.push({
+				octant: child.octant,
+				spacing: entry.spacing,
+				growth: growthOf(childAbove.whole + child.subtreePoints, childAbove.drawn),
+			});
+	}
+}
+
+/** √(whole / drawn) points (surface spacings), ≥ 1; 0 (no limit) when unknown or nothing is drawn. */
+function growthOf(whole, drawn) {
+	if (!(drawn > 0) || !Number.isFinite(whole)) return 0;
+	return Math.max(1, Math.sqrt(whole / drawn));
 }
 
 function typed(buffer, ArrayType, length, url) {
