@@ -1,4 +1,4 @@
-// Streams point octrees written by the test with X3DLoader and renders frames
+// Streams point octrees the test packed with X3DLoader and renders frames
 // the way an app does (cloud.update, then render), recording per frame what the
 // renderer drew (renderer.info), what the cloud says, and the nodes' events.
 import * as THREE from 'three';
@@ -43,9 +43,11 @@ function frame() {
 }
 
 expose({
-	async open({ url, options = {}, camera, width = 128, height = 128 }) {
+	/** Loads `url`; `material` sets properties of the cloud's material (e.g. PointProperties' sizes). */
+	async open({ url, options = {}, camera, material = {}, width = 128, height = 128 }) {
 		state.cloud?.dispose();
 		state.events = [];
+		const requestsBefore = state.requests.length;
 		state.renderer = getRenderer({ width, height });
 		state.renderer.setClearColor(0x000000, 1);
 		const started = performance.now();
@@ -54,13 +56,17 @@ expose({
 		state.cloud = state.result.pointClouds[0] ?? null;
 		state.camera = makeCamera(camera, width / height);
 		if (!state.cloud) return { clouds: 0, warnings: state.result.warnings.map(String) };
+		Object.assign(state.cloud.material, material);
 		for (const type of ['nodeload', 'nodeevict', 'nodeerror'])
 			state.cloud.addEventListener(type, ({ node }) =>
 				state.events.push({ type, name: node.name, depth: node.depth }),
 			);
+		// What the load fetched: all the first frame draws (its update starts fetching more).
+		const requests = state.requests.slice(requestsBefore);
 		const first = frame();
 		return {
 			clouds: state.result.pointClouds.length,
+			requests,
 			loadMs,
 			first,
 			material: state.cloud.material.type,
@@ -80,8 +86,9 @@ expose({
 		return { frames, events: state.events, warnings: state.result.warnings.map(String) };
 	},
 
-	setBudget({ pointBudget, memoryBudget, densitySize }) {
+	setBudget({ pointBudget, memoryBudget, densitySize, minNodePixels }) {
 		if (pointBudget !== undefined) state.cloud.pointBudget = pointBudget;
+		if (minNodePixels !== undefined) state.cloud.minNodePixels = minNodePixels;
 		if (memoryBudget !== undefined) state.cloud.memoryBudget = memoryBudget;
 		if (densitySize !== undefined) state.cloud.densitySize = densitySize;
 		return frame();
