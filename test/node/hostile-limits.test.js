@@ -197,6 +197,24 @@ describe('sizes that lie and work that explodes are bounded', () => {
 	});
 });
 
+it('siblings of equal primitives share one geometry; other values and DEFs keep their own', async () => {
+	const body =
+		`<Shape><Box/></Shape>`.repeat(3000) +
+		`<Shape><Box size='1 2 3'/></Shape><Shape><Box DEF='own'/></Shape>` +
+		`<Shape><Sphere/></Shape><Shape><Sphere/></Shape><Shape><Sphere radius='2'/></Shape>`;
+	const result = await parse(scene(body));
+	const geometries = result.scene.children.map((object) => object.geometry);
+	expect(geometries).toHaveLength(3005);
+	expect(new Set(geometries.slice(0, 3000)).size).toBe(1);
+	const [box, sized, own, sphere, sphere2, big] = geometries.slice(2999);
+	expect(new Set([box, sized, own]).size).toBe(3);
+	expect(sized.parameters).toMatchObject({ width: 1, height: 2, depth: 3 });
+	expect(sphere2).toBe(sphere);
+	expect(big).not.toBe(sphere);
+	expect(big.parameters.radius).toBe(2);
+	expect(result.warnings).toEqual([]);
+});
+
 describe('Inlines: cycles by URL and by content, counts and depth', () => {
 	let site;
 	const files = new Map();

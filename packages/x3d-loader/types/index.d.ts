@@ -66,6 +66,11 @@ export interface NodeHandler {
 		node: X3DNode,
 		context: BuildContext,
 	): MaybePromise<GeometryPart | GeometryPart[] | null>;
+	/**
+	 * Geometry nodes whose parts depend on their field values only (the primitives):
+	 * nodes of the type with equal values and no DEF share one geometry, as USEs do.
+	 */
+	sharesGeometryByValue?: boolean;
 	/** Texture nodes. */
 	texture?(node: X3DNode, context: BuildContext): MaybePromise<Texture | null>;
 	/** A scene-wide pass after the tree is built (ROUTEs → AnimationClips). */

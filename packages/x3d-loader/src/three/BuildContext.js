@@ -178,16 +178,33 @@ export class BuildContext {
 	}
 
 	/**
-	 * Geometry parts of a geometry node, cached per node (one GPU geometry per DEF'd geometry).
+	 * Geometry parts of a geometry node, cached per node (one GPU geometry per DEF'd
+	 * geometry) and, for the primitives, per field values: 10⁵ equal Boxes are one
+	 * BoxGeometry, not 10⁵ (memory and time of scenes written by generators).
 	 * @returns {Promise<GeometryPart[] | null>}
 	 */
 	geometry(node) {
 		let pending = this.geometries.get(node);
 		if (!pending) {
-			pending = this.#buildGeometry(node);
+			const key = this.#valueKey(node);
+			const byValue = key && (this.shared.geometriesByValue ??= new Map());
+			pending = (byValue && byValue.get(key)) ?? this.#buildGeometry(node);
+			if (byValue) byValue.set(key, pending);
 			this.geometries.set(node, pending);
 		}
 		return pending;
+	}
+
+	/** The key of a shareable geometry node's field values, or null (DEF'd nodes and metadata keep their own). */
+	#valueKey(node) {
+		if (node.def || node.fields.metadata || !this.handlerOf(node)?.sharesGeometryByValue)
+			return null;
+		const values = [];
+		for (const name of node.nodeType.fields.keys()) {
+			const value = node.fields[name];
+			values.push(ArrayBuffer.isView(value) ? Array.from(value) : value);
+		}
+		return `${node.type} ${JSON.stringify(values)}`;
 	}
 
 	async #buildGeometry(node) {

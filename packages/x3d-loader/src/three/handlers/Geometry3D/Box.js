@@ -23,4 +23,4 @@ async function geometry(node, context) {
 	};
 }
 
-export default { type: BoxType, geometry };
+export default { type: BoxType, geometry, sharesGeometryByValue: true };

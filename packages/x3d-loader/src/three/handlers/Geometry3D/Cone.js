@@ -31,4 +31,4 @@ async function geometry(node, context) {
 	};
 }
 
-export default { type: ConeType, geometry };
+export default { type: ConeType, geometry, sharesGeometryByValue: true };

@@ -31,4 +31,4 @@ async function geometry(node, context) {
 	};
 }
 
-export default { type: CylinderType, geometry };
+export default { type: CylinderType, geometry, sharesGeometryByValue: true };

@@ -34,4 +34,4 @@ async function geometry(node, context) {
 	};
 }
 
-export default { type: SphereType, geometry };
+export default { type: SphereType, geometry, sharesGeometryByValue: true };
