@@ -202,7 +202,9 @@ export class BuildContext {
 		const values = [];
 		for (const name of node.nodeType.fields.keys()) {
 			const value = node.fields[name];
-			values.push(ArrayBuffer.isView(value) ? Array.from(value) : value);
+			values.push(
+				ArrayBuffer.isView(value) ? Array.from(/** @type {Float32Array} */ (value)) : value,
+			);
 		}
 		return `${node.type} ${JSON.stringify(values)}`;
 	}
