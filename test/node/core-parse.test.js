@@ -160,6 +160,72 @@ describe('parseX3D: XML encoding', () => {
 		expect(switchNode.nodes('children').length).toBe(1);
 	});
 
+	it("resolves the draft's pointSizeAttenuation into attenuation, once, where the file is parsed", () => {
+		const read = (attributes) => {
+			const doc = parse(
+				`<X3D><Scene><Shape><Appearance>\n<PointProperties ${attributes}/></Appearance><PointSet/></Shape></Scene></X3D>`,
+			);
+			const node = children(doc)[0].fields.appearance.fields.pointProperties;
+			const warnings = doc.diagnostics.list.map(({ line, field, message }) => ({
+				line,
+				field,
+				message,
+			}));
+			return { attenuation: Array.from(node.fields.attenuation), node, warnings };
+		};
+		// The draft's MFFloat: its first three values, missing ones from attenuation's default.
+		const f = Math.fround;
+		expect(read(`pointSizeAttenuation='2'`).attenuation).toEqual([2, 0, 0]);
+		expect(read(`pointSizeAttenuation='1 0.5'`).attenuation).toEqual([1, 0.5, 0]);
+		expect(read(`pointsizeattenuation=''`).attenuation).toEqual([1, 0, 0]);
+		const long = read(`pointSizeAttenuation='1 0 0.01 7'`);
+		expect(long.attenuation).toEqual([1, 0, f(0.01)]);
+		expect(long.warnings).toEqual([
+			{
+				line: 2,
+				field: 'pointSizeAttenuation',
+				message: '4 numbers; attenuation takes the first 3',
+			},
+		]);
+		// One typed field: the draft name is no field of its own.
+		const draft = read(`pointSizeAttenuation='1 0 0.01'`);
+		expect(draft.node.has('attenuation')).toBe(true);
+		expect('pointSizeAttenuation' in draft.node.fields).toBe(false);
+		expect(draft.warnings).toEqual([]);
+		// attenuation wins when both are set, in either order; a warning when they differ.
+		expect(read(`attenuation='1 0 0.01' pointSizeAttenuation='1 0 0.01'`).warnings).toEqual([]);
+		for (const attributes of [
+			`pointSizeAttenuation='1 0 0.01' attenuation='1 0 0'`,
+			`attenuation='1 0 0' pointSizeAttenuation='1 0 0.01'`,
+		]) {
+			const both = read(attributes);
+			expect(both.attenuation).toEqual([1, 0, 0]);
+			expect(both.warnings).toEqual([
+				{
+					line: 2,
+					field: 'pointSizeAttenuation',
+					message: "'1 0 0.01' differs from attenuation 1 0 0, which is used",
+				},
+			]);
+		}
+		// A malformed draft value is reported and ignored.
+		const bad = read(`pointSizeAttenuation='1 abc' attenuation='3 2 1'`);
+		expect(bad.attenuation).toEqual([3, 2, 1]);
+		expect(bad.warnings).toEqual([
+			{
+				line: 2,
+				field: 'pointSizeAttenuation',
+				message: "'abc' is not a number; ignored (attenuation 3 2 1 is used)",
+			},
+		]);
+		expect(read(`pointSizeAttenuation='1e39'`).attenuation).toEqual([1, 0, 0]);
+		expect(() =>
+			parse(`<X3D><Scene><PointProperties pointSizeAttenuation='x'/></Scene></X3D>`, {
+				strict: true,
+			}),
+		).toThrow(/pointSizeAttenuation/);
+	});
+
 	it('keeps unknown nodes with their attributes as text and reads their children', () => {
 		const doc = parse(`<X3D><Scene><Foo bar='1 2'><Shape><Box/></Shape></Foo></Scene></X3D>`);
 		const [foo] = children(doc);

@@ -58,25 +58,22 @@ describe('PointProperties fields', () => {
 		expect(material.colorMode).toBe('POINT_COLOR');
 	});
 
-	it('accept the draft name pointSizeAttenuation (MFFloat), filling missing entries from 1 0 0', () => {
-		const attenuation = (value) =>
-			PointPropertiesMaterial.fromX3D(
-				{ pointSizeAttenuation: value },
-				null,
-				null,
-			).attenuation.toArray();
-		expect(attenuation([2])).toEqual([2, 0, 0]);
-		expect(attenuation([1, 0.5])).toEqual([1, 0.5, 0]);
-		expect(attenuation('1 0 0.01 7')).toEqual([1, 0, 0.01]);
-		expect(attenuation([])).toEqual([1, 0, 0]);
-		const both = (fields) =>
+	it('read the draft name pointSizeAttenuation as another name for attenuation, when that is absent', () => {
+		// The loader's core resolves the draft's MFFloat rule (core-parse.test.js); here it is a pass.
+		const attenuation = (fields) =>
 			PointPropertiesMaterial.fromX3D(fields, null, null).attenuation.toArray();
-		// The final name wins when it says something; a default-valued one (as a loader
-		// that fills defaults hands over) gives way to the draft name.
-		expect(both({ attenuation: [3, 2, 1], pointsizeattenuation: [9] })).toEqual([3, 2, 1]);
-		expect(both({ attenuation: [1, 0, 0], pointSizeAttenuation: [1, 0, 0.01] })).toEqual([
-			1, 0, 0.01,
+		expect(attenuation({ pointSizeAttenuation: [1, 0, 0.01] })).toEqual([1, 0, 0.01]);
+		expect(attenuation({ pointsizeattenuation: '1 0.5 0' })).toEqual([1, 0.5, 0]);
+		expect(attenuation({ attenuation: [3, 2, 1], pointsizeattenuation: [9, 0, 0] })).toEqual([
+			3, 2, 1,
 		]);
+		// No "default means unset" guess: a given attenuation wins, whatever its value.
+		expect(attenuation({ attenuation: [1, 0, 0], pointSizeAttenuation: [1, 0, 0.01] })).toEqual([
+			1, 0, 0,
+		]);
+		expect(warn).not.toHaveBeenCalled();
+		expect(attenuation({ pointSizeAttenuation: [2] })).toEqual([1, 0, 0]);
+		expect(warn).toHaveBeenCalledTimes(1);
 	});
 
 	it('keep out-of-range values for the shader to handle (negative attenuation, min > max)', () => {

@@ -52,6 +52,26 @@ describe('the point material’s findings', () => {
 		expect(consoleWarn).not.toHaveBeenCalled();
 	});
 
+	it("the draft's pointSizeAttenuation reaches the material as attenuation, resolved by the core", async () => {
+		const load = async (attributes) => {
+			const text =
+				scene(`<Shape><Appearance><Material/><PointProperties ${attributes}/></Appearance>
+<PointSet><Coordinate point='0 0 0'/></PointSet></Shape>`);
+			const result = await new X3DLoader().parse(text, '', 'draft.x3d');
+			return { attenuation: pointsOf(result)[0].material.attenuation.toArray(), result };
+		};
+		expect((await load(`pointSizeAttenuation='1 0.5'`)).attenuation).toEqual([1, 0.5, 0]);
+		// A file that sets attenuation to its default and the draft name otherwise: attenuation wins, and says so.
+		const both = await load(`attenuation='1 0 0' pointSizeAttenuation='1 0 0.5'`);
+		expect(both.attenuation).toEqual([1, 0, 0]);
+		expect(both.result.warnings.map(String)).toEqual([
+			expect.stringMatching(
+				/^draft\.x3d:1:\d+: PointProperties .*field pointSizeAttenuation: '1 0 0.5' differs from attenuation 1 0 0/,
+			),
+		]);
+		expect(consoleWarn).not.toHaveBeenCalled();
+	});
+
 	it('are errors with strict: true', async () => {
 		const text =
 			scene(`<Shape><Appearance><Material/><PointProperties colorMode='FOO'/></Appearance>

@@ -1,6 +1,7 @@
 // X3D field values (as a loader has them) to PointPropertiesMaterial parameters.
-// Accepts the legacy inputs real files carry: the draft's pointSizeAttenuation,
-// lower-case HTML attribute names, and values still as attribute strings.
+// Accepts what direct callers may hand over: lower-case HTML attribute names, values
+// still as attribute strings, and the draft's name pointSizeAttenuation as another
+// name for attenuation (the X3D loader's core resolves the draft's rule before this).
 import { Color, LinearSRGBColorSpace, SRGBColorSpace } from 'three';
 import { COLOR_MODES } from './features.js';
 
@@ -40,6 +41,9 @@ const SPRITE_ALPHA_TEST = 0.5;
 export function x3dMaterialParameters(pointProperties, material, texture, options = {}) {
 	const warnOf = options.warn ?? consoleWarn;
 	const points = fieldsOf(pointProperties);
+	// A pass, not a rule: read as attenuation is (3 numbers), and only when attenuation is absent.
+	if (!points.has('attenuation') && points.has('pointsizeattenuation'))
+		points.set('attenuation', points.get('pointsizeattenuation'));
 	const report = (message, field) => warnOf(message, field, 'pointProperties');
 	const appearance = materialParameters(
 		material,
@@ -52,7 +56,7 @@ export function x3dMaterialParameters(pointProperties, material, texture, option
 		pointSizeScaleFactor: readNumber(points, 'pointSizeScaleFactor', X3D_POINT_PROPERTIES, report),
 		pointSizeMinValue: readNumber(points, 'pointSizeMinValue', X3D_POINT_PROPERTIES, report),
 		pointSizeMaxValue: readNumber(points, 'pointSizeMaxValue', X3D_POINT_PROPERTIES, report),
-		attenuation: readAttenuation(points, report),
+		attenuation: [...readVector(points, 'attenuation', X3D_POINT_PROPERTIES, report)],
 		colorMode: options.colorMode ?? readColorMode(points, report),
 		additiveColorMode: !!options.additiveColorMode,
 		map: texture ?? null,
@@ -168,24 +172,6 @@ function readVector(fields, name, defaults, report) {
 		name,
 	);
 	return defaults[name];
-}
-
-/**
- * attenuation (SFVec3f), or the draft's pointSizeAttenuation (MFFloat of any
- * length: the first three entries, missing ones filled from 1 0 0). A loader that
- * fills every field with its default hands over attenuation 1 0 0 even for a file
- * that only has the draft name, so a default-valued attenuation gives way to it.
- */
-function readAttenuation(fields, report) {
-	const attenuation = fields.has('attenuation')
-		? readVector(fields, 'attenuation', X3D_POINT_PROPERTIES, report)
-		: X3D_POINT_PROPERTIES.attenuation;
-	const isDefault = attenuation.every((k, i) => k === X3D_POINT_PROPERTIES.attenuation[i]);
-	if (!isDefault || !fields.has('pointsizeattenuation')) return [...attenuation];
-	const values = toNumbers(fields.get('pointsizeattenuation'));
-	return X3D_POINT_PROPERTIES.attenuation.map((fallback, i) =>
-		Number.isFinite(values[i]) ? values[i] : fallback,
-	);
 }
 
 function readColorMode(fields, report) {

@@ -122,7 +122,10 @@ export interface X3DPointPropertiesFields {
 	pointSizeMinValue?: number | string;
 	pointSizeMaxValue?: number | string;
 	attenuation?: ArrayLike<number> | string;
-	/** The draft's name: an MFFloat, missing entries filled from 1 0 0. */
+	/**
+	 * The draft's name, read as another name for `attenuation` (3 numbers) when that is
+	 * absent. The X3D loader resolves the draft's MFFloat rule itself and passes `attenuation`.
+	 */
 	pointSizeAttenuation?: ArrayLike<number> | string;
 	colorMode?: PointColorMode | string;
 	[name: string]: unknown;

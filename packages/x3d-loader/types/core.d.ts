@@ -84,8 +84,36 @@ export interface NodeTypeSpec {
 	containerField?: string;
 	/** name → [type, default, range as X3D writes it: "[0,1]", "(0,∞)"] */
 	fields?: Record<string, [FieldType, FieldValue?, string?]>;
-	/** Legacy or X3DOM names of declared fields. */
-	aliases?: Record<string, string>;
+	/**
+	 * Legacy or X3DOM names of declared fields: the field's name (same type), or an
+	 * alias of another type, converted into the field where the attributes are parsed.
+	 */
+	aliases?: Record<string, string | FieldAliasSpec>;
+}
+
+/**
+ * A legacy field name of another type (the draft's MFFloat `pointSizeAttenuation` for
+ * SFVec3f `attenuation`). The parser reads the value as `type` and hands it to `convert`;
+ * the declared field, when the file also sets it, wins (a warning says so if they differ),
+ * and a malformed alias value is reported and ignored.
+ */
+export interface FieldAliasSpec {
+	field: string;
+	type: FieldType;
+	/** The alias's parsed value as a value of the field; `report` warns, positioned on the node. */
+	convert(
+		value: FieldValue,
+		fieldDefault: FieldValue,
+		report: (message: string) => void,
+	): FieldValue;
+}
+
+/** A declared alias of another type (see FieldAliasSpec). */
+export interface FieldAlias {
+	readonly name: string;
+	readonly type: FieldType;
+	readonly field: FieldDeclaration;
+	convert: FieldAliasSpec['convert'];
 }
 
 /** A node type: name, X3D component, default containerField and declared fields. */
@@ -98,6 +126,8 @@ export class NodeType {
 	readonly defaults: Record<string, FieldValue>;
 	/** The declared field for an attribute name, case-insensitive, aliases included. */
 	field(name: string): FieldDeclaration | undefined;
+	/** An alias of another type for an attribute name, case-insensitive. */
+	alias(name: string): FieldAlias | undefined;
 }
 
 export function defineNode(name: string, spec: NodeTypeSpec): NodeType;

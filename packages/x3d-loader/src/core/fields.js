@@ -83,7 +83,7 @@ export const componentsOf = (type) => WIDTH[type] ?? 1;
  *
  * @param {string} type  an X3D field type name
  * @param {string} text
- * @param {(message: string) => void} report
+ * @param {(message: string, invalid?: string) => void} report  `invalid`: the problem, when the value is rejected whole
  * @param {unknown} [fallback]  the field's default, used to repair short SF vectors
  * @param {number} [start]
  * @param {number} [end]
@@ -110,7 +110,8 @@ export function parseFieldValue(type, text, report, fallback, start = 0, end = t
 	};
 	const useDefault = () => {
 		const value = fallback ?? (MF_ARRAY[type] ? new MF_ARRAY[type](0) : fallback);
-		report(`${invalid}; the default ${describeDefault(value)} is used`);
+		// The problem alone as well, for callers that choose their own fallback (parse.js's aliases).
+		report(`${invalid}; the default ${describeDefault(value)} is used`, invalid);
 		return value;
 	};
 	switch (type) {

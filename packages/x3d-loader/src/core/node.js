@@ -34,10 +34,12 @@ function freezeDefault(type, value) {
 export class NodeType {
 	/**
 	 * @param {string} name
-	 * @param {{ component: string, containerField?: string, fields?: Record<string, [string, unknown?, string?]>, aliases?: Record<string, string>, abstract?: boolean }} spec
+	 * @param {{ component: string, containerField?: string, fields?: Record<string, [string, unknown?, string?]>, aliases?: Record<string, string | import('../../types/core.js').FieldAliasSpec>, abstract?: boolean }} spec
 	 *   fields: name → [type, default, range]; the range is written as X3D's tables write
 	 *   it (`[0,1]`, `(0,∞)`) and checked where the field is parsed (a value outside is
-	 *   reported and the default used). aliases map legacy or X3DOM field names to declared ones.
+	 *   reported and the default used). aliases map legacy or X3DOM field names to declared
+	 *   ones: a name (same type), or `{ field, type, convert }` for a name of another type,
+	 *   resolved once where the attributes are parsed (`resolveAliases` in parse.js).
 	 */
 	constructor(name, { component, containerField = 'children', fields = {}, aliases = {} }) {
 		this.name = name;
@@ -46,6 +48,8 @@ export class NodeType {
 		/** @type {Map<string, import('../../types/core.js').FieldDeclaration>} */
 		this.fields = new Map();
 		this.byLowerName = new Map();
+		/** Aliases of another type, by lower-case name (see `alias`). */
+		this.typedAliases = new Map();
 		// Defaults, the prototype of every instance's `fields`. Not frozen: a frozen
 		// prototype would make assigning an own field of the same name throw.
 		this.defaults = Object.create(null);
@@ -66,9 +70,18 @@ export class NodeType {
 			this.defaults[fieldName] = field.value;
 		}
 		for (const [alias, target] of Object.entries(aliases)) {
-			const field = this.fields.get(target);
-			if (!field) throw new Error(`NodeType ${name}: alias ${alias} names no field ${target}`);
-			this.byLowerName.set(alias.toLowerCase(), field);
+			const targetName = typeof target === 'string' ? target : target.field;
+			const field = this.fields.get(targetName);
+			if (!field) throw new Error(`NodeType ${name}: alias ${alias} names no field ${targetName}`);
+			if (typeof target === 'string') this.byLowerName.set(alias.toLowerCase(), field);
+			else {
+				if (!FIELD_TYPES.has(target.type))
+					throw new Error(`NodeType ${name}: alias ${alias} has unknown type ${target.type}`);
+				this.typedAliases.set(
+					alias.toLowerCase(),
+					Object.freeze({ name: alias, type: target.type, field, convert: target.convert }),
+				);
+			}
 		}
 		Object.freeze(this);
 	}
@@ -76,6 +89,11 @@ export class NodeType {
 	/** The declared field for an attribute name, matched case-insensitively (and by alias). */
 	field(name) {
 		return this.fields.get(name) ?? this.byLowerName.get(name.toLowerCase());
+	}
+
+	/** An alias of another type (the draft's MFFloat `pointSizeAttenuation` for `attenuation`), or undefined. */
+	alias(name) {
+		return this.typedAliases.size ? this.typedAliases.get(name.toLowerCase()) : undefined;
 	}
 }
 

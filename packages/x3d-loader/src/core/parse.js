@@ -272,13 +272,16 @@ class TreeReader {
 		}
 		const explicitContainer = attributeCaseless(attributes, 'containerField');
 		if (explicitContainer) node.containerField = explicitContainer;
-		for (const [key, raw] of Object.entries(attributes)) this.setAttribute(node, key, raw);
+		const aliased = [];
+		for (const [key, raw] of Object.entries(attributes)) this.setAttribute(node, key, raw, aliased);
+		if (aliased.length) this.resolveAliases(node, aliased);
 		this.readChildren(item[name], node);
 		if (def) this.open.delete(def);
 		return node;
 	}
 
-	setAttribute(node, key, attribute) {
+	/** Sets the field an attribute names; an alias of another type goes to `aliased`, resolved after all the attributes. */
+	setAttribute(node, key, attribute, aliased) {
 		// The parser gives `true` for an attribute without a value (broken markup).
 		const raw = typeof attribute === 'string' ? attribute : '';
 		const lower = key.toLowerCase();
@@ -295,7 +298,9 @@ class TreeReader {
 		}
 		const field = node.nodeType.field(key);
 		if (!field) {
-			if (!IGNORED_ATTRIBUTE.test(key))
+			const alias = node.nodeType.alias(key);
+			if (alias) aliased.push({ alias, raw });
+			else if (!IGNORED_ATTRIBUTE.test(key))
 				this.diagnostics.warn(node, `unknown field "${key}" ignored`);
 			return;
 		}
@@ -306,24 +311,63 @@ class TreeReader {
 			return;
 		}
 		const report = (message) => this.diagnostics.warn(node, message, { field: field.name });
-		let value;
-		if (raw.startsWith(SPAN_PREFIX)) {
-			const index = Number(raw.slice(SPAN_PREFIX.length));
-			const [start, end, hasEntity] = this.source.spans[index];
-			// (SourceText lifts every value holding U+0001, so the index is always its own.)
-			value = hasEntity
-				? parseFieldValue(field.type, this.source.spanText(index), report, field.value)
-				: parseFieldValue(field.type, this.source.text, report, field.value, start, end);
-		} else {
-			value = parseFieldValue(field.type, raw, report, field.value);
-		}
-		if (field.range && !inRange(field.range, value)) {
-			report(
-				`${describe(value)} is outside ${field.range.text}; the default ${describe(field.value)} is used`,
+		node.fields[field.name] = this.checkRange(
+			field,
+			this.parseValue(field.type, raw, report, field.value),
+			report,
+		);
+	}
+
+	/** An attribute's text (in place, or lifted out as a span) parsed as a value of `type`. */
+	parseValue(type, raw, report, fallback) {
+		if (!raw.startsWith(SPAN_PREFIX)) return parseFieldValue(type, raw, report, fallback);
+		const index = Number(raw.slice(SPAN_PREFIX.length));
+		const [start, end, hasEntity] = this.source.spans[index];
+		// (SourceText lifts every value holding U+0001, so the index is always its own.)
+		return hasEntity
+			? parseFieldValue(type, this.source.spanText(index), report, fallback)
+			: parseFieldValue(type, this.source.text, report, fallback, start, end);
+	}
+
+	/** The value, or the field's default (after a warning) when it lies outside the declared range. */
+	checkRange(field, value, report) {
+		if (!field.range || inRange(field.range, value)) return value;
+		report(
+			`${describe(value)} is outside ${field.range.text}; the default ${describe(field.value)} is used`,
+		);
+		return field.value;
+	}
+
+	/**
+	 * Aliases of another type (the draft's pointSizeAttenuation), once the node's own
+	 * attributes are set: the declared field wins when the file sets both (a warning if
+	 * they differ); otherwise the alias's value, converted, becomes the field's. A
+	 * malformed alias value is reported and ignored.
+	 */
+	resolveAliases(node, aliased) {
+		for (const { alias, raw } of aliased) {
+			const { field } = alias;
+			const report = (message) => this.diagnostics.warn(node, message, { field: alias.name });
+			let invalid = '';
+			const value = this.parseValue(
+				alias.type,
+				raw,
+				(message, problem) => (problem ? (invalid ||= problem) : report(message)),
+				undefined,
 			);
-			value = field.value;
+			const current = `${field.name} ${describe(node.fields[field.name])}`;
+			if (invalid) {
+				report(`${invalid}; ignored (${current} is used)`);
+				continue;
+			}
+			const converted = alias.convert(value, field.value, report);
+			if (node.has(field.name)) {
+				if (!sameNumbers(converted, node.fields[field.name]))
+					report(`'${clip(this.valueText(raw).trim())}' differs from ${current}, which is used`);
+				continue;
+			}
+			node.fields[field.name] = this.checkRange(field, converted, report);
 		}
-		node.fields[field.name] = value;
 	}
 
 	valueText(raw) {
@@ -445,6 +489,16 @@ function describe(value) {
 	if (typeof value === 'object' && value !== null && 'length' in value)
 		return value.length <= 8 ? Array.from(value).join(' ') : `${value.length} values`;
 	return String(value);
+}
+
+const clip = (text) => (text.length > 40 ? `${text.slice(0, 40)}…` : text);
+
+/** Whether two values hold the same numbers at single precision (an MFFloat alias of a double-parsed field). */
+function sameNumbers(a, b) {
+	if (typeof a === 'number' || typeof b === 'number') return Math.fround(a) === Math.fround(b);
+	if (a?.length !== b?.length) return false;
+	for (let i = 0; i < a.length; i++) if (Math.fround(a[i]) !== Math.fround(b[i])) return false;
+	return true;
 }
 
 function pushNode(parent, fieldName, node) {

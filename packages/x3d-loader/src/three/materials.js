@@ -24,7 +24,6 @@ export function fieldValues(node) {
 	const values = { type: node.type };
 	for (const name of node.nodeType.fields.keys())
 		if (name !== 'metadata') values[name] = node.fields[name];
-	if (node.has && node.has('pointSizeAttenuation') === false) delete values.pointSizeAttenuation;
 	return values;
 }
 
