@@ -91,3 +91,39 @@ export function textInfo(result: X3DResult): X3DTextInfo | undefined {
 	});
 	return info;
 }
+
+// The README's extension example: a material node with a material hook and animation targets.
+import { Color, MeshToonMaterial, NumberKeyframeTrack, SRGBColorSpace } from 'three';
+import { defineNode, type NodeHandler } from '@pointprops/x3d-loader';
+const ToonMaterial = defineNode('ToonMaterial', {
+	component: 'Shape',
+	containerField: 'material',
+	fields: { diffuseColor: ['SFColor', [0.8, 0.8, 0.8]], glow: ['SFFloat', 0] },
+});
+const toonHandler: NodeHandler = {
+	type: ToonMaterial,
+	material: (node, part, context, { appearance, texture }) =>
+		part.primitive === 'triangles' && appearance && context
+			? new MeshToonMaterial({
+					color: new Color().setRGB(
+						...(node.fields.diffuseColor as [number, number, number]),
+						SRGBColorSpace,
+					),
+					emissiveIntensity: node.fields.glow as number,
+					map: texture,
+				})
+			: null,
+	targets: {
+		diffuseColor: (node, context, animation, field) =>
+			animation.materialChannels(node, context, field),
+		glow: (node, context) => ({
+			objects: context
+				.drawnWith(node)
+				.filter(([material]) => (material as MeshToonMaterial).isMeshToonMaterial)
+				.map(([, object]) => object),
+			property: 'material.emissiveIntensity',
+			Track: NumberKeyframeTrack,
+		}),
+	},
+};
+new X3DLoader().register(toonHandler);

@@ -11,6 +11,7 @@ import {
 	Fog,
 	FogExp2,
 	Group,
+	KeyframeTrack,
 	Light,
 	LOD,
 	Loader,
@@ -52,6 +53,88 @@ export interface GeometryPart {
 /** A value, or a promise of it (the context awaits every handler). */
 export type MaybePromise<T> = T | Promise<T>;
 
+/** What a material hook is told of the geometry part it draws (its geometry is not read). */
+export type MaterialPart = Omit<GeometryPart, 'geometry' | 'matrix'>;
+
+/** The rest of the Shape's appearance, for a material hook. */
+export interface MaterialRequest {
+	/** The Shape's Appearance. */
+	appearance: X3DNode;
+	/** The Appearance's texture, TextureTransform applied, or null. */
+	texture: Texture | null;
+}
+
+/** Where the key values of an animated field go: one KeyframeTrack per object. */
+export interface AnimationChannel {
+	/** The Object3Ds that show the field; each track is named `${object.uuid}.${property}`. */
+	objects: Object3D[];
+	/** The PropertyBinding path below each object: 'position', 'material.color'… */
+	property: string;
+	Track: typeof KeyframeTrack;
+	/** X3D's key values (all keys, one after another) as the track's values; default: as they are. */
+	convert?(values: Float32Array): ArrayLike<number>;
+	/** Run once on the converted values before the track plays (e.g. make the material transparent). */
+	prepare?(values: ArrayLike<number>): void;
+}
+
+/** A target that makes its tracks itself (Coordinate and Normal: morph targets). */
+export interface AnimationTracks {
+	tracks(
+		frames: { keys: Float64Array; values: Float32Array; width: number },
+		duration: number,
+		source: { interpolator: X3DNode; warn(message: string): void },
+	): Promise<KeyframeTrack[]>;
+}
+
+/**
+ * The animation component's helpers, handed to every AnimationTarget: handlers import
+ * no animation code, so a loader without the animation component bundles none.
+ */
+export interface AnimationHelpers {
+	/** A property of every Object3D built for the node, or of the object `objectFor` picks beside each. */
+	objectChannel(
+		node: X3DNode,
+		context: BuildContext,
+		property: string,
+		Track: typeof KeyframeTrack,
+		options?: {
+			convert?: (values: Float32Array) => ArrayLike<number>;
+			objectFor?: (object: Object3D, context: BuildContext, node: X3DNode) => Object3D;
+		},
+	): AnimationChannel;
+	/**
+	 * An X3D material field (diffuseColor, baseColor, emissiveColor, specularColor,
+	 * transparency, shininess, metallic, roughness) on each three.js material made with
+	 * the node, by the property that shows it there (color, emissive, opacity…).
+	 */
+	materialChannels(node: X3DNode, context: BuildContext, field: string): AnimationChannel[];
+	/** A PointProperties field on the PointPropertiesMaterial uniform of its name. */
+	pointMaterialChannels(node: X3DNode, context: BuildContext, field: string): AnimationChannel[];
+	/** A list field (Coordinate.point, Normal.vector) as morph targets of the geometries using the node. */
+	morphTargets(
+		node: X3DNode,
+		context: BuildContext,
+		field: string,
+		attribute: 'position' | 'normal',
+	): AnimationTracks;
+	/** X3D's sRGB colours (3 a key) as linear RGB. */
+	toLinear(values: Float32Array): Float32Array;
+	scaledBy(factor: number): (values: Float32Array) => Float32Array;
+	/** X3D rotations (axis, angle) as quaternions, each on the side of the one before. */
+	rotationsToQuaternions(values: Float32Array): Float32Array;
+}
+
+/**
+ * Where an interpolator's values for `field` of `node` go (the field's declared name;
+ * its type already matches the interpolator's), asked once the scene is built.
+ */
+export type AnimationTarget = (
+	node: X3DNode,
+	context: BuildContext,
+	animation: AnimationHelpers,
+	field: string,
+) => AnimationChannel | AnimationChannel[] | AnimationTracks;
+
 /**
  * How one X3D node type becomes three.js objects. The loader's own handlers are
  * checked against this declaration (tsconfig.src.json); a handler with none of the
@@ -75,6 +158,24 @@ export interface NodeHandler {
 	texture?(node: X3DNode, context: BuildContext): MaybePromise<Texture | null>;
 	/** A scene-wide pass after the tree is built (ROUTEs → AnimationClips). */
 	afterBuild?(context: BuildContext): Promise<void> | void;
+	/**
+	 * Material nodes (an Appearance's `material` or `backMaterial`): the three.js material
+	 * of one kind of geometry part, made once per (Appearance, kind of part) and shared.
+	 * null leaves the part to X3D's drawing: lines and points in the node's emissiveColor
+	 * (PointProperties' material for points that need it), faces unlit white. The loader
+	 * then sets the name, `userData.x3d`, and the colour-space patch by
+	 * `userData.colorSpace` ('srgb' | 'linear'; absent: 'linear', three's own workflow).
+	 * A material whose `userData` has a `backMaterial` (a material, or null: the front one
+	 * draws both sides) has decided its back faces; otherwise Appearance.backMaterial does.
+	 */
+	material?(
+		node: X3DNode,
+		part: MaterialPart,
+		context: BuildContext,
+		request: MaterialRequest,
+	): MaybePromise<Material | null>;
+	/** The fields an interpolator may drive (by declared name), and where their values go. */
+	targets?: Record<string, AnimationTarget>;
 }
 
 export interface SharedBuildState {
@@ -138,6 +239,13 @@ export class BuildContext {
 	/** The gzip limits of the options, for inflating. */
 	inflateLimits(): { maxBytes: number; maxRatio: number };
 	instancesOf(node: X3DNode): Object3D[];
+	/**
+	 * The drawn objects whose material was made with `node` in their Appearance's
+	 * `field` (default: the field the node type goes in, e.g. 'material'), one
+	 * [material, object] pair per distinct three.js material: where an appearance
+	 * node's animation channels go.
+	 */
+	drawnWith(node: X3DNode, field?: string): [Material, Object3D][];
 }
 
 export interface X3DLoaderOptions {

@@ -5,6 +5,7 @@
 import { Group, ImageBitmapLoader, Texture, TextureLoader } from 'three';
 import { fetchResource } from './fetch.js';
 import { limitOf } from './limits.js';
+import { drawnWith } from './scene-graph.js';
 
 /** Nodes that are recognised but deliberately not executed or drawn (scripts, sensors, event utilities, followers, shaders, sound). */
 export const NOT_EXECUTED =
@@ -407,6 +408,11 @@ export class BuildContext {
 	/** The Object3Ds built for a node: the first and the clones made for its USEs. */
 	instancesOf(node) {
 		return this.instances.get(node) ?? [];
+	}
+
+	/** The drawn objects made with an appearance node, by material (for its animation targets). */
+	drawnWith(node, field) {
+		return drawnWith(this, node, field);
 	}
 }
 

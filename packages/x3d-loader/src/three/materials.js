@@ -1,8 +1,12 @@
-// Appearance + Material → a three.js material suited to the geometry part:
-// MeshPhongMaterial for lit faces (X3D's diffuse/specular/emissive,
-// shininess·128, 1 − transparency), MeshBasicMaterial for unlit faces,
-// LineBasicMaterial for lines (X3D lines are unlit: emissiveColor), and the
-// PointProperties material for points that need it (PointsMaterial otherwise).
+// Appearance → a three.js material per (appearance, kind of geometry part),
+// shared by USEs. The Appearance's material node's handler makes it (its
+// `material` hook: Material, UnlitMaterial, PhysicalMaterial and
+// TwoSidedMaterial in ./handlers/Shape/, or an app's own node, as GLTFLoader's
+// plugins give getMaterialType); this module dispatches to it, draws what no
+// hook draws — X3D's lines and points (emissiveColor; the PointProperties
+// material for points that need it), unlit white faces —, pairs front and back
+// faces, and holds the helpers the hooks share. Every material then gets the X3D
+// shading patch of its working space (./shading/).
 import {
 	BackSide,
 	DoubleSide,
@@ -11,7 +15,6 @@ import {
 	Matrix3,
 	MeshBasicMaterial,
 	MeshPhongMaterial,
-	MeshStandardMaterial,
 	NoColorSpace,
 	PointsMaterial,
 } from 'three';
@@ -19,7 +22,7 @@ import { colorIn, materialSpace } from './shading/color-model.js';
 import { shadeAsX3D } from './shading/patch.js';
 
 /** The plain field values of a node (own and defaults), for modules that know no X3DNode. */
-export function fieldValues(node) {
+function fieldValues(node) {
 	if (!node?.nodeType) return null;
 	const values = { type: node.type };
 	for (const name of node.nodeType.fields.keys())
@@ -30,7 +33,7 @@ export function fieldValues(node) {
 /**
  * The material of a Shape's geometry part; one per (appearance, kind of part), shared by USEs.
  * @param {import('../core/node.js').X3DNode | null} appearance
- * @param {Omit<import('./BuildContext.js').GeometryPart, 'geometry'>} part  its flags (the geometry is not read)
+ * @param {import('../../types/index.js').MaterialPart} part  its flags (the geometry is not read)
  * @param {import('./BuildContext.js').BuildContext} context
  */
 export function shapeMaterial(appearance, part, context) {
@@ -59,17 +62,32 @@ async function createMaterial(appearance, part, context) {
 	if (texture && appearance.fields.textureTransform) {
 		texture = transformedTexture(texture, appearance.fields.textureTransform);
 	}
-	let material;
-	if (part.primitive === 'points')
-		material = await pointsMaterial(appearance, materialNode, texture, part, context);
-	else if (part.primitive === 'lines')
-		material = linesMaterial(materialNode, part, appearance, context);
-	else material = await facesMaterial(materialNode, texture, part, appearance, context);
+	const request = { appearance, texture };
+	const material = await materialOf(materialNode, part, context, request);
+	// Back faces: the material's own (TwoSidedMaterial), or X3D 4's Appearance.backMaterial.
+	const backNode = appearance?.fields.backMaterial;
+	if (
+		backNode &&
+		part.primitive === 'triangles' &&
+		part.solid === false &&
+		part.lit !== false &&
+		!('backMaterial' in material.userData)
+	) {
+		const back = await materialOf(backNode, part, context, request);
+		back.userData.x3d ??= { type: 'backMaterial' };
+		material.userData.backMaterial = back;
+	}
+	const back = material.userData.backMaterial;
+	if (back) {
+		// The Shape draws the geometry twice: front faces with this material, back faces with that.
+		material.side = FrontSide;
+		back.side = BackSide;
+	}
 	// The colour model's working space, vertex colours and X3D's lighting (./shading/).
-	for (const shaded of [material, material.userData.backMaterial]) {
+	for (const shaded of [material, back]) {
 		if (!shaded || shaded.isPointPropertiesMaterial) continue;
 		shadeAsX3D(shaded, {
-			space: shaded.userData.colorSpace,
+			space: shaded.userData.colorSpace ?? 'linear',
 			vertexColorSpace: part.colorSpace ?? 'linear',
 			lit: shaded.isMeshPhongMaterial,
 			ambientIntensity: shaded.userData.ambientIntensity,
@@ -80,83 +98,50 @@ async function createMaterial(appearance, part, context) {
 	return material;
 }
 
-async function facesMaterial(node, texture, part, appearance, context) {
-	const type = node?.known ? node.type : null;
-	const lit = part.lit !== false;
-	const material = await faceMaterialOf(node, type, texture, part, context, lit);
-	// Back faces: TwoSidedMaterial's back colours, or X3D 4's Appearance.backMaterial.
-	let back = null;
-	if (type === 'TwoSidedMaterial') {
-		if (node.fields.separateBackColor)
-			back = phongMaterial(backFieldsOf(node.fields), texture, part, spaceOf(type, context));
-		else material.side = DoubleSide;
-	} else if (appearance?.fields.backMaterial && part.solid === false && lit) {
-		const backNode = appearance.fields.backMaterial;
-		back = await faceMaterialOf(
-			backNode,
-			backNode.known ? backNode.type : null,
-			texture,
-			part,
-			context,
-			lit,
-		);
-	}
-	if (back) {
-		// The Shape draws the geometry twice: front faces with this material, back faces with that.
-		material.side = FrontSide;
-		back.side = BackSide;
-		back.userData.x3d = {
-			type: node?.type === 'TwoSidedMaterial' ? 'TwoSidedMaterial (back)' : 'backMaterial',
-		};
-		material.userData.backMaterial = back;
-	}
-	return material;
+/** The material node's hook, or X3D's drawing where it has none or gives none. */
+async function materialOf(node, part, context, request) {
+	const hook = node ? context.handlerOf(node)?.material : undefined;
+	const made = hook ? await hook(node, part, context, request) : null;
+	if (made) return made;
+	if (part.primitive === 'points') return pointsMaterial(node, part, context, request);
+	if (part.primitive === 'lines') return linesMaterial(node, part, context, request);
+	if (node && !hook) context.warn(node, `${node.type} is not supported; drawn unlit white`);
+	return unlitMaterial(part, [1, 1, 1], request.texture, 0, materialSpaceOf(node, context));
 }
 
-async function faceMaterialOf(node, type, texture, part, context, lit) {
-	if (node && !node.known) context.warn(node, `${node.type} is not supported; drawn unlit white`);
-	const maps = type ? await materialMaps(node, context) : {};
-	const space = spaceOf(type, context);
-	if (!type || type === 'UnlitMaterial' || !lit) {
-		const emissive =
-			type === 'UnlitMaterial'
-				? node.fields.emissiveColor
-				: type && !lit
-					? diffuseOf(node)
-					: [1, 1, 1];
-		// With vertex colours the Color node replaces the material's colour (X3D 4, 12.4.4).
-		const material = new MeshBasicMaterial({
-			...sideAndColors(part),
-			map: maps.map ?? texture ?? null,
-			color: part.vertexColors ? 0xffffff : colorIn(space, emissive),
-		});
-		return withTransparency(material, node?.fields.transparency ?? 0, part, space);
-	}
-	if (type === 'PhysicalMaterial') {
-		const f = node.fields;
-		// X3DOM wrote glTF's names (baseColorFactor…) before X3D 4.0 named the fields.
-		const x3dom = (name, x3dName) => (node.has(name) ? f[name] : f[x3dName]);
-		const material = new MeshStandardMaterial({
-			...sideAndColors(part),
-			...maps,
-			map: maps.map ?? texture ?? null,
-			color: part.vertexColors ? 0xffffff : colorIn(space, diffuseOf(node)),
-			emissive: colorIn(space, x3dom('emissiveFactor', 'emissiveColor')),
-			metalness: x3dom('metallicFactor', 'metallic'),
-			roughness: x3dom('roughnessFactor', 'roughness'),
-		});
-		applyMapStrengths(material, f);
-		const transparency = node.has('baseColorFactor') ? 1 - f.baseColorFactor[3] : f.transparency;
-		return withTransparency(material, transparency, part, space);
-	}
-	const material = phongMaterial(node.fields, maps.map ?? texture, part, space);
-	Object.assign(material, maps, { map: maps.map ?? texture ?? null });
-	applyMapStrengths(material, node.fields);
-	return material;
+/**
+ * The `targets` of a material node: these X3D fields, on the three.js materials made
+ * with it (the animation component's materialChannels says which property shows each).
+ * @returns {Record<string, import('../../types/index.js').AnimationTarget>}
+ */
+export function materialTargets(...fields) {
+	/** @type {import('../../types/index.js').AnimationTarget} */
+	const channels = (node, context, animation, field) =>
+		animation.materialChannels(node, context, field);
+	return Object.fromEntries(fields.map((field) => [field, channels]));
 }
 
-/** X3D's Phong material (Material, or the front or back of a TwoSidedMaterial) as MeshPhongMaterial, lit by X3D's equation. */
-function phongMaterial(f, map, part, space) {
+/** The working space of a material made with this node under the loader's colour model. */
+export const materialSpaceOf = (node, context) =>
+	materialSpace(context.options.colorModel, node?.type);
+
+/** Faces in one colour (or the vertex colours), unlit: UnlitMaterial, or any material where lighting is off. */
+export function unlitMaterial(part, rgb, map, transparency, space) {
+	// With vertex colours the Color node replaces the material's colour (X3D 4, 12.4.4).
+	const material = new MeshBasicMaterial({
+		...sideAndColors(part),
+		map: map ?? null,
+		color: part.vertexColors ? 0xffffff : colorIn(space, rgb),
+	});
+	return withTransparency(material, transparency, part, space);
+}
+
+/**
+ * X3D's Phong material (Material, or the front or back of a TwoSidedMaterial) as
+ * MeshPhongMaterial, lit by X3D's equation: diffuse/specular/emissive, shininess·128,
+ * 1 − transparency.
+ */
+export function phongMaterial(f, map, part, space) {
 	const material = new MeshPhongMaterial({
 		...sideAndColors(part),
 		map: map ?? null,
@@ -169,69 +154,35 @@ function phongMaterial(f, map, part, space) {
 	return withTransparency(material, f.transparency, part, space);
 }
 
-/** TwoSidedMaterial's back* fields under the names of the front ones. */
-function backFieldsOf(f) {
-	return {
-		diffuseColor: f.backDiffuseColor,
-		specularColor: f.backSpecularColor,
-		emissiveColor: f.backEmissiveColor,
-		shininess: f.backShininess,
-		transparency: f.backTransparency,
-		ambientIntensity: f.backAmbientIntensity,
-	};
-}
-
-const diffuseOf = (node) =>
-	node.type === 'PhysicalMaterial'
-		? node.has('baseColorFactor')
-			? node.fields.baseColorFactor
-			: node.fields.baseColor
-		: (node.fields.diffuseColor ?? [1, 1, 1]);
-
-const sideAndColors = (part) => ({
+/** Which faces a material draws, and whether it reads vertex colours. */
+export const sideAndColors = (part) => ({
 	side: part.solid === false ? DoubleSide : FrontSide,
 	vertexColors: Boolean(part.vertexColors),
 });
 
-/** X3D 4 material textures → three.js maps. Colour maps are sRGB; the others hold data. */
-const MAPS = {
-	Material: {
-		diffuseTexture: 'map',
-		emissiveTexture: 'emissiveMap',
-		normalTexture: 'normalMap',
-		occlusionTexture: 'aoMap',
-		specularTexture: 'specularMap',
-	},
-	PhysicalMaterial: {
-		baseTexture: 'map',
-		emissiveTexture: 'emissiveMap',
-		normalTexture: 'normalMap',
-		occlusionTexture: 'aoMap',
-		metallicRoughnessTexture: ['metalnessMap', 'roughnessMap'], // glTF's channels, as three.js reads them
-	},
-	UnlitMaterial: { emissiveTexture: 'map' },
-	TwoSidedMaterial: {},
-};
-const UNAPPLIED = {
-	Material: ['ambientTexture', 'shininessTexture'],
-	UnlitMaterial: ['normalTexture'],
-};
 const DATA_MAPS = new Set(['normalMap', 'aoMap', 'specularMap', 'metalnessMap', 'roughnessMap']);
 
-async function materialMaps(node, context) {
-	const maps = {};
-	for (const [field, targets] of Object.entries(MAPS[node.type] ?? {})) {
+/**
+ * X3D 4 material textures → three.js maps: `maps` names the three.js map (or maps) of
+ * each texture field; `unapplied` the fields drawn without (a warning when set).
+ * Colour maps are sRGB; the others hold data.
+ * @param {Record<string, string | string[]>} maps
+ * @param {string[]} [unapplied]
+ */
+export async function materialMaps(node, context, maps, unapplied = []) {
+	const found = {};
+	for (const [field, targets] of Object.entries(maps)) {
 		const textureNode = node.fields[field];
 		if (!textureNode) continue;
 		const texture = await context.texture(textureNode);
 		if (!texture) continue;
 		for (const target of [targets].flat())
-			maps[target] = DATA_MAPS.has(target) ? asData(texture) : texture;
+			found[target] = DATA_MAPS.has(target) ? asData(texture) : texture;
 	}
-	for (const field of UNAPPLIED[node.type] ?? []) {
+	for (const field of unapplied) {
 		if (node.fields[field]) context.warn(node, `${field} is not applied`, { field });
 	}
-	return maps;
+	return found;
 }
 
 /** A copy of a texture (sharing its image) read as data, not as an sRGB colour. */
@@ -241,29 +192,24 @@ function asData(texture) {
 	return data;
 }
 
-function applyMapStrengths(material, f) {
+/** The material's maps (the Appearance's texture where the material has no colour map) and their strengths. */
+export function withMaps(material, maps, texture, f) {
+	Object.assign(material, maps, { map: maps.map ?? texture ?? null });
 	if (material.normalMap) material.normalScale.set(f.normalScale, f.normalScale);
 	if (material.aoMap) material.aoMapIntensity = f.occlusionStrength;
+	return material;
 }
 
-function linesMaterial(node, part, appearance, context) {
-	// X3D lines without normals are unlit: the Color node's colours, else emissiveColor.
-	let color = [1, 1, 1];
-	if (
-		node?.type === 'Material' ||
-		node?.type === 'UnlitMaterial' ||
-		node?.type === 'TwoSidedMaterial' ||
-		node?.type === 'PhysicalMaterial'
-	) {
-		color = node.fields.emissiveColor;
-	}
+/** X3D lines without normals are unlit: the Color node's colours, else emissiveColor. */
+function linesMaterial(node, part, context, { appearance }) {
+	const color = (node?.known && node.fields.emissiveColor) || [1, 1, 1];
 	const lineProperties = appearance?.fields.lineProperties;
 	if (lineProperties?.fields?.applied && lineProperties.fields.linewidthScaleFactor > 1) {
 		context.warn(lineProperties, 'line widths above 1 px are not drawn by WebGL lines', {
 			field: 'linewidthScaleFactor',
 		});
 	}
-	const space = spaceOf(node?.type, context);
+	const space = materialSpaceOf(node, context);
 	const material = new LineBasicMaterial({
 		color: part.vertexColors ? 0xffffff : colorIn(space, color),
 		vertexColors: Boolean(part.vertexColors),
@@ -278,7 +224,7 @@ function linesMaterial(node, part, appearance, context) {
  * decides. Without PointProperties, a texture, the option or density sizes, points are
  * X3D's plain unlit 1 px points (PointsMaterial).
  */
-async function pointsMaterial(appearance, materialNode, texture, part, context) {
+async function pointsMaterial(materialNode, part, context, { appearance, texture }) {
 	const pointProperties = appearance?.fields.pointProperties ?? null;
 	const asked = context.options.pointLighting;
 	if (pointProperties || asked || texture || part.densitySize) {
@@ -301,7 +247,7 @@ async function pointsMaterial(appearance, materialNode, texture, part, context) 
 				vertexColors: Boolean(part.vertexColors),
 				vertexAlpha: Boolean(part.vertexAlpha),
 				vertexColorSpace: part.colorSpace ?? 'linear',
-				colorSpace: spaceOf(materialNode?.type, context),
+				colorSpace: materialSpaceOf(materialNode, context),
 				normals,
 				lighting,
 				densitySize: Boolean(part.densitySize),
@@ -312,7 +258,7 @@ async function pointsMaterial(appearance, materialNode, texture, part, context) 
 	}
 	// X3D points without normals are unlit: emissiveColor (or the Color node), 1 px.
 	const emissive = materialNode?.fields?.emissiveColor ?? [1, 1, 1];
-	const space = spaceOf(materialNode?.type, context);
+	const space = materialSpaceOf(materialNode, context);
 	const material = new PointsMaterial({
 		size: 1,
 		sizeAttenuation: false,
@@ -322,11 +268,8 @@ async function pointsMaterial(appearance, materialNode, texture, part, context) 
 	return withTransparency(material, materialNode?.fields?.transparency ?? 0, part, space);
 }
 
-/** The working space of a material of this X3D type under the loader's colour model. */
-const spaceOf = (type, context) => materialSpace(context.options.colorModel, type);
-
 /** Opacity from X3D's transparency; also records the material's working space. */
-function withTransparency(material, transparency, part, space) {
+export function withTransparency(material, transparency, part, space) {
 	material.userData.colorSpace = space;
 	const opacity = 1 - Math.min(1, Math.max(0, transparency || 0));
 	material.opacity = opacity;

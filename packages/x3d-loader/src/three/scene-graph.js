@@ -133,3 +133,23 @@ export function moveChildren(source, target) {
 	}
 	return target;
 }
+
+/**
+ * The drawn objects of the Shapes whose Appearance holds `node` in `field` (default:
+ * the field its type goes in), one [material, object] pair per distinct material
+ * (see BuildContext.drawnWith).
+ * @returns {[import('three').Material, import('three').Object3D][]}
+ */
+export function drawnWith(context, node, field = node.nodeType?.containerField) {
+	const byMaterial = new Map();
+	for (const shape of documentOrder(context).keys()) {
+		if (shape.type !== 'Shape' || shape.fields.appearance?.fields?.[field] !== node) continue;
+		for (const object of objectsOf(context, shape)) {
+			object.traverse((/** @type {import('three').Mesh} */ drawn) => {
+				if (drawn.material && !Array.isArray(drawn.material) && !byMaterial.has(drawn.material))
+					byMaterial.set(drawn.material, drawn);
+			});
+		}
+	}
+	return [...byMaterial];
+}

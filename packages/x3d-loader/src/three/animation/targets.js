@@ -1,18 +1,20 @@
-// Where an interpolator's values go in three.js: for an X3D node and field, the
-// KeyframeTracks (one per Object3D built for the node, named by uuid, which
-// PropertyBinding resolves) and how X3D's values become three.js's.
-import {
-	ColorKeyframeTrack,
-	NumberKeyframeTrack,
-	Quaternion,
-	QuaternionKeyframeTrack,
-	VectorKeyframeTrack,
-} from 'three';
+// Where an interpolator's values go in three.js. Each node's handler declares
+// its animatable fields (`targets: { field: (node, context, animation) => channels }`,
+// see NodeHandler in types/index.d.ts); bindTarget asks it and makes the
+// KeyframeTracks (one per Object3D, named by uuid, which PropertyBinding
+// resolves). The handlers import none of this: the helpers below reach them as
+// the third argument, so a loader without the animation component (the points
+// entry) bundles no animation code.
+import { ColorKeyframeTrack, NumberKeyframeTrack, Quaternion, VectorKeyframeTrack } from 'three';
 import { linearColors } from '../color.js';
 import { quaternionFromRotation } from '../handlers/Grouping/Transform.js';
-import { targetOf } from '../handlers/Lighting/lights.js';
 import { morphTracks } from './morph.js';
-import { correspondingObject, documentOrder, objectsOf } from '../scene-graph.js';
+import { objectsOf } from '../scene-graph.js';
+
+/**
+ * @typedef {import('../../../types/index.js').AnimationChannel} AnimationChannel
+ * @typedef {import('../../../types/index.js').AnimationHelpers} AnimationHelpers
+ */
 
 // Value conversions, X3D → three.js, on a key frame list of `width` numbers per key.
 const same = (values) => values;
@@ -35,51 +37,18 @@ function rotationsToQuaternions(values) {
 }
 
 /**
- * A track target: objects, property path, track type, conversion.
- * @typedef {{ objects: import('three').Object3D[], property: string, Track: typeof import('three').KeyframeTrack, convert: (values: Float32Array) => ArrayLike<number>, prepare?: (values: ArrayLike<number>) => void }} Channel
+ * A property of every Object3D built for the node (or of the object `objectFor` picks beside each).
+ * @type {AnimationHelpers['objectChannel']}
  */
-
-/**
- * @param {string} property
- * @param {typeof import('three').KeyframeTrack} Track
- * @param {(values: any) => ArrayLike<number>} [convert]
- * @param {(object: import('three').Object3D, context: any, node: any) => import('three').Object3D} [objectFor]
- */
-const objectChannel =
-	(property, Track, convert = same, objectFor = (object) => object) =>
-	(context, node) => ({
-		objects: objectsOf(context, node).map((object) => objectFor(object, context, node)),
+function objectChannel(node, context, property, Track, { convert = same, objectFor } = {}) {
+	const objects = objectsOf(context, node);
+	return {
+		objects: objectFor ? objects.map((object) => objectFor(object, context, node)) : objects,
 		property,
 		Track,
 		convert,
-	});
-
-/** Rotation and scale of a Transform with a centre or scale orientation live on inner groups (see Transform.js). */
-const transformPart = (part) => (object, context, node) => {
-	const original = context.instancesOf(node)[0];
-	const uuid = original?.userData.x3d?.targets?.[part];
-	if (!uuid) return object;
-	return (
-		correspondingObject(original, object, original.getObjectByProperty('uuid', uuid)) ?? object
-	);
-};
-
-const lightIntensity = (context, node) => {
-	const objects = objectsOf(context, node);
-	const scale = objects[0]?.userData.x3d?.intensityScale ?? Math.PI;
-	return { objects, property: 'intensity', Track: NumberKeyframeTrack, convert: scaledBy(scale) };
-};
-
-const lightColor = objectChannel('color', ColorKeyframeTrack, toLinear);
-const lightDirection = objectChannel('position', VectorKeyframeTrack, same, (light) =>
-	targetOf(light),
-);
-const lightLocation = objectChannel('position', VectorKeyframeTrack);
-const lightRadius = objectChannel('distance', NumberKeyframeTrack);
-const viewpoint = {
-	position: objectChannel('position', VectorKeyframeTrack),
-	orientation: objectChannel('quaternion', QuaternionKeyframeTrack, rotationsToQuaternions),
-};
+	};
+}
 
 /**
  * Material fields by the three.js material that shows them: lit faces
@@ -129,25 +98,10 @@ const transparentWhenBelowOne = (material) => (opacities) => {
 	}
 };
 
-/** The drawn objects of the Shapes whose Appearance holds `node` in `appearanceField`, one per distinct material. */
-function shapeMaterials(context, node, appearanceField) {
-	const byMaterial = new Map();
-	for (const shape of documentOrder(context).keys()) {
-		if (shape.type !== 'Shape' || shape.fields.appearance?.fields?.[appearanceField] !== node)
-			continue;
-		for (const object of objectsOf(context, shape)) {
-			object.traverse((/** @type {import('three').Mesh} */ drawn) => {
-				if (drawn.material && !Array.isArray(drawn.material) && !byMaterial.has(drawn.material))
-					byMaterial.set(drawn.material, drawn);
-			});
-		}
-	}
-	return byMaterial;
-}
-
-const materialChannels = (field) => (context, node) => {
+/** An X3D material field on each three.js material made with the node. */
+function materialChannels(node, context, field) {
 	const channels = [];
-	for (const [material, object] of shapeMaterials(context, node, 'material')) {
+	for (const [material, object] of context.drawnWith(node)) {
 		const found = materialProperty(material, node.type, field);
 		if (!found) continue;
 		const [property, convert, prepare] = found;
@@ -160,98 +114,49 @@ const materialChannels = (field) => (context, node) => {
 		});
 	}
 	return channels;
-};
+}
 
-const pointPropertiesChannel = (property, Track) => (context, node) => {
+/** A PointPropertiesMaterial uniform named as the PointProperties field. */
+function pointMaterialChannels(node, context, field) {
+	const Track = field === 'attenuation' ? VectorKeyframeTrack : NumberKeyframeTrack;
 	const channels = [];
-	for (const [material, object] of shapeMaterials(context, node, 'pointProperties')) {
+	for (const [material, object] of context.drawnWith(node)) {
 		if (material.isPointPropertiesMaterial)
-			channels.push({ objects: [object], property: `material.${property}`, Track, convert: same });
+			channels.push({ objects: [object], property: `material.${field}`, Track, convert: same });
 	}
 	return channels;
-};
+}
 
-const materialTargets = (...fields) =>
-	Object.fromEntries(fields.map((field) => [field, materialChannels(field)]));
-const phongMaterial = materialTargets(
-	'diffuseColor',
-	'emissiveColor',
-	'specularColor',
-	'transparency',
-	'shininess',
-);
-
-/** node type → field → channel maker. */
-const TARGETS = {
-	Transform: {
-		translation: objectChannel('position', VectorKeyframeTrack),
-		rotation: objectChannel(
-			'quaternion',
-			QuaternionKeyframeTrack,
-			rotationsToQuaternions,
-			transformPart('rotation'),
-		),
-		scale: objectChannel('scale', VectorKeyframeTrack, same, transformPart('scale')),
-	},
-	Viewpoint: viewpoint,
-	OrthoViewpoint: viewpoint,
-	DirectionalLight: { color: lightColor, intensity: lightIntensity, direction: lightDirection },
-	PointLight: {
-		color: lightColor,
-		intensity: lightIntensity,
-		location: lightLocation,
-		radius: lightRadius,
-	},
-	SpotLight: {
-		color: lightColor,
-		intensity: lightIntensity,
-		location: lightLocation,
-		direction: lightDirection,
-		radius: lightRadius,
-		cutOffAngle: objectChannel('angle', NumberKeyframeTrack, (values) =>
-			values.map((value) => Math.min(Math.PI / 2, Math.max(0, value))),
-		),
-	},
-	Material: phongMaterial,
-	TwoSidedMaterial: phongMaterial,
-	UnlitMaterial: materialTargets('emissiveColor', 'transparency'),
-	PhysicalMaterial: materialTargets(
-		'baseColor',
-		'emissiveColor',
-		'transparency',
-		'metallic',
-		'roughness',
-	),
-	PointProperties: {
-		pointSizeScaleFactor: pointPropertiesChannel('pointSizeScaleFactor', NumberKeyframeTrack),
-		pointSizeMinValue: pointPropertiesChannel('pointSizeMinValue', NumberKeyframeTrack),
-		pointSizeMaxValue: pointPropertiesChannel('pointSizeMaxValue', NumberKeyframeTrack),
-		attenuation: pointPropertiesChannel('attenuation', VectorKeyframeTrack),
-	},
-};
-
-/** Fields animated as morph targets of the geometries that use the node. */
-const MORPH_TARGETS = { Coordinate: { point: 'position' }, Normal: { vector: 'normal' } };
+/** What every AnimationTarget is handed (its third argument). */
+const helpers = Object.freeze({
+	objectChannel,
+	materialChannels,
+	pointMaterialChannels,
+	morphTargets: (node, context, field, attribute) => ({
+		tracks: (frames, duration, source) =>
+			morphTracks(context, node, field, attribute, frames, duration, source),
+	}),
+	toLinear,
+	scaledBy,
+	rotationsToQuaternions,
+});
 
 /**
- * How to animate `node.field` (field: its declared name), or why it cannot be.
+ * How to animate `node.field` (field: its declared name), or why it cannot be: the
+ * node's handler's `targets[field]`.
  * @returns {{ tracks: (frames: object, duration: number, source: object) => Promise<import('three').KeyframeTrack[]> } | string}
  */
 export function bindTarget(context, node, field) {
-	const attribute = MORPH_TARGETS[node.type]?.[field];
-	if (attribute)
-		return {
-			tracks: (frames, duration, source) =>
-				morphTracks(context, node, field, attribute, frames, duration, source),
-		};
-	const make = TARGETS[node.type]?.[field];
-	if (!make) return `${node.type}.${field} is not animated by this loader`;
+	const target = context.handlerOf(node)?.targets?.[field];
+	if (!target) return `${node.type}.${field} is not animated by this loader`;
 	return {
-		async tracks(frames, duration) {
+		async tracks(frames, duration, source) {
+			const made = target(node, context, helpers, field);
+			if ('tracks' in made) return made.tracks(frames, duration, source);
 			const times = Array.from(frames.keys, (key) => key * duration);
 			const tracks = [];
-			for (const channel of [make(context, node)].flat()) {
-				const values = channel.convert(frames.values);
+			for (const channel of [made].flat()) {
+				const values = channel.convert ? channel.convert(frames.values) : frames.values;
 				channel.prepare?.(values);
 				for (const object of channel.objects) {
 					if (object)

@@ -3,8 +3,9 @@
 // orientation becomes a short chain of groups. The outer group always carries
 // the translation; userData.x3d.targets names which object carries rotation and
 // scale, for animations routed to them.
-import { Group, Quaternion, Vector3 } from 'three';
+import { Group, Quaternion, QuaternionKeyframeTrack, Vector3, VectorKeyframeTrack } from 'three';
 import TransformType from '../../../core/nodes/Grouping/Transform.js';
+import { correspondingObject } from '../../scene-graph.js';
 import { addGroupChildren } from './children.js';
 
 const axis = new Vector3();
@@ -47,4 +48,27 @@ async function build(node, context) {
 	return outer;
 }
 
-export default { type: TransformType, build };
+/** Rotation and scale of a Transform with a centre or scale orientation live on inner groups (see build). */
+const innerGroup = (part) => (object, context, node) => {
+	const original = context.instancesOf(node)[0];
+	const uuid = original?.userData.x3d?.targets?.[part];
+	if (!uuid) return object;
+	return (
+		correspondingObject(original, object, original.getObjectByProperty('uuid', uuid)) ?? object
+	);
+};
+
+/** @type {Record<string, import('../../../../types/index.js').AnimationTarget>} */
+const targets = {
+	translation: (node, context, { objectChannel }) =>
+		objectChannel(node, context, 'position', VectorKeyframeTrack),
+	rotation: (node, context, { objectChannel, rotationsToQuaternions }) =>
+		objectChannel(node, context, 'quaternion', QuaternionKeyframeTrack, {
+			convert: rotationsToQuaternions,
+			objectFor: innerGroup('rotation'),
+		}),
+	scale: (node, context, { objectChannel }) =>
+		objectChannel(node, context, 'scale', VectorKeyframeTrack, { objectFor: innerGroup('scale') }),
+};
+
+export default { type: TransformType, build, targets };

@@ -2,7 +2,7 @@
 // graph, its target a child at `direction`, so parent transforms turn the light.
 import { DirectionalLight } from 'three';
 import DirectionalLightType from '../../../core/nodes/Lighting/DirectionalLight.js';
-import { attachTarget, configureLight, finishLights } from './lights.js';
+import { attachTarget, configureLight, finishLights, lightTargets } from './lights.js';
 
 function build(node, context) {
 	const light = new DirectionalLight();
@@ -12,4 +12,11 @@ function build(node, context) {
 	return light;
 }
 
-export default { type: DirectionalLightType, build, afterBuild: finishLights };
+const { color, intensity, direction } = lightTargets;
+
+export default {
+	type: DirectionalLightType,
+	build,
+	afterBuild: finishLights,
+	targets: { color, intensity, direction },
+};

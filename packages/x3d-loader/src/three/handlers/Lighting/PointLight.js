@@ -1,7 +1,7 @@
 // PointLight → three.js PointLight at `location`, lighting up to `radius`.
 import { PointLight } from 'three';
 import PointLightType from '../../../core/nodes/Lighting/PointLight.js';
-import { configureLight, finishLights } from './lights.js';
+import { configureLight, finishLights, lightTargets } from './lights.js';
 
 function build(node, context) {
 	const light = new PointLight();
@@ -48,4 +48,11 @@ function attenuationToDecay(a, b, c) {
 	return { decay: 0, scale: 1 / Math.max(a, 1) };
 }
 
-export default { type: PointLightType, build, afterBuild: finishLights };
+const { color, intensity, location, radius } = lightTargets;
+
+export default {
+	type: PointLightType,
+	build,
+	afterBuild: finishLights,
+	targets: { color, intensity, location, radius },
+};

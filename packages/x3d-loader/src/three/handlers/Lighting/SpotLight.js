@@ -2,9 +2,9 @@
 // The cone: angle = cutOffAngle; X3D is at full intensity inside beamWidth and
 // falls to 0 at cutOffAngle, three.js fades over the outer `penumbra` fraction of
 // the angle: penumbra = (cutOffAngle − beamWidth) / cutOffAngle, in [0, 1].
-import { SpotLight } from 'three';
+import { NumberKeyframeTrack, SpotLight } from 'three';
 import SpotLightType from '../../../core/nodes/Lighting/SpotLight.js';
-import { attachTarget, configureLight, finishLights } from './lights.js';
+import { attachTarget, configureLight, finishLights, lightTargets } from './lights.js';
 import { applyAttenuation } from './PointLight.js';
 
 function build(node, context) {
@@ -34,4 +34,16 @@ function spotPenumbra(angle, beamWidth) {
 	return Math.min(1, Math.max(0, (angle - beamWidth) / angle));
 }
 
-export default { type: SpotLightType, build, afterBuild: finishLights };
+const { color, intensity, location, direction, radius } = lightTargets;
+/** @type {import('../../../../types/index.js').AnimationTarget} */
+const cutOffAngle = (node, context, { objectChannel }) =>
+	objectChannel(node, context, 'angle', NumberKeyframeTrack, {
+		convert: (values) => values.map((value) => Math.min(Math.PI / 2, Math.max(0, value))),
+	});
+
+export default {
+	type: SpotLightType,
+	build,
+	afterBuild: finishLights,
+	targets: { color, intensity, location, direction, radius, cutOffAngle },
+};

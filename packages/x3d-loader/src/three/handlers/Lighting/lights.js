@@ -7,7 +7,13 @@
 // Scope: X3D DirectionalLights (global FALSE) light only their parent group's
 // subtree; three.js lights light everything. Scoped lights become global, with a
 // warning once per scene where that changes anything (a light not at the root).
-import { AmbientLight, Color } from 'three';
+import {
+	AmbientLight,
+	Color,
+	ColorKeyframeTrack,
+	NumberKeyframeTrack,
+	VectorKeyframeTrack,
+} from 'three';
 import { colorFromX3D } from '../../color.js';
 import { documentOrder, isMainScene, rootOf } from '../../scene-graph.js';
 
@@ -62,6 +68,27 @@ export function attachTarget(light, direction, node, context) {
 /** The target child of a built light or of a clone of one (where light.target is a detached copy). */
 export const targetOf = (light) =>
 	light.children.find((child) => child.userData.x3d?.lightTarget) ?? light.target;
+
+/**
+ * The animation targets the three lights share (each handler picks its fields).
+ * @type {Record<string, import('../../../../types/index.js').AnimationTarget>}
+ */
+export const lightTargets = {
+	color: (node, context, { objectChannel, toLinear }) =>
+		objectChannel(node, context, 'color', ColorKeyframeTrack, { convert: toLinear }),
+	intensity: (node, context, { objectChannel, scaledBy }) => {
+		// X3D intensity i is three.js intensity i·π, times what attenuation folds in (PointLight.js).
+		const channel = objectChannel(node, context, 'intensity', NumberKeyframeTrack);
+		channel.convert = scaledBy(channel.objects[0]?.userData.x3d?.intensityScale ?? Math.PI);
+		return channel;
+	},
+	direction: (node, context, { objectChannel }) =>
+		objectChannel(node, context, 'position', VectorKeyframeTrack, { objectFor: targetOf }),
+	location: (node, context, { objectChannel }) =>
+		objectChannel(node, context, 'position', VectorKeyframeTrack),
+	radius: (node, context, { objectChannel }) =>
+		objectChannel(node, context, 'distance', NumberKeyframeTrack),
+};
 
 /**
  * After the main scene is built: the lights inside clones (USE of a light or of a

@@ -3,7 +3,13 @@
 // (applyViewpointAspect in ./Viewpoint.js).
 import { OrthographicCamera } from 'three';
 import OrthoViewpointType from '../../../core/nodes/Navigation/OrthoViewpoint.js';
-import { finishCameras, placeCamera, registerCamera, viewpointUserData } from './cameras.js';
+import {
+	finishCameras,
+	placeCamera,
+	registerCamera,
+	viewpointTargets,
+	viewpointUserData,
+} from './cameras.js';
 import { applyViewpointAspect } from './aspect.js';
 
 function build(node, context) {
@@ -25,4 +31,9 @@ function build(node, context) {
 	return camera;
 }
 
-export default { type: OrthoViewpointType, build, afterBuild: finishCameras };
+export default {
+	type: OrthoViewpointType,
+	build,
+	afterBuild: finishCameras,
+	targets: viewpointTargets,
+};

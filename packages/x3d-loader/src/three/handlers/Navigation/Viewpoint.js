@@ -5,7 +5,13 @@
 import { PerspectiveCamera } from 'three';
 import ViewpointType from '../../../core/nodes/Navigation/Viewpoint.js';
 import { applyViewpointAspect } from './aspect.js';
-import { finishCameras, placeCamera, registerCamera, viewpointUserData } from './cameras.js';
+import {
+	finishCameras,
+	placeCamera,
+	registerCamera,
+	viewpointTargets,
+	viewpointUserData,
+} from './cameras.js';
 
 export { applyViewpointAspect };
 
@@ -20,4 +26,4 @@ function build(node, context) {
 	return camera;
 }
 
-export default { type: ViewpointType, build, afterBuild: finishCameras };
+export default { type: ViewpointType, build, afterBuild: finishCameras, targets: viewpointTargets };

@@ -1,7 +1,7 @@
 // What Viewpoint and OrthoViewpoint share: the pose, the user data, the result
-// list, and the pass after the build that orders the cameras and chooses the
-// automatic clipping distances.
-import { Box3, Sphere, Vector3 } from 'three';
+// list, the animation targets, and the pass after the build that orders the
+// cameras and chooses the automatic clipping distances.
+import { Box3, QuaternionKeyframeTrack, Sphere, Vector3, VectorKeyframeTrack } from 'three';
 import { quaternionFromRotation } from '../Grouping/Transform.js';
 import { isMainScene, rootOf, sortBindables } from '../../scene-graph.js';
 import { MAX_ASPECT, MIN_ASPECT, applyViewpointAspect } from './aspect.js';
@@ -9,6 +9,19 @@ import { MAX_ASPECT, MIN_ASPECT, applyViewpointAspect } from './aspect.js';
 const DEFAULT_AVATAR_SIZE = 0.25; // NavigationInfo avatarSize[0]
 
 /** Position and orientation in the parent's coordinates; the camera looks along −Z with +Y up, as X3D's. */
+/**
+ * The animation targets of Viewpoint and OrthoViewpoint.
+ * @type {Record<string, import('../../../../types/index.js').AnimationTarget>}
+ */
+export const viewpointTargets = {
+	position: (node, context, { objectChannel }) =>
+		objectChannel(node, context, 'position', VectorKeyframeTrack),
+	orientation: (node, context, { objectChannel, rotationsToQuaternions }) =>
+		objectChannel(node, context, 'quaternion', QuaternionKeyframeTrack, {
+			convert: rotationsToQuaternions,
+		}),
+};
+
 export function placeCamera(camera, node) {
 	camera.position.fromArray(node.fields.position);
 	quaternionFromRotation(node.fields.orientation, camera.quaternion);

@@ -1,5 +1,6 @@
 // Coordinate, CoordinateDouble, Color, ColorRGBA, Normal: read by the geometry
-// nodes, they build nothing themselves.
+// nodes, they build nothing themselves. Coordinate.point and Normal.vector are
+// animated as morph targets of the geometries that use them.
 import {
 	Color,
 	ColorRGBA,
@@ -9,9 +10,21 @@ import {
 } from '../../../core/nodes/Rendering/index.js';
 
 export const renderingPropertyHandlers = [
-	{ type: Coordinate },
+	{
+		type: Coordinate,
+		targets: {
+			point: (node, context, animation) =>
+				animation.morphTargets(node, context, 'point', 'position'),
+		},
+	},
 	{ type: CoordinateDouble },
 	{ type: Color },
 	{ type: ColorRGBA },
-	{ type: Normal },
+	{
+		type: Normal,
+		targets: {
+			vector: (node, context, animation) =>
+				animation.morphTargets(node, context, 'vector', 'normal'),
+		},
+	},
 ];

@@ -1,25 +1,23 @@
-// Shape component. Appearance, the materials and the properties nodes are read
-// by the Shape (see ../../materials.js); they build nothing themselves.
-import {
-	Appearance,
-	FillProperties,
-	LineProperties,
-	Material,
-	PhysicalMaterial,
-	PointProperties,
-	TwoSidedMaterial,
-	UnlitMaterial,
-} from '../../../core/nodes/Shape/index.js';
+// Shape component. The material nodes make the three.js material of the parts
+// they appear with (their `material` hooks; ../../materials.js dispatches) and
+// say where their animated fields go (`targets`); Appearance and the properties
+// nodes are read by the Shape and build nothing themselves.
+import { Appearance, FillProperties, LineProperties } from '../../../core/nodes/Shape/index.js';
 import ShapeHandler from './Shape.js';
+import MaterialHandler from './Material.js';
+import UnlitMaterialHandler from './UnlitMaterial.js';
+import PhysicalMaterialHandler from './PhysicalMaterial.js';
+import TwoSidedMaterialHandler from './TwoSidedMaterial.js';
+import PointPropertiesHandler from './PointProperties.js';
 
 export const shapeHandlers = [
 	ShapeHandler,
 	{ type: Appearance },
-	{ type: Material },
-	{ type: UnlitMaterial },
-	{ type: PhysicalMaterial },
-	{ type: TwoSidedMaterial },
-	{ type: PointProperties },
+	MaterialHandler,
+	UnlitMaterialHandler,
+	PhysicalMaterialHandler,
+	TwoSidedMaterialHandler,
+	PointPropertiesHandler,
 	{ type: LineProperties },
 	{ type: FillProperties },
 ];
