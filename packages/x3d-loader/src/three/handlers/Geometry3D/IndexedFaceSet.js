@@ -54,8 +54,40 @@ async function geometry(node, context) {
 			source('texCoordIndex', f.texCoordIndex, true, texCoords.count, 'texture coordinates'),
 		);
 
+	const faces = polygons(node, context, coords.count, checks);
+	if (!faces) return null;
+	const { cornerCoord, cornerIndex, faceStart } = faces;
+	const byField = (name) => {
+		const s = checks.findIndex((check) => check.field === name);
+		return s < 0 ? null : cornerIndex[s];
+	};
+	const uv = texCoords
+		? { values: texCoords.uvs, index: byField('texCoordIndex') }
+		: { values: defaultTexCoords(coords.positions), index: cornerCoord };
+	return facesPart(node, context, {
+		coords,
+		cornerCoord,
+		faceStart,
+		ccw: f.ccw,
+		solid: f.solid,
+		// Generated normals per face when normalPerVertex is FALSE, whatever the crease angle.
+		creaseAngle: f.normalPerVertex ? f.creaseAngle : 0,
+		normal: normals ? { values: normals.normals, index: byField('normalIndex') } : null,
+		color: colors
+			? { values: colors.colors, components: colors.components, index: byField('colorIndex') }
+			: null,
+		uv,
+	});
+}
+
+/**
+ * The polygons of coordIndex kept: each corner's coordinate and, per property in
+ * `checks`, its index; where each polygon starts. Polygons of fewer than 3 vertices
+ * and those with a bad index are reported.
+ */
+function polygons(node, context, coordCount, checks) {
+	const coordIndex = node.fields.coordIndex;
 	const length = coordIndex.length;
-	const coordCount = coords.count;
 	const cornerCoord = new Int32Array(length);
 	const cornerIndex = checks.map(() => new Int32Array(length));
 	// Every polygon kept has 3 corners or more: at most length / 3 of them.
@@ -103,29 +135,12 @@ async function geometry(node, context) {
 	}
 	problems.report(kept);
 	if (kept === 0) return null;
-
 	const used = (array) => array.subarray(0, corners);
-	const byField = (name) => {
-		const s = checks.findIndex((check) => check.field === name);
-		return s < 0 ? null : used(cornerIndex[s]);
-	};
-	const uv = texCoords
-		? { values: texCoords.uvs, index: byField('texCoordIndex') }
-		: { values: defaultTexCoords(coords.positions), index: used(cornerCoord) };
-	return facesPart(node, context, {
-		coords,
+	return {
 		cornerCoord: used(cornerCoord),
+		cornerIndex: cornerIndex.map(used),
 		faceStart: faceStart.subarray(0, kept + 1),
-		ccw: f.ccw,
-		solid: f.solid,
-		// Generated normals per face when normalPerVertex is FALSE, whatever the crease angle.
-		creaseAngle: f.normalPerVertex ? f.creaseAngle : 0,
-		normal: normals ? { values: normals.normals, index: byField('normalIndex') } : null,
-		color: colors
-			? { values: colors.colors, components: colors.components, index: byField('colorIndex') }
-			: null,
-		uv,
-	});
+	};
 }
 
 function source(field, indices, perVertex, count, what) {

@@ -11,19 +11,23 @@ import { IndexProblems, indexArray, plural } from '../../geometry/indexed.js';
 import { propertyCount, warnUnsupportedFields } from '../../geometry/properties.js';
 
 async function geometry(node, context) {
-	const f = node.fields;
 	const coords = requireCoordinates(node, context);
 	if (!coords) return null;
 	warnUnsupportedFields(node, context);
-	const coordIndex = f.coordIndex;
-	if (coords.count === 0 || coordIndex.length === 0) return null;
+	if (coords.count === 0 || node.fields.coordIndex.length === 0) return null;
 	const colors = propertyCount(readColors(node, context), node, context, 'color', 'colours');
-	const colorIndex = f.colorIndex;
-	const perVertex = f.colorPerVertex;
-	const coordCount = coords.count;
-	const problems = new IndexProblems(context, node, 'polyline');
+	const lines = polylines(node, context, coords.count, colors);
+	return lines && linesPart(node.fields.coordIndex, coords, colors, lines);
+}
 
-	// Corners kept (positions in coordIndex) and, per corner, its colour.
+/**
+ * The corners kept (positions in coordIndex), each one's colour, and the segments
+ * between them; polylines of one vertex and those with a bad index are reported.
+ */
+function polylines(node, context, coordCount, colors) {
+	const { coordIndex, colorIndex, colorPerVertex: perVertex } = node.fields;
+	const problems = new IndexProblems(context, node, 'polyline');
+	const indices = { coordIndex, colorIndex, perVertex, coordCount, colors, problems };
 	const cornerAt = new Int32Array(coordIndex.length);
 	const cornerColor = colors ? new Int32Array(coordIndex.length) : null;
 	const segments = new Int32Array(Math.max(0, 2 * (coordIndex.length - 1)));
@@ -37,7 +41,7 @@ async function geometry(node, context) {
 		const n = k - start;
 		if (n === 1) short++;
 		if (n >= 2) {
-			if (check(start, k, line)) {
+			if (validPolyline(indices, start, k, line)) {
 				for (let j = start; j < k; j++) {
 					cornerAt[corners] = j;
 					if (cornerColor) {
@@ -62,62 +66,71 @@ async function geometry(node, context) {
 		if (n > 0) line++;
 		start = k + 1;
 	}
-
-	function check(from, to, polyline) {
-		let ok = true;
-		for (let j = from; j < to; j++) {
-			if (coordIndex[j] >= coordCount) {
-				problems.badIndex('coordIndex', coordIndex, j, coordCount, 'coordinates');
-				ok = false;
-			}
-		}
-		if (!colors) return ok;
-		const count = colors.count;
-		if (!perVertex) {
-			if (colorIndex.length === 0) {
-				if (polyline >= count) {
-					problems.note(
-						'color',
-						() => `${count} colours for more polylines (one per polyline, in order)`,
-					);
-					ok = false;
-				}
-			} else if (
-				polyline >= colorIndex.length ||
-				colorIndex[polyline] < 0 ||
-				colorIndex[polyline] >= count
-			) {
-				problems.badIndex('colorIndex', colorIndex, polyline, count, 'colours');
-				ok = false;
-			}
-			return ok;
-		}
-		for (let j = from; j < to; j++) {
-			if (colorIndex.length === 0) {
-				if (coordIndex[j] >= count) {
-					const value = coordIndex[j];
-					problems.note(
-						'color',
-						() =>
-							`${count} colours for coordIndex ${value} at position ${j} (colorIndex is empty, so coordIndex indexes them)`,
-					);
-					ok = false;
-				}
-			} else if (j >= colorIndex.length || colorIndex[j] < 0 || colorIndex[j] >= count) {
-				problems.badIndex('colorIndex', colorIndex, j, count, 'colours');
-				ok = false;
-			}
-		}
-		return ok;
-	}
-
 	if (short > 0)
 		context.warn(node, `${plural(short, 'polyline')} of a single vertex skipped`, {
 			field: 'coordIndex',
 		});
 	problems.report(line - short - problems.leftOut);
 	if (segmentLength === 0) return null;
+	return { cornerAt, cornerColor, corners, segments: segments.subarray(0, segmentLength) };
+}
 
+/** Whether the polyline coordIndex[from, to) has its coordinates and colours; its bad indices are noted. */
+function validPolyline(
+	{ coordIndex, colorIndex, perVertex, coordCount, colors, problems },
+	from,
+	to,
+	polyline,
+) {
+	let ok = true;
+	for (let j = from; j < to; j++) {
+		if (coordIndex[j] >= coordCount) {
+			problems.badIndex('coordIndex', coordIndex, j, coordCount, 'coordinates');
+			ok = false;
+		}
+	}
+	if (!colors) return ok;
+	const count = colors.count;
+	if (!perVertex) {
+		if (colorIndex.length === 0) {
+			if (polyline >= count) {
+				problems.note(
+					'color',
+					() => `${count} colours for more polylines (one per polyline, in order)`,
+				);
+				ok = false;
+			}
+		} else if (
+			polyline >= colorIndex.length ||
+			colorIndex[polyline] < 0 ||
+			colorIndex[polyline] >= count
+		) {
+			problems.badIndex('colorIndex', colorIndex, polyline, count, 'colours');
+			ok = false;
+		}
+		return ok;
+	}
+	for (let j = from; j < to; j++) {
+		if (colorIndex.length === 0) {
+			if (coordIndex[j] >= count) {
+				const value = coordIndex[j];
+				problems.note(
+					'color',
+					() =>
+						`${count} colours for coordIndex ${value} at position ${j} (colorIndex is empty, so coordIndex indexes them)`,
+				);
+				ok = false;
+			}
+		} else if (j >= colorIndex.length || colorIndex[j] < 0 || colorIndex[j] >= count) {
+			problems.badIndex('colorIndex', colorIndex, j, count, 'colours');
+			ok = false;
+		}
+	}
+	return ok;
+}
+
+/** The LineSegments part: a vertex per kept corner (position and colour), an index pair per segment. */
+function linesPart(coordIndex, coords, colors, { cornerAt, cornerColor, corners, segments }) {
 	const positions = coords.positions;
 	const position = new Float32Array(corners * 3);
 	for (let c = 0; c < corners; c++) {
@@ -141,8 +154,8 @@ async function geometry(node, context) {
 		part.vertexColors = true;
 		part.vertexAlpha = size === 4;
 	}
-	const index = indexArray(segmentLength, corners);
-	index.set(segments.subarray(0, segmentLength));
+	const index = indexArray(segments.length, corners);
+	index.set(segments);
 	result.setIndex(new BufferAttribute(index, 1));
 	setFiniteBounds(result, position);
 	if (coords.matrix) part.matrix = coords.matrix;
