@@ -88,7 +88,7 @@ export class X3DLoaderBase extends Loader {
 		for (const handler of handlers.flat()) {
 			if (!handler?.type?.name)
 				throw new Error(
-					'THREE.X3DLoader: register() needs handlers of the form { type: NodeType, build?, geometry?, texture? }',
+					'THREE.X3DLoader: register() needs handlers of the form { type: NodeType, build?, geometry?, texture?, material?, targets? }',
 				);
 			this.handlers.set(handler.type.name.toLowerCase(), handler);
 		}
