@@ -1,6 +1,6 @@
 // TwoSidedMaterial (X3D 3, deprecated by X3D 4's Appearance.backMaterial): faces
 // as Material's, with back faces of their own back* colours when
-// separateBackColor is set (drawn as a second mesh, see ../Shape/Shape.js), else
+// separateBackColor is set (drawn as a second mesh, see ./Shape.js), else
 // both sides alike; lines and points are X3D's (../../materials.js).
 import { DoubleSide } from 'three';
 import TwoSidedMaterialType from '../../../core/nodes/Shape/TwoSidedMaterial.js';
