@@ -38,14 +38,15 @@ export function boundedSubdivision(requested, verticesPer, node, context, field 
 export function roundGeometry({ bottomRadius, topRadius, height, side, top, bottom, segments }) {
 	const n = Math.max(3, Math.floor(segments));
 	const cone = topRadius === 0;
+	const topCap = top && !cone;
+	const capVertices = n + 2; // centre and n + 1 ring vertices (the seam twice keeps the loop simple)
 	let vertexCount = 0;
 	let indexCount = 0;
 	if (side) {
 		vertexCount += cone ? n + 1 + n : 2 * (n + 1);
 		indexCount += cone ? 3 * n : 6 * n;
 	}
-	const capVertices = n + 2; // centre and n + 1 ring vertices (the seam twice keeps the loop simple)
-	if (top && !cone) {
+	if (topCap) {
 		vertexCount += capVertices;
 		indexCount += 3 * n;
 	}
@@ -54,105 +55,108 @@ export function roundGeometry({ bottomRadius, topRadius, height, side, top, bott
 		indexCount += 3 * n;
 	}
 	if (vertexCount === 0) return null;
+	const mesh = meshWriter(vertexCount, indexCount);
+	const half = height / 2;
+	if (side) roundSide(mesh, n, bottomRadius, topRadius, height);
+	if (topCap) roundCap(mesh, n, topRadius, half, 1);
+	if (bottom) roundCap(mesh, n, bottomRadius, -half, -1);
+	return mesh.geometry();
+}
+
+// Direction at S = s: −Z at 0, −X at 0.25, +Z at 0.5, +X at 0.75.
+const dx = (s) => -Math.sin(2 * Math.PI * s);
+const dz = (s) => -Math.cos(2 * Math.PI * s);
+
+/** Position, normal and uv arrays of a known size, filled vertex by vertex, and the index. */
+function meshWriter(vertexCount, indexCount) {
 	const position = new Float32Array(vertexCount * 3);
 	const normal = new Float32Array(vertexCount * 3);
 	const uv = new Float32Array(vertexCount * 2);
 	const index = indexArray(indexCount, vertexCount);
 	let v = 0;
 	let i = 0;
-	const put = (x, y, z, nx, ny, nz, s, t) => {
-		position[v * 3] = x;
-		position[v * 3 + 1] = y;
-		position[v * 3 + 2] = z;
-		normal[v * 3] = nx;
-		normal[v * 3 + 1] = ny;
-		normal[v * 3 + 2] = nz;
-		uv[v * 2] = s;
-		uv[v * 2 + 1] = t;
-		return v++;
+	return {
+		/** Adds a vertex; returns its number. */
+		put(x, y, z, nx, ny, nz, s, t) {
+			position[v * 3] = x;
+			position[v * 3 + 1] = y;
+			position[v * 3 + 2] = z;
+			normal[v * 3] = nx;
+			normal[v * 3 + 1] = ny;
+			normal[v * 3 + 2] = nz;
+			uv[v * 2] = s;
+			uv[v * 2 + 1] = t;
+			return v++;
+		},
+		get next() {
+			return v;
+		},
+		triangle(a, b, c) {
+			index[i++] = a;
+			index[i++] = b;
+			index[i++] = c;
+		},
+		geometry() {
+			const geometry = new BufferGeometry();
+			geometry.setAttribute('position', new Float32BufferAttribute(position, 3));
+			geometry.setAttribute('normal', new Float32BufferAttribute(normal, 3));
+			geometry.setAttribute('uv', new Float32BufferAttribute(uv, 2));
+			geometry.setIndex(new BufferAttribute(index, 1));
+			geometry.computeBoundingBox();
+			geometry.computeBoundingSphere();
+			return geometry;
+		},
 	};
-	// Direction at S = s: −Z at 0, −X at 0.25, +Z at 0.5, +X at 0.75.
-	const dx = (s) => -Math.sin(2 * Math.PI * s);
-	const dz = (s) => -Math.cos(2 * Math.PI * s);
+}
+
+/** The side: a ring at the bottom, and a ring at the top or (a cone) one apex vertex per segment. */
+function roundSide(mesh, n, bottomRadius, topRadius, height) {
 	const half = height / 2;
-	if (side) {
-		// Side normals lean up by the slope: (h·radial, r_bottom − r_top) normalised.
-		const rise = bottomRadius - topRadius;
-		const length = Math.hypot(height, rise);
-		const nr = height / length;
-		const ny = rise / length;
-		const bottomRow = v;
+	// Side normals lean up by the slope: (h·radial, r_bottom − r_top) normalised.
+	const rise = bottomRadius - topRadius;
+	const length = Math.hypot(height, rise);
+	const nr = height / length;
+	const ny = rise / length;
+	const ring = (radius, y, t) => {
+		const first = mesh.next;
 		for (let k = 0; k <= n; k++) {
 			const s = k / n;
 			const x = dx(s);
 			const z = dz(s);
-			put(bottomRadius * x, -half, bottomRadius * z, nr * x, ny, nr * z, s, 0);
+			mesh.put(radius * x, y, radius * z, nr * x, ny, nr * z, s, t);
 		}
-		if (cone) {
-			const apex = v;
-			for (let k = 0; k < n; k++) {
-				const s = (k + 0.5) / n;
-				put(0, half, 0, nr * dx(s), ny, nr * dz(s), s, 1);
-			}
-			for (let k = 0; k < n; k++) {
-				index[i++] = bottomRow + k;
-				index[i++] = bottomRow + k + 1;
-				index[i++] = apex + k;
-			}
-		} else {
-			const topRow = v;
-			for (let k = 0; k <= n; k++) {
-				const s = k / n;
-				const x = dx(s);
-				const z = dz(s);
-				put(topRadius * x, half, topRadius * z, nr * x, ny, nr * z, s, 1);
-			}
-			// Seen from outside S grows to the right: bottom k, bottom k+1, top k+1, top k.
-			for (let k = 0; k < n; k++) {
-				index[i++] = bottomRow + k;
-				index[i++] = bottomRow + k + 1;
-				index[i++] = topRow + k + 1;
-				index[i++] = bottomRow + k;
-				index[i++] = topRow + k + 1;
-				index[i++] = topRow + k;
-			}
-		}
-	}
-	if (top && !cone) {
-		const centre = put(0, half, 0, 0, 1, 0, 0.5, 0.5);
-		for (let k = 0; k <= n; k++) {
-			const s = k / n;
-			const x = dx(s);
-			const z = dz(s);
-			put(topRadius * x, half, topRadius * z, 0, 1, 0, 0.5 + x / 2, 0.5 - z / 2);
-		}
-		// Growing S turns counterclockwise seen from above: centre, k, k+1 faces +Y.
+		return first;
+	};
+	const bottomRow = ring(bottomRadius, -half, 0);
+	if (topRadius === 0) {
+		const apex = mesh.next;
 		for (let k = 0; k < n; k++) {
-			index[i++] = centre;
-			index[i++] = centre + 1 + k;
-			index[i++] = centre + 2 + k;
+			const s = (k + 0.5) / n;
+			mesh.put(0, half, 0, nr * dx(s), ny, nr * dz(s), s, 1);
 		}
+		for (let k = 0; k < n; k++) mesh.triangle(bottomRow + k, bottomRow + k + 1, apex + k);
+		return;
 	}
-	if (bottom) {
-		const centre = put(0, -half, 0, 0, -1, 0, 0.5, 0.5);
-		for (let k = 0; k <= n; k++) {
-			const s = k / n;
-			const x = dx(s);
-			const z = dz(s);
-			put(bottomRadius * x, -half, bottomRadius * z, 0, -1, 0, 0.5 + x / 2, 0.5 + z / 2);
-		}
-		for (let k = 0; k < n; k++) {
-			index[i++] = centre;
-			index[i++] = centre + 2 + k;
-			index[i++] = centre + 1 + k;
-		}
+	const topRow = ring(topRadius, half, 1);
+	// Seen from outside S grows to the right: bottom k, bottom k+1, top k+1, top k.
+	for (let k = 0; k < n; k++) {
+		mesh.triangle(bottomRow + k, bottomRow + k + 1, topRow + k + 1);
+		mesh.triangle(bottomRow + k, topRow + k + 1, topRow + k);
 	}
-	const geometry = new BufferGeometry();
-	geometry.setAttribute('position', new Float32BufferAttribute(position, 3));
-	geometry.setAttribute('normal', new Float32BufferAttribute(normal, 3));
-	geometry.setAttribute('uv', new Float32BufferAttribute(uv, 2));
-	geometry.setIndex(new BufferAttribute(index, 1));
-	geometry.computeBoundingBox();
-	geometry.computeBoundingSphere();
-	return geometry;
+}
+
+/** A cap at height y facing `up` (1: +Y, the top; −1: −Y, the bottom): a centre and a ring. */
+function roundCap(mesh, n, radius, y, up) {
+	const centre = mesh.put(0, y, 0, 0, up, 0, 0.5, 0.5);
+	for (let k = 0; k <= n; k++) {
+		const s = k / n;
+		const x = dx(s);
+		const z = dz(s);
+		mesh.put(radius * x, y, radius * z, 0, up, 0, 0.5 + x / 2, 0.5 - (up * z) / 2);
+	}
+	// Growing S turns counterclockwise seen from above: centre, k, k+1 faces +Y.
+	for (let k = 0; k < n; k++) {
+		if (up > 0) mesh.triangle(centre, centre + 1 + k, centre + 2 + k);
+		else mesh.triangle(centre, centre + 2 + k, centre + 1 + k);
+	}
 }
