@@ -115,6 +115,25 @@ describe('escapes become X3DLoadErrors or warnings', () => {
 		expect(shallow.stats.drawCalls).toBe(0);
 	});
 
+	it('elements past maxElements are left out before parsing, with what they hold, in one positioned warning', async () => {
+		// X3D, Scene, then Shape + Box pairs: elements 3–12 are the first five Shapes.
+		const body =
+			'<Shape><Box/></Shape>'.repeat(5) +
+			'<Transform><Shape><Sphere/></Shape></Transform>'.repeat(3);
+		const result = await parse(scene(body), { maxElements: 13 });
+		expect(messages(result)).toEqual([
+			expect.stringMatching(
+				/^hostile\.x3d:1:\d+: more than 13 elements \(maxElements\): the last 3 left out, with what they hold/,
+			),
+		]);
+		// Five Boxes and the first Transform, which lost its Shape (element 14).
+		expect(result.stats.drawCalls).toBe(5);
+		expect(result.scene.children).toHaveLength(6);
+		const all = await parse(scene(body));
+		expect(all.warnings).toEqual([]);
+		expect(all.stats.drawCalls).toBe(8);
+	});
+
 	it('a failed fetch of the scene itself rejects with an X3DLoadError', async () => {
 		const site = await serve(() => null);
 		try {

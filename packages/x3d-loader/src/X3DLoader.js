@@ -281,6 +281,7 @@ export class X3DLoaderBase extends Loader {
 			diagnostics,
 			allScenes: this.options.allScenes,
 			maxDepth: limitOf(this.options, 'maxDepth'),
+			maxElements: limitOf(this.options, 'maxElements'),
 		});
 	}
 

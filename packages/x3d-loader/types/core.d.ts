@@ -236,6 +236,8 @@ export interface ParseOptions {
 	strict?: boolean;
 	/** Elements nested deeper are left out, with an error diagnostic (default 256). */
 	maxDepth?: number;
+	/** Elements after this many are left out with what they hold, with a warning (default 100,000). */
+	maxElements?: number;
 }
 
 export function parseX3D(text: string, options?: ParseOptions): X3DDocument;

@@ -305,6 +305,8 @@ export interface X3DLoaderOptions {
 	allowedOrigins?: string[] | ((url: URL) => boolean);
 	/** Element nesting depth; deeper elements are left out (256). */
 	maxDepth?: number;
+	/** Elements read from one file; later ones are left out with what they hold (100,000). */
+	maxElements?: number;
 	/** Inline files loaded in all (256). */
 	maxInlines?: number;
 	/** Inlines inside Inlines (32). */

@@ -43,8 +43,9 @@ const NOT_NODES = {
  * Parses X3D text into node trees, one per scene (a page may hold several <x3d> elements).
  *
  * @param {string} text
- * @param {{ url?: string, registry?: NodeRegistry, diagnostics?: Diagnostics, allScenes?: boolean, strict?: boolean, maxDepth?: number }} [options]
+ * @param {{ url?: string, registry?: NodeRegistry, diagnostics?: Diagnostics, allScenes?: boolean, strict?: boolean, maxDepth?: number, maxElements?: number }} [options]
  *   maxDepth: elements nested deeper are left out with an error diagnostic (default 256)
+ *   maxElements: elements after this many are left out with a warning (default 100,000)
  * @returns {X3DDocument}
  */
 export function parseX3D(text, options = {}) {
@@ -63,6 +64,7 @@ export function parseX3D(text, options = {}) {
 		url,
 		allScenes: options.allScenes,
 		maxDepth: options.maxDepth,
+		maxElements: options.maxElements,
 	});
 	if (source.isPage && source.regions.length === 0) {
 		throw new X3DLoadError({ severity: 'error', url, message: 'the page holds no <x3d> element' });
@@ -78,6 +80,14 @@ export function parseX3D(text, options = {}) {
 		diagnostics.error(
 			null,
 			`${count === 1 ? 'an element' : `${count} elements`} nested deeper than ${source.maxDepth} levels (maxDepth) left out, with everything inside`,
+			{ url, ...source.position(offset) },
+		);
+	}
+	if (source.tooMany.count > 0) {
+		const { count, offset } = source.tooMany;
+		diagnostics.warn(
+			null,
+			`more than ${source.maxElements} elements (maxElements): ${count === 1 ? 'the last one' : `the last ${count}`} left out, with what they hold`,
 			{ url, ...source.position(offset) },
 		);
 	}

@@ -18,6 +18,9 @@ export const LONG_VALUE = 512;
 /** Element nesting the pre-pass lets through by default; deeper elements are left out (the parsers recurse). */
 export const MAX_DEPTH = 256;
 
+/** Elements read from one file by default: later ones are left out before any parser sees them. */
+export const MAX_ELEMENTS = 100_000;
+
 /** Attribute carrying a start tag's source offset. */
 export const SOURCE_ATTRIBUTE = 'x3d-src';
 /** Prefix of the placeholder value for a lifted attribute value. */
@@ -44,11 +47,16 @@ const RAW_TEXT = new Set(['script', 'style']);
 export class SourceText {
 	/**
 	 * @param {string} text  the whole document
-	 * @param {{ url?: string, allScenes?: boolean, maxDepth?: number }} [options]
+	 * @param {{ url?: string, allScenes?: boolean, maxDepth?: number, maxElements?: number }} [options]
 	 *   maxDepth: elements nested deeper are left out here, before any parser (fast-xml-parser
 	 *   and the tree reader recurse, and overflow the stack around 1,500 levels)
+	 *   maxElements: elements after this many (in document order) are left out here with what
+	 *   they hold: the parse's time and memory are bounded as the build's are
 	 */
-	constructor(text, { url = '', allScenes = false, maxDepth = MAX_DEPTH } = {}) {
+	constructor(
+		text,
+		{ url = '', allScenes = false, maxDepth = MAX_DEPTH, maxElements = MAX_ELEMENTS } = {},
+	) {
 		if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
 		this.text = text;
 		this.url = url;
@@ -61,6 +69,11 @@ export class SourceText {
 		this.maxDepth = maxDepth;
 		/** Elements left out for nesting deeper than maxDepth: the first one's offset, and how many. */
 		this.tooDeep = { offset: -1, count: 0 };
+		this.maxElements = maxElements;
+		/** Start tags read so far. */
+		this.elements = 0;
+		/** Elements left out past maxElements (each with what it holds): the first one's offset, and how many. */
+		this.tooMany = { offset: -1, count: 0 };
 		/** Pairs (compact offset, original offset) at each tag, for mapping parser errors back. */
 		this.compactMarks = [];
 		this.lineStarts = null;
@@ -212,6 +225,12 @@ export class SourceText {
 			flushTo(lt);
 			this.compactMarks.push(this.compactLength, lt);
 			const tag = this.#startTag(lt, end);
+			if (++this.elements > this.maxElements) {
+				if (this.tooMany.count++ === 0) this.tooMany.offset = lt;
+				i = copied = tag.selfClosing ? tag.end : this.#skipElement(tag.end, end);
+				this.compactMarks.push(this.compactLength, i);
+				continue;
+			}
 			if (!tag.selfClosing && (this.isPage ? open.length : depth) >= this.maxDepth) {
 				// Too deep: the element and its content are left out (one warning says how many).
 				if (this.tooDeep.count++ === 0) this.tooDeep.offset = lt;

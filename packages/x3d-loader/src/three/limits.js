@@ -9,6 +9,8 @@ const MiB = 1024 * 1024;
 export const DEFAULT_LIMITS = Object.freeze({
 	/** Element nesting depth; deeper elements are left out before the XML parser sees them. */
 	maxDepth: 256,
+	/** Elements read from one file; later ones are left out before the XML parser sees them (its time and memory grow with them). */
+	maxElements: 100_000,
 	/** Inline files loaded in one scene, all levels together. */
 	maxInlines: 256,
 	/** Inlines inside Inlines. */
