@@ -1,6 +1,6 @@
 // One scene that uses every numeric field the builders read that an attacker
 // would aim at (Transform, viewpoints, lights, primitives, geometry,
-// interpolators, TimeSensor), each written through \`field(node, name, value)\`,
+// interpolators, TimeSensor, Text), each written through \`field(node, name, value)\`,
 // so that a test or the fuzz script can replace any one of them.
 
 /** Every (node, field, value) of the scene. */
@@ -45,6 +45,7 @@ export const valueScene = (v) => `<X3D version='4.0'><Scene>
  <Shape><Cylinder ${v('Cylinder', 'radius', '1')} ${v('Cylinder', 'height', '2')} ${v('Cylinder', 'subdivision', '16')}/></Shape>
  <Shape><Cone ${v('Cone', 'bottomRadius', '1')} ${v('Cone', 'height', '2')}/></Shape>
  <Shape><ElevationGrid ${v('ElevationGrid', 'xDimension', '2')} zDimension='2' ${v('ElevationGrid', 'xSpacing', '1')} ${v('ElevationGrid', 'height', '0 1 2 3')}/></Shape>
+ <Shape><Text string='"Ab" "c"' ${v('Text', 'maxExtent', '0')} ${v('Text', 'length', '0 2')}><FontStyle ${v('FontStyle', 'size', '1')} ${v('FontStyle', 'spacing', '1')}/></Text></Shape>
  <Shape><IndexedLineSet coordIndex='0 1 2'><Coordinate ${v('LineCoordinate', 'point', '0 0 0 1 0 0 1 1 0')}/></IndexedLineSet></Shape>
 </Transform>
 <Transform DEF='M'><Shape><IndexedFaceSet coordIndex='0 1 2'><Coordinate DEF='MC' point='0 0 0 1 0 0 0 1 0'/></IndexedFaceSet></Shape></Transform>

@@ -3,7 +3,7 @@
 // Text load neither this nor any font.
 import { layoutText } from './layout.js';
 import { resolveFace } from './fonts.js';
-import { textGeometry } from './geometry.js';
+import { BEYOND_SINGLE_PRECISION, textGeometry } from './geometry.js';
 import { readFontStyle } from './style.js';
 
 /**
@@ -40,6 +40,15 @@ export async function buildText(node, context) {
 	const layout = layoutText(lines, style, face.data, { length, maxExtent, glyphOf });
 	if (missing.size) warnMissing(node, missing, face, context);
 	const geometry = textGeometry(layout, face, style.size);
+	if (geometry === BEYOND_SINGLE_PRECISION) {
+		// Sizes, lengths and extents each finite, whose product is not (size 3e38 × a glyph's
+		// width; a length of 2 for a line of size 1e-45, whose texture coordinates are length / size).
+		context.warn(
+			node,
+			`size ${style.size} with these lengths puts the glyphs or their texture coordinates beyond single precision; left out`,
+		);
+		return null;
+	}
 	if (!geometry) return null;
 	geometry.userData.text = textOutputs(layout, style, face);
 	return {

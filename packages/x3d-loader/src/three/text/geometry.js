@@ -103,12 +103,21 @@ function outlinePath(outline, tolerance) {
 	return path;
 }
 
+/** What textGeometry returns when a vertex or texture coordinate does not fit in a float. */
+export const BEYOND_SINGLE_PRECISION = 'beyond single precision';
+
+function allFinite(values) {
+	for (let i = 0; i < values.length; i++) if (!Number.isFinite(values[i])) return false;
+	return true;
+}
+
 /**
  * One BufferGeometry of all placed glyphs (position, normal +z, uv = position / size:
  * one texture repeat per em from the text's origin), or null when nothing is drawn.
  * @param {ReturnType<typeof import('./layout.js').layoutText>} layout
  * @param {import('./fonts.js').Face} face
  * @param {number} size  FontStyle's size, for texture coordinates
+ * @returns {BufferGeometry | null | typeof BEYOND_SINGLE_PRECISION}
  */
 export function textGeometry(layout, face, size) {
 	const parts = [];
@@ -143,6 +152,7 @@ export function textGeometry(layout, face, size) {
 		}
 		for (const i of triangles.index) index[n++] = base + i;
 	}
+	if (!allFinite(position) || !allFinite(uv)) return BEYOND_SINGLE_PRECISION;
 	const geometry = new BufferGeometry();
 	geometry.setAttribute('position', new BufferAttribute(position, 3));
 	geometry.setAttribute('normal', new BufferAttribute(normal, 3));
