@@ -38,33 +38,47 @@ export function fileNameOf(name) {
 	return name.replace(/[^A-Za-z0-9_-]/g, '_');
 }
 
-/** local[target[j]·3 + k] = position[source[j]·3 + k] − origin; returns [min, max] of those. */
-function relativeAxis(position, source, target, k, origin, local) {
-	let lo = Infinity;
-	let hi = -Infinity;
+/** [min x, min y, min z, max x, max y, max z] of the points `source` of `position`. */
+function boxOf(position, source) {
+	let x0 = Infinity;
+	let y0 = Infinity;
+	let z0 = Infinity;
+	let x1 = -Infinity;
+	let y1 = -Infinity;
+	let z1 = -Infinity;
 	for (let j = 0; j < source.length; j++) {
-		const p = position[source[j] * 3 + k] - origin;
-		local[target[j] * 3 + k] = p;
-		if (p < lo) lo = p;
-		if (p > hi) hi = p;
+		const i = source[j] * 3;
+		const x = position[i];
+		const y = position[i + 1];
+		const z = position[i + 2];
+		if (x < x0) x0 = x;
+		if (x > x1) x1 = x;
+		if (y < y0) y0 = y;
+		if (y > y1) y1 = y;
+		if (z < z0) z0 = z;
+		if (z > z1) z1 = z;
 	}
-	return [lo, hi];
+	return [x0, y0, z0, x1, y1, z1];
 }
 
-/** Axis k of `local` quantised over [center − size/2, center + size/2] into `coords`; returns the largest error. */
-function quantizeAxis(local, k, center, size, coords) {
-	const n = local.length / 3;
+/**
+ * Axis k of the points `source` (relative to `origin`) quantised over [center − size/2,
+ * center + size/2] into their places `target` of `coords`; returns the largest error.
+ */
+function quantizeAxis(position, source, target, k, origin, center, size, coords) {
+	const n = source.length;
 	let error = 0;
 	if (!(size > 0)) {
-		for (let j = 0; j < n; j++) error = Math.max(error, Math.abs(local[j * 3 + k] - center));
+		for (let j = 0; j < n; j++)
+			error = Math.max(error, Math.abs(position[source[j] * 3 + k] - origin - center));
 		return error;
 	}
 	const f = 32767 / size;
 	const g = size / 32767;
 	for (let j = 0; j < n; j++) {
-		const p = local[j * 3 + k];
+		const p = position[source[j] * 3 + k] - origin;
 		const v = Math.round((p - center) * f);
-		coords[j * 3 + k] = v;
+		coords[target[j] * 3 + k] = v;
 		const e = Math.abs(center + v * g - p);
 		if (e > error) error = e;
 	}
@@ -93,18 +107,27 @@ function mapColors(from, rgb, source, target, table) {
 export function writeNode(job, name, columns, { source, target, levelCounts }) {
 	const n = source.length;
 	// Each loop in a function of its own: V8 compiles small functions' loops far better.
-	const local = new Float64Array(n * 3);
-	const min = [0, 0, 0];
-	const max = [0, 0, 0];
-	for (let k = 0; k < 3; k++) {
-		const range = relativeAxis(columns.arrays.position, source, target, k, job.origin[k], local);
-		min[k] = range[0];
-		max[k] = range[1];
-	}
+	const position = columns.arrays.position;
+	const bounds = boxOf(position, source);
+	// p − origin rounds monotonically, so the box of the relative positions is the box minus origin.
+	const min = [0, 1, 2].map((k) => bounds[k] - job.origin[k]);
+	const max = [0, 1, 2].map((k) => bounds[k + 3] - job.origin[k]);
 	const coords = new Int16Array(n * 3);
 	let error = 0;
 	for (let k = 0; k < 3; k++)
-		error = Math.max(error, quantizeAxis(local, k, (min[k] + max[k]) / 2, max[k] - min[k], coords));
+		error = Math.max(
+			error,
+			quantizeAxis(
+				position,
+				source,
+				target,
+				k,
+				job.origin[k],
+				(min[k] + max[k]) / 2,
+				max[k] - min[k],
+				coords,
+			),
+		);
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };

@@ -53,42 +53,160 @@ export function mortonKeys(position, indices, count, min, size, bits = KEY_BITS)
 	return keys;
 }
 
+const SPREAD_CELL = new Uint32Array(128); // 7 bits, each moved to every third bit
+for (let v = 0; v < 128; v++) {
+	let s = 0;
+	for (let i = 0; i < 7; i++) if (v & (1 << i)) s |= 1 << (3 * i);
+	SPREAD_CELL[v] = s;
+}
+
 /**
- * LSD radix sort of integer keys below 2⁵⁵ held in float64: 11-bit digits,
- * passes whose digit is the same for every key skipped.
- * @param {Float64Array} keys  sorted in place
- * @param {Uint32Array} values  permuted with the keys
+ * Integer Morton keys (`bits` ≤ 7 per axis: below 2²¹) of the points `indices` in the box
+ * [min, min + size)³: mortonKeys' cells, for sorting points into buckets.
+ * @returns {Uint32Array}
  */
-export function radixSort(keys, values) {
+export function cellKeys(position, indices, min, size, bits) {
+	const count = indices.length;
+	const keys = new Uint32Array(count);
+	const cells = 2 ** bits;
+	const f = cells / size;
+	const top = cells - 1;
+	const x0 = min[0];
+	const y0 = min[1];
+	const z0 = min[2];
+	for (let n = 0; n < count; n++) {
+		const i = indices[n] * 3;
+		let ix = Math.floor((position[i] - x0) * f);
+		let iy = Math.floor((position[i + 1] - y0) * f);
+		let iz = Math.floor((position[i + 2] - z0) * f);
+		ix = ix < 0 ? 0 : ix > top ? top : ix;
+		iy = iy < 0 ? 0 : iy > top ? top : iy;
+		iz = iz < 0 ? 0 : iz > top ? top : iz;
+		keys[n] = (SPREAD_CELL[ix] << 2) | (SPREAD_CELL[iy] << 1) | SPREAD_CELL[iz];
+	}
+	return keys;
+}
+
+/**
+ * Stable counting sort of `values` by integer `keys` below 2^bits (bits ≤ 24), in digits of at
+ * most 12 bits (one pass up to 4096 buckets): both arrays sorted in place.
+ * @param {Uint32Array} keys
+ * @param {Uint32Array} values
+ * @param {number} bits
+ */
+export function sortByCell(keys, values, bits) {
 	const n = keys.length;
+	const passes = Math.max(1, Math.ceil(bits / 12));
+	const digit = Math.ceil(bits / passes);
+	const counts = new Uint32Array(1 << digit);
 	let k = keys;
 	let v = values;
-	let k2 = new Float64Array(n);
+	let k2 = new Uint32Array(n);
 	let v2 = new Uint32Array(n);
-	const counts = new Uint32Array(2048);
-	for (let shift = 0; shift < 55; shift += 11) {
-		const scale = 2 ** -shift;
-		counts.fill(0);
-		for (let i = 0; i < n; i++) counts[(k[i] * scale) & 2047]++;
-		if (n === 0 || counts[(k[0] * scale) & 2047] === n) continue;
-		let sum = 0;
-		for (let d = 0; d < 2048; d++) {
-			const c = counts[d];
-			counts[d] = sum;
-			sum += c;
-		}
-		for (let i = 0; i < n; i++) {
-			const d = (k[i] * scale) & 2047;
-			const at = counts[d]++;
-			k2[at] = k[i];
-			v2[at] = v[i];
-		}
+	for (let p = 0, shift = 0; p < passes; p++, shift += digit) {
+		if (!countDigits(k, shift, counts)) continue;
+		scatterDigits(k, v, k2, v2, shift, counts);
 		[k, k2] = [k2, k];
 		[v, v2] = [v2, v];
 	}
 	if (k !== keys) {
 		keys.set(k);
 		values.set(v);
+	}
+}
+
+/** Counts of each digit (keys >>> shift, masked to the counts' size) as start offsets; false when every key has the same digit. */
+function countDigits(keys, shift, counts) {
+	const mask = counts.length - 1;
+	const n = keys.length;
+	counts.fill(0);
+	for (let i = 0; i < n; i++) counts[(keys[i] >>> shift) & mask]++;
+	if (n === 0 || counts[(keys[0] >>> shift) & mask] === n) return false;
+	let sum = 0;
+	for (let d = 0; d <= mask; d++) {
+		const c = counts[d];
+		counts[d] = sum;
+		sum += c;
+	}
+	return true;
+}
+
+function scatterDigits(k, v, k2, v2, shift, counts) {
+	const mask = counts.length - 1;
+	for (let i = 0; i < k.length; i++) {
+		const key = k[i];
+		const at = counts[(key >>> shift) & mask]++;
+		k2[at] = key;
+		v2[at] = v[i];
+	}
+}
+
+/**
+ * LSD radix sort of integer keys below 2⁵² held in float64: four 13-bit digits, their
+ * counts taken in one pass, passes whose digit is the same for every key skipped.
+ * @param {Float64Array} keys  sorted in place
+ * @param {Uint32Array} values  permuted with the keys
+ */
+export function radixSort(keys, values) {
+	const n = keys.length;
+	if (n === 0) return;
+	const counts = new Uint32Array(4 * DIGIT_SIZE);
+	countAllDigits(keys, counts);
+	let k = keys;
+	let v = values;
+	let k2 = null;
+	let v2 = null;
+	for (let pass = 0; pass < 4; pass++) {
+		const scale = 2 ** -(DIGIT_BITS * pass);
+		const digitCounts = counts.subarray(pass * DIGIT_SIZE, (pass + 1) * DIGIT_SIZE);
+		if (digitCounts[(k[0] * scale) & DIGIT_MASK] === n) continue;
+		toOffsets(digitCounts);
+		k2 ??= new Float64Array(n);
+		v2 ??= new Uint32Array(n);
+		scatterByDigit(k, v, k2, v2, scale, digitCounts);
+		[k, k2] = [k2, k];
+		[v, v2] = [v2, v];
+	}
+	if (k !== keys) {
+		keys.set(k);
+		values.set(v);
+	}
+}
+
+const DIGIT_BITS = 13;
+const DIGIT_SIZE = 1 << DIGIT_BITS;
+const DIGIT_MASK = DIGIT_SIZE - 1;
+
+// radixSort's loops, each in a function of its own (V8 compiles small functions' loops far better).
+
+function countAllDigits(keys, counts) {
+	const s1 = 2 ** -DIGIT_BITS;
+	const s2 = 2 ** -(2 * DIGIT_BITS);
+	const s3 = 2 ** -(3 * DIGIT_BITS);
+	for (let i = 0; i < keys.length; i++) {
+		const key = keys[i];
+		counts[key & DIGIT_MASK]++;
+		counts[DIGIT_SIZE + ((key * s1) & DIGIT_MASK)]++;
+		counts[2 * DIGIT_SIZE + ((key * s2) & DIGIT_MASK)]++;
+		counts[3 * DIGIT_SIZE + ((key * s3) & DIGIT_MASK)]++;
+	}
+}
+
+function toOffsets(counts) {
+	let sum = 0;
+	for (let d = 0; d < counts.length; d++) {
+		const c = counts[d];
+		counts[d] = sum;
+		sum += c;
+	}
+}
+
+function scatterByDigit(k, v, k2, v2, scale, offsets) {
+	for (let i = 0; i < k.length; i++) {
+		const key = k[i];
+		const at = offsets[(key * scale) & DIGIT_MASK]++;
+		k2[at] = key;
+		v2[at] = v[i];
 	}
 }
 
@@ -290,6 +408,91 @@ function digits(prefix, length) {
 }
 
 /**
+ * levelOrder's sub-levels, cell by cell (depth first: a cell's points are then in cache for its
+ * sub-cells, and a cell of one point ends there): a cell of sub-level k that holds no point of a
+ * coarser sub-level gets its point nearest its centre (the first of equals); it holds at most one
+ * such point (the finer cell of a point already placed is covered), which is all a sub-cell needs to
+ * know. Fills `level` (255: no sub-level up to `levels` − 1).
+ */
+function assignLevels(keys, local, levels, size, level) {
+	const stack = new Int32Array(4 * 8 * (levels + 1)); // start, end, sub-level, coarser point (−1: none)
+	// Per sub-level k: key · scales[k] is the cell, f[k] its cells per axis / box size (2 ** x
+	// with a variable x is a call: taken once here).
+	const scales = new Float64Array(levels);
+	const f = new Float64Array(levels);
+	for (let k = 0; k < levels; k++) {
+		scales[k] = 2 ** -(3 * (levels - (k + 1)));
+		f[k] = 2 ** (k + 1) / size;
+	}
+	let top = 0;
+	// The node itself is sub-level −1: its cells of sub-level 0 first.
+	for (let from = 0; from < keys.length;) {
+		const to = rangeEnd(keys, scales[0], from, keys.length);
+		stack[top++] = from;
+		stack[top++] = to;
+		stack[top++] = 0;
+		stack[top++] = -1;
+		from = to;
+	}
+	while (top > 0) {
+		const q = stack[--top];
+		const k = stack[--top];
+		const end = stack[--top];
+		const start = stack[--top];
+		if (end - start === 1) {
+			if (q < 0) level[start] = k;
+			continue;
+		}
+		let p = q;
+		if (p < 0) {
+			p = nearestToCentres(local, start, end, f[k]);
+			level[p] = k;
+		}
+		if (k + 1 >= levels) continue;
+		const scale = scales[k + 1];
+		for (let from = start; from < end;) {
+			const to = rangeEnd(keys, scale, from, end);
+			stack[top++] = from;
+			stack[top++] = to;
+			stack[top++] = k + 1;
+			stack[top++] = p >= from && p < to ? p : -1;
+			from = to;
+		}
+	}
+}
+
+/** The point of local[start…end) nearest the centre of its cell (f = cells per axis / box size); the first of equals. */
+function nearestToCentres(local, start, end, f) {
+	let best = start;
+	let bestDistance = Infinity;
+	for (let j = start; j < end; j++) {
+		const distance = localDistance(local, j, f);
+		if (distance < bestDistance) {
+			bestDistance = distance;
+			best = j;
+		}
+	}
+	return best;
+}
+
+/**
+ * Fisher–Yates shuffle of slot[from…to) by an LCG from `seed`; returns the seed after it.
+ * seed % n for a 32-bit seed is a float modulo (a call) in V8; below n = 2¹⁵ it is taken in two
+ * int32 steps instead, with the same result.
+ */
+function shuffleRange(slot, from, to, seed) {
+	for (let j = to - 1; j > from; j--) {
+		seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0;
+		const n = j - from + 1;
+		const r = from + (n <= 32767 ? ((((seed >>> 16) % n) << 16) | (seed & 65535)) % n : seed % n);
+		const t = slot[j];
+		slot[j] = slot[r];
+		slot[r] = t;
+	}
+	return seed;
+}
+
+/**
  * Level order of a node's points: sub-level k keeps one point in each
  * occupied cell of a grid of 2^(k+1) cells per axis over the node's box (the
  * one nearest the cell's centre, unless the cell already has one from a
@@ -325,35 +528,7 @@ export function levelOrder(position, indices, box, levels, sortedKeys) {
 	// The node's points relative to its box, gathered once: every sub-level then reads them in order.
 	const local = relativePositions(position, sorted, box.min);
 	const level = new Uint8Array(m).fill(255);
-	let left = m;
-	for (let k = 0; k < levels && left > 0; k++) {
-		const bits = k + 1;
-		const scale = 2 ** -(3 * (levels - bits));
-		const f = 2 ** bits / box.size;
-		for (let start = 0; start < m;) {
-			const cell = Math.floor(keys[start] * scale);
-			let end = start;
-			let covered = false;
-			let best = -1;
-			let bestDistance = Infinity;
-			for (; end < m && Math.floor(keys[end] * scale) === cell; end++) {
-				const l = level[end];
-				if (l < k) covered = true;
-				else if (!covered && l === 255) {
-					const distance = localDistance(local, end, f);
-					if (distance < bestDistance) {
-						bestDistance = distance;
-						best = end;
-					}
-				}
-			}
-			if (!covered && best >= 0) {
-				level[best] = k;
-				left--;
-			}
-			start = end;
-		}
-	}
+	assignLevels(keys, local, levels, box.size, level);
 	let used = 0; // sub-levels that hold points: the last is the finest needed
 	const counts = new Array(levels).fill(0);
 	for (let j = 0; j < m; j++) {
@@ -376,13 +551,7 @@ export function levelOrder(position, indices, box, levels, sortedKeys) {
 	// whole node (in Morton order it would be one corner of it).
 	let seed = 0x9e3779b9;
 	for (let k = 0, from = 0; k < used; from = levelCounts[k++])
-		for (let j = levelCounts[k] - 1; j > from; j--) {
-			seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0;
-			const r = from + (seed % (j - from + 1));
-			const t = slot[j];
-			slot[j] = slot[r];
-			slot[r] = t;
-		}
+		seed = shuffleRange(slot, from, levelCounts[k], seed);
 	const target = new Uint32Array(m);
 	for (let p = 0; p < m; p++) target[slot[p]] = p;
 	return { source: sorted, target, levelCounts };

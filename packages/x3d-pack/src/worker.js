@@ -6,11 +6,12 @@ import { columnSpecs } from './columns.js';
 import { decodeChunk, decodeRecords } from './inputs/decode.js';
 import {
 	bucketKeys,
+	cellKeys,
 	levelOrder,
-	mortonKeys,
 	nodeBox,
 	radixSort,
 	sampleBucket,
+	sortByCell,
 	GRID_BITS,
 	KEY_BITS,
 } from './octree.js';
@@ -116,8 +117,9 @@ const handlers = {
 };
 
 /**
- * The bucket's columns permuted into Morton order (one gather per column, then
- * every pass of the build reads memory in order), with their sorted keys.
+ * The bucket's columns permuted into Morton order (one gather per column, then every pass of
+ * the build reads memory in order: reading the columns in place, at random, when a node is
+ * written costs more than the gather), with their sorted keys.
  */
 function sortedColumns(columns, cube, bucket) {
 	const keys = bucketKeys(columns.arrays.position, columns.count, cube, bucket);
@@ -230,22 +232,24 @@ function bucketize(columns, partition, writer, exclude = -1) {
 		order[exclude] = n - 1;
 		order[n - 1] = exclude;
 	}
+	const sequence = order.subarray(0, kept);
 	if (!partition || partition.depth === 0) {
-		writer.append(partition?.within ?? 'r', columns, order.subarray(0, kept));
+		writer.append(partition?.within ?? 'r', columns, sequence);
 		return;
 	}
 	const { cube, depth } = partition;
 	const within = partition.within ?? 'r';
 	const box = nodeBox(cube, within);
 	const levels = depth - (within.length - 1);
-	const keys = mortonKeys(columns.arrays.position, order, kept, box.min, box.size, levels);
-	radixSort(keys, order.subarray(0, kept));
+	const keys = cellKeys(columns.arrays.position, sequence, box.min, box.size, levels);
+	sortByCell(keys, sequence, 3 * levels);
 	for (let start = 0; start < kept;) {
+		const key = keys[start];
 		let end = start + 1;
-		while (end < kept && keys[end] === keys[start]) end++;
+		while (end < kept && keys[end] === key) end++;
 		let name = within;
-		for (let i = levels - 1; i >= 0; i--) name += Math.floor(keys[start] / 8 ** i) % 8;
-		writer.append(name, columns, order.subarray(start, end));
+		for (let i = levels - 1; i >= 0; i--) name += (key >>> (3 * i)) & 7;
+		writer.append(name, columns, sequence.subarray(start, end));
 		start = end;
 	}
 }
