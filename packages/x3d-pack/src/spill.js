@@ -1,25 +1,22 @@
-// Spill files: points on disk between the passes, in blocks of columns
-// (a block: count (u32), 4 zero bytes, then each column's values, padded to 8
-// bytes). Writers buffer up to a byte budget and append; readers read a
-// bucket's blocks straight into the target typed arrays.
+// Spill files: points on disk between the passes, in blocks of rows (./rows.js;
+// a block: count (u32), 4 zero bytes, then count rows). Writers buffer up to a
+// byte budget and append; readers read a bucket's blocks straight into one
+// buffer of rows.
 import { closeSync, openSync, readSync, fstatSync, writeSync } from 'node:fs';
 import { join } from 'node:path';
-import { allocateColumns } from './columns.js';
-import { gather } from './gather.js';
-
-const pad8 = (n) => (n + 7) & ~7;
+import { gatherRows } from './rows.js';
 
 export class SpillWriter {
 	/**
 	 * @param {string} dir
 	 * @param {string} tag  appended to bucket names in file names, unique per writer
-	 * @param {import('./columns.js').ColumnSpec[]} specs
+	 * @param {number} stride  bytes per row
 	 * @param {number} [budget]  bytes buffered before writing
 	 */
-	constructor(dir, tag, specs, budget = 32 << 20) {
+	constructor(dir, tag, stride, budget = 32 << 20) {
 		this.dir = dir;
 		this.tag = tag;
-		this.specs = specs;
+		this.stride = stride;
 		this.budget = budget;
 		/** @type {Map<string, Buffer[]>} */
 		this.pending = new Map();
@@ -34,24 +31,20 @@ export class SpillWriter {
 		return join(this.dir, `${bucket}.${this.tag}.bin`);
 	}
 
-	/** Appends the points `indices` of `columns` to `bucket`. */
-	append(bucket, columns, indices) {
+	/** Appends the rows `indices` of `rows` (a Uint32Array over them: rowWords) to `bucket`. */
+	append(bucket, rows, indices) {
 		const count = indices.length;
 		if (count === 0) return;
-		let size = 8;
-		for (const s of this.specs) size += pad8(count * s.components * s.ArrayType.BYTES_PER_ELEMENT);
-		const block = Buffer.allocUnsafe(size);
+		const size = 8 + count * this.stride;
+		const block = Buffer.allocUnsafeSlow(size); // not pooled: its byte offset is 0, for the Uint32 view
 		block.writeUInt32LE(count, 0);
 		block.writeUInt32LE(0, 4);
-		let at = 8;
-		for (const s of this.specs) {
-			const c = s.components;
-			const bytes = count * c * s.ArrayType.BYTES_PER_ELEMENT;
-			const out = new s.ArrayType(block.buffer, block.byteOffset + at, count * c);
-			gather(columns.arrays[s.key], out, indices, c);
-			block.fill(0, at + bytes, at + pad8(bytes));
-			at += pad8(bytes);
-		}
+		gatherRows(
+			rows,
+			new Uint32Array(block.buffer, 8, count * (this.stride >>> 2)),
+			indices,
+			this.stride >>> 2,
+		);
 		if (!this.pending.has(bucket)) this.pending.set(bucket, []);
 		this.pending.get(bucket).push(block);
 		this.pendingBytes += size;
@@ -89,8 +82,8 @@ export class SpillWriter {
 	}
 }
 
-/** Calls `onBlock(columns, block)` for each block of each file (numbered from 0), one block in memory at a time. */
-export function forEachBlock(files, specs, onBlock) {
+/** Calls `onBlock(rows, count, block)` for each block of each file (numbered from 0), one block in memory at a time. */
+export function forEachBlock(files, stride, onBlock) {
 	let block = 0;
 	for (const file of files) {
 		const fd = openSync(file, 'r');
@@ -101,19 +94,10 @@ export function forEachBlock(files, specs, onBlock) {
 				readSync(fd, head, 0, 8, at);
 				const count = head.readUInt32LE(0);
 				at += 8;
-				const columns = allocateColumns(specs, count);
-				for (const s of specs) {
-					const array = columns.arrays[s.key];
-					readSync(
-						fd,
-						new Uint8Array(array.buffer, array.byteOffset, array.byteLength),
-						0,
-						array.byteLength,
-						at,
-					);
-					at += pad8(array.byteLength);
-				}
-				onBlock(columns, block++);
+				const rows = new Uint8Array(count * stride);
+				readSync(fd, rows, 0, rows.byteLength, at);
+				at += rows.byteLength;
+				onBlock(rows, count, block++);
 			}
 		} finally {
 			closeSync(fd);
@@ -121,9 +105,9 @@ export function forEachBlock(files, specs, onBlock) {
 	}
 }
 
-/** Reads every block of `files` (`total` points) into one set of columns. */
-export function readSpill(files, specs, total) {
-	const columns = allocateColumns(specs, total);
+/** Reads every block of `files` (`total` rows of `stride` bytes) into one buffer of rows. */
+export function readSpill(files, stride, total) {
+	const rows = new Uint8Array(total * stride);
 	let start = 0;
 	for (const file of files) {
 		const fd = openSync(file, 'r');
@@ -136,19 +120,9 @@ export function readSpill(files, specs, total) {
 				at += 8;
 				if (start + count > total)
 					throw new Error(`x3d-pack: spill ${file} holds more than ${total} points`);
-				for (const s of specs) {
-					const array = columns.arrays[s.key];
-					const bpe = s.ArrayType.BYTES_PER_ELEMENT;
-					const bytes = count * s.components * bpe;
-					readSync(
-						fd,
-						new Uint8Array(array.buffer, array.byteOffset + start * s.components * bpe, bytes),
-						0,
-						bytes,
-						at,
-					);
-					at += pad8(bytes);
-				}
+				const bytes = count * stride;
+				readSync(fd, rows, start * stride, bytes, at);
+				at += bytes;
 				start += count;
 			}
 		} finally {
@@ -157,5 +131,5 @@ export function readSpill(files, specs, total) {
 	}
 	if (start !== total)
 		throw new Error(`x3d-pack: spill files hold ${start} points, ${total} expected`);
-	return columns;
+	return rows;
 }

@@ -17,7 +17,7 @@ import {
 } from './octree.js';
 import { forEachBlock, readSpill, SpillWriter } from './spill.js';
 import { writeNode } from './node-files.js';
-import { gather } from './gather.js';
+import { gatherRows, rowCodec, rowColorStats, rowWords } from './rows.js';
 
 const { index } = workerData;
 let job = null;
@@ -26,17 +26,34 @@ let decodeWriter = null;
 const handlers = {
 	init(message) {
 		decodeWriter?.end();
-		job = { ...message, specs: columnSpecs(message.schema) };
-		decodeWriter = new SpillWriter(job.spillDir, `w${index}`, job.specs, job.spillBudget);
+		const specs = columnSpecs(message.schema);
+		job = { ...message, specs, codec: rowCodec(message.source, specs) };
+		decodeWriter = new SpillWriter(job.spillDir, `w${index}`, job.codec.stride, job.spillBudget);
 		return {};
 	},
 
 	async decode({ chunk, partition }) {
-		const columns = await decodeChunk(job.source, chunk, job.specs);
-		const stats = columnStats(columns, job.source.file, chunk);
-		if (job.source.compressed && job.source.bounds) checkLazBounds(stats, job.source, chunk);
-		bucketize(columns, partition, decodeWriter);
-		return { count: columns.count, ...stats, buckets: decodeWriter.take() };
+		const { codec, source } = job;
+		let rows;
+		let positions;
+		let color;
+		if (source.kind === 'las') {
+			// The records are the rows: no columns are made before the build.
+			rows = await decodeRecords(source, chunk);
+			positions = codec.positions(rows, chunk.count);
+			color = codec.colorAt === undefined ? { max: 0, lowBits: false } : null;
+		} else {
+			const columns = await decodeChunk(source, chunk, job.specs);
+			rows = codec.fromColumns(columns);
+			positions = columns.arrays.position;
+			color = colorStats(columns.arrays.color);
+		}
+		const count = positions.length / 3;
+		const stats = { ...positionStats(positions, source.file, chunk) };
+		stats.color = color ?? rowColorStats(rows, count, codec.stride, codec.colorAt);
+		if (source.compressed && source.bounds) checkLazBounds(stats, source, chunk);
+		bucketize(positions, rowWords(rows), partition, decodeWriter);
+		return { count, ...stats, buckets: decodeWriter.take() };
 	},
 
 	async decodeOnly({ chunk }) {
@@ -51,8 +68,9 @@ const handlers = {
 	},
 
 	split({ bucket, files, levels, cube, tag }) {
-		const writer = new SpillWriter(job.spillDir, tag, job.specs, job.spillBudget);
-		const ancestorWriter = new SpillWriter(job.ancestorDir, tag, job.specs, job.spillBudget);
+		const { stride } = job.codec;
+		const writer = new SpillWriter(job.spillDir, tag, stride, job.spillBudget);
+		const ancestorWriter = new SpillWriter(job.ancestorDir, tag, stride, job.spillBudget);
 		const depth = bucket.length - 1;
 		try {
 			// Past depth GRID_BITS, the bucket is one cell of its ancestor at depth − GRID_BITS (the
@@ -60,11 +78,12 @@ const handlers = {
 			// centre, goes to the ancestor, before the children cut the cell.
 			const cut = depth >= GRID_BITS ? nearestToCentre(files, nodeBox(cube, bucket)) : null;
 			const ancestor = bucket.slice(0, depth - GRID_BITS + 1);
-			forEachBlock(files, job.specs, (columns, block) => {
+			forEachBlock(files, stride, (rows, count, block) => {
+				const words = rowWords(rows);
 				const exclude = cut?.block === block ? cut.index : -1;
-				if (exclude >= 0) ancestorWriter.append(ancestor, columns, Uint32Array.of(exclude));
+				if (exclude >= 0) ancestorWriter.append(ancestor, words, Uint32Array.of(exclude));
 				const partition = { cube, depth: depth + levels, within: bucket };
-				bucketize(columns, partition, writer, exclude);
+				bucketize(job.codec.positions(rows, count), words, partition, writer, exclude);
 			});
 		} finally {
 			writer.end();
@@ -74,10 +93,15 @@ const handlers = {
 	},
 
 	build({ bucket, files, count, cube, maxDepth, leafPoints, tag }) {
-		const columns = sortedColumns(readSpill(files, job.specs, count), cube, bucket);
+		const { columns, keys, rows } = sortedBucket(
+			readSpill(files, job.codec.stride, count),
+			count,
+			cube,
+			bucket,
+		);
 		const nodes = [];
 		const ancestors = {};
-		const writer = new SpillWriter(job.ancestorDir, tag, job.specs, job.spillBudget);
+		const writer = new SpillWriter(job.ancestorDir, tag, job.codec.stride, job.spillBudget);
 		const limits = { maxDepth, leafPoints };
 		sampleBucket(
 			columns.arrays.position,
@@ -87,7 +111,7 @@ const handlers = {
 			limits,
 			(depth, name, indices, leaf, keys) => {
 				if (depth < bucket.length - 1) {
-					writer.append(name, columns, indices);
+					writer.append(name, rows, indices);
 					return;
 				}
 				// A leaf holds every point left: its sub-levels go on below the node's spacing,
@@ -99,7 +123,7 @@ const handlers = {
 				const order = levelOrder(columns.arrays.position, indices, box, levels, keys);
 				nodes.push(writeNode(job, name, columns, order));
 			},
-			columns.keys,
+			keys,
 		);
 		writer.end();
 		for (const [name, { count: n, file }] of Object.entries(writer.take()))
@@ -108,7 +132,7 @@ const handlers = {
 	},
 
 	finish({ name, files, count, cube, levels }) {
-		const columns = readSpill(files, job.specs, count);
+		const columns = job.codec.columns(readSpill(files, job.codec.stride, count), count);
 		const all = new Uint32Array(count);
 		for (let i = 0; i < count; i++) all[i] = i;
 		const order = levelOrder(columns.arrays.position, all, nodeBox(cube, name), levels);
@@ -117,22 +141,19 @@ const handlers = {
 };
 
 /**
- * The bucket's columns permuted into Morton order (one gather per column, then every pass of
- * the build reads memory in order: reading the columns in place, at random, when a node is
- * written costs more than the gather), with their sorted keys.
+ * The bucket's rows permuted into Morton order (one row moved per point: a permutation's cost is
+ * its random accesses, one per row rather than one per column), then made columns, which every
+ * pass of the build reads in order; with their sorted keys, and the sorted rows (for the
+ * ancestors' spill files).
  */
-function sortedColumns(columns, cube, bucket) {
-	const keys = bucketKeys(columns.arrays.position, columns.count, cube, bucket);
-	const order = new Uint32Array(columns.count);
-	for (let i = 0; i < order.length; i++) order[i] = i;
+function sortedBucket(rows, count, cube, bucket) {
+	const keys = bucketKeys(job.codec.positions(rows, count), count, cube, bucket);
+	const order = new Uint32Array(count);
+	for (let i = 0; i < count; i++) order[i] = i;
 	radixSort(keys, order);
-	for (const s of job.specs) {
-		const from = columns.arrays[s.key];
-		const to = new s.ArrayType(from.length);
-		gather(from, to, order, s.components);
-		columns.arrays[s.key] = to;
-	}
-	return { ...columns, keys };
+	const sorted = new Uint8Array(rows.byteLength);
+	gatherRows(rowWords(rows), rowWords(sorted), order, job.codec.stride >>> 2);
+	return { columns: job.codec.columns(sorted, count), keys, rows: rowWords(sorted) };
 }
 
 /** Bucket keys (`below` bits per axis left under the node) → the node's own keys of `levels` bits, in place. */
@@ -146,12 +167,12 @@ function nodeKeys(keys, below, levels) {
 	}
 }
 
-/** Bounds, colour statistics, and a check that every position is a finite number. */
-function columnStats(columns, file, chunk) {
-	const p = columns.arrays.position;
+/** Bounds, and a check that every position is a finite number. */
+function positionStats(p, file, chunk) {
 	const min = [Infinity, Infinity, Infinity];
 	const max = [-Infinity, -Infinity, -Infinity];
-	for (let i = 0; i < columns.count; i++)
+	const count = p.length / 3;
+	for (let i = 0; i < count; i++)
 		for (let k = 0; k < 3; k++) {
 			const v = p[i * 3 + k];
 			if (!Number.isFinite(v)) {
@@ -164,16 +185,20 @@ function columnStats(columns, file, chunk) {
 			if (v < min[k]) min[k] = v;
 			if (v > max[k]) max[k] = v;
 		}
-	let colorMax = 0;
+	return { min, max };
+}
+
+/** The largest colour value, and whether any low byte is set. */
+function colorStats(c) {
+	let max = 0;
 	let lowBits = false;
-	const c = columns.arrays.color;
 	if (c)
 		for (let i = 0; i < c.length; i++) {
 			const v = c[i];
-			if (v > colorMax) colorMax = v;
+			if (v > max) max = v;
 			if (v & 255) lowBits = true;
 		}
-	return { min, max, color: { max: colorMax, lowBits } };
+	return { max, lowBits };
 }
 
 /**
@@ -199,10 +224,10 @@ function checkLazBounds(stats, source, chunk) {
 function nearestToCentre(files, box) {
 	let best = null;
 	let bestDistance = Infinity;
-	forEachBlock(files, job.specs, (columns, block) => {
-		const p = columns.arrays.position;
+	forEachBlock(files, job.codec.stride, (rows, count, block) => {
+		const p = job.codec.positions(rows, count);
 		const f = 1 / box.size; // a grid of one cell: the formula of sampleBucket's cells
-		for (let i = 0; i < columns.count; i++) {
+		for (let i = 0; i < count; i++) {
 			let distance = 0;
 			for (let k = 0; k < 3; k++) {
 				const u = (p[i * 3 + k] - box.min[k]) * f;
@@ -221,9 +246,11 @@ function nearestToCentre(files, box) {
 /**
  * Sends each point (but `exclude`, when ≥ 0) to the bucket (node of depth `partition.depth`)
  * it lies in; without a partition (the root cube not known yet) everything goes to 'r'.
+ * @param {Float64Array} positions  of the rows
+ * @param {Uint32Array} rows  rowWords of the points' rows
  */
-function bucketize(columns, partition, writer, exclude = -1) {
-	const n = columns.count;
+function bucketize(positions, rows, partition, writer, exclude = -1) {
+	const n = positions.length / 3;
 	const order = new Uint32Array(n);
 	for (let i = 0; i < n; i++) order[i] = i;
 	// The excluded point swapped to the end, and left out.
@@ -234,14 +261,14 @@ function bucketize(columns, partition, writer, exclude = -1) {
 	}
 	const sequence = order.subarray(0, kept);
 	if (!partition || partition.depth === 0) {
-		writer.append(partition?.within ?? 'r', columns, sequence);
+		writer.append(partition?.within ?? 'r', rows, sequence);
 		return;
 	}
 	const { cube, depth } = partition;
 	const within = partition.within ?? 'r';
 	const box = nodeBox(cube, within);
 	const levels = depth - (within.length - 1);
-	const keys = cellKeys(columns.arrays.position, sequence, box.min, box.size, levels);
+	const keys = cellKeys(positions, sequence, box.min, box.size, levels);
 	sortByCell(keys, sequence, 3 * levels);
 	for (let start = 0; start < kept;) {
 		const key = keys[start];
@@ -249,7 +276,7 @@ function bucketize(columns, partition, writer, exclude = -1) {
 		while (end < kept && keys[end] === key) end++;
 		let name = within;
 		for (let i = levels - 1; i >= 0; i--) name += (key >>> (3 * i)) & 7;
-		writer.append(name, columns, sequence.subarray(start, end));
+		writer.append(name, rows, sequence.subarray(start, end));
 		start = end;
 	}
 }

@@ -2,6 +2,7 @@
 import { openSync, readSync, closeSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { recordsToColumns } from './records.js';
+import { lasStride } from '../rows.js';
 import { InputError } from './errors.js';
 import { decodePLYChunk } from './ply.js';
 import { decodeTextChunk } from './text.js';
@@ -37,7 +38,8 @@ function readBytes(path, offset, length) {
 }
 
 /**
- * The raw point records of one LAS/LAZ chunk (laz-perf's ChunkDecoder for LAZ).
+ * The point records of one LAS/LAZ chunk (laz-perf's ChunkDecoder for LAZ), one every
+ * lasStride(recordLength) bytes (the record padded to 4 bytes: rows.js).
  * @returns {Promise<Uint8Array>} `chunk.count` records; a view of WASM memory for LAZ, valid until the next call
  */
 export async function decodeRecords(source, chunk) {
@@ -48,17 +50,18 @@ export async function decodeRecords(source, chunk) {
 			`the file ends inside the points: ${chunk.bytes} bytes of points from byte ${chunk.offset}, ${compressedBytes.length} there`,
 			{ byte: chunk.offset + compressedBytes.length },
 		);
-	if (!source.compressed) return compressedBytes;
-	const LazPerf = await lazPerf();
 	const length = source.recordLength;
+	const stride = lasStride(length);
+	if (!source.compressed) return padRecords(compressedBytes, chunk.count, length, stride);
+	const LazPerf = await lazPerf();
 	const input = wasmBuffer(LazPerf, 'input', chunk.bytes + 64);
-	const output = wasmBuffer(LazPerf, 'output', chunk.count * length);
+	const output = wasmBuffer(LazPerf, 'output', chunk.count * stride);
 	LazPerf.HEAPU8.set(compressedBytes, input);
 	LazPerf.HEAPU8.fill(0, input + chunk.bytes, input + chunk.bytes + 64);
 	const decoder = new LazPerf.ChunkDecoder();
 	try {
 		decoder.open(source.format, length, input);
-		for (let i = 0; i < chunk.count; i++) decoder.getPoint(output + i * length);
+		for (let i = 0; i < chunk.count; i++) decoder.getPoint(output + i * stride);
 	} catch (error) {
 		throw new InputError(
 			source.file,
@@ -68,7 +71,17 @@ export async function decodeRecords(source, chunk) {
 	} finally {
 		decoder.delete();
 	}
-	return LazPerf.HEAPU8.subarray(output, output + chunk.count * length);
+	return LazPerf.HEAPU8.subarray(output, output + chunk.count * stride);
+}
+
+/** LAS records as the file stores them, one every `stride` bytes (aligned, in memory of their own). */
+function padRecords(bytes, count, length, stride) {
+	const rows = new Uint8Array(count * stride);
+	if (stride === length) rows.set(bytes.subarray(0, count * length));
+	else
+		for (let i = 0; i < count; i++)
+			rows.set(bytes.subarray(i * length, (i + 1) * length), i * stride);
+	return rows;
 }
 
 /**
@@ -78,7 +91,13 @@ export async function decodeRecords(source, chunk) {
 export async function decodeChunk(source, chunk, specs) {
 	switch (source.kind) {
 		case 'las':
-			return recordsToColumns(await decodeRecords(source, chunk), chunk.count, source, specs);
+			return recordsToColumns(
+				await decodeRecords(source, chunk),
+				chunk.count,
+				source,
+				specs,
+				lasStride(source.recordLength),
+			);
 		case 'ply':
 			return decodePLYChunk(source, chunk, specs, readBytes);
 		case 'text':

@@ -4,65 +4,55 @@ import { allocateColumns } from '../columns.js';
 import { STANDARD_LENGTH } from './las.js';
 
 /**
- * @param {Uint8Array} bytes  `count` records of `source.recordLength` bytes
+ * @param {Uint8Array} bytes  `count` records, one every `stride` bytes (byte offset and stride
+ *   multiples of 4: the fields are read through typed arrays, one loop per field)
  * @param {number} count
  * @param {object} source  from openLAS: format, recordLength, scale, offset, extraBytes
  * @param {import('../columns.js').ColumnSpec[]} specs
+ * @param {number} stride  bytes from one record to the next (rows.js: lasStride)
  */
-export function recordsToColumns(bytes, count, source, specs) {
-	const { format, recordLength: L, scale, offset } = source;
-	const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+export function recordsToColumns(bytes, count, source, specs, stride) {
+	if (stride % 4 || bytes.byteOffset % 4)
+		throw new Error('x3d-pack: internal error: LAS records must be 4-byte aligned');
+	const { format, scale, offset } = source;
 	const columns = allocateColumns(specs, count);
 	const a = columns.arrays;
-	const position = a.position;
-	const [sx, sy, sz] = scale;
-	const [ox, oy, oz] = offset;
-	for (let i = 0, at = 0; i < count; i++, at += L) {
-		position[i * 3] = view.getInt32(at, true) * sx + ox;
-		position[i * 3 + 1] = view.getInt32(at + 4, true) * sy + oy;
-		position[i * 3 + 2] = view.getInt32(at + 8, true) * sz + oz;
-	}
+	const n = count * stride;
+	const u8 = new Uint8Array(bytes.buffer, bytes.byteOffset, n);
+	const u16 = new Uint16Array(bytes.buffer, bytes.byteOffset, n >>> 1);
+	const i32 = new Int32Array(bytes.buffer, bytes.byteOffset, n >>> 2);
+	const w2 = stride >>> 1;
+	const w4 = stride >>> 2;
+	for (let k = 0; k < 3; k++) scaleAxis(i32, a.position, count, w4, k, scale[k], offset[k]);
 	const legacy = format < 6;
-	const intensity = a['a:intensity'];
-	const classification = a['a:classification'];
-	const returnNumber = a['a:returnNumber'];
-	const numberOfReturns = a['a:numberOfReturns'];
-	const userData = a['a:userData'];
-	const pointSourceId = a['a:pointSourceId'];
-	const gpsTime = a['a:gpsTime'];
-	const scanAngle = legacy ? a['a:scanAngleRank'] : a['a:scanAngle'];
-	const nir = a['a:nir'];
-	for (let i = 0, at = 0; i < count; i++, at += L) {
-		if (intensity) intensity[i] = view.getUint16(at + 12, true);
-		const returns = bytes[at + 14];
-		if (legacy) {
-			if (returnNumber) returnNumber[i] = returns & 7;
-			if (numberOfReturns) numberOfReturns[i] = (returns >> 3) & 7;
-			if (classification) classification[i] = bytes[at + 15] & 31;
-			if (scanAngle) scanAngle[i] = view.getInt8(at + 16);
-			if (userData) userData[i] = bytes[at + 17];
-			if (pointSourceId) pointSourceId[i] = view.getUint16(at + 18, true);
-		} else {
-			if (returnNumber) returnNumber[i] = returns & 15;
-			if (numberOfReturns) numberOfReturns[i] = returns >> 4;
-			if (classification) classification[i] = bytes[at + 16];
-			if (userData) userData[i] = bytes[at + 17];
-			if (scanAngle) scanAngle[i] = view.getInt16(at + 18, true);
-			if (pointSourceId) pointSourceId[i] = view.getUint16(at + 20, true);
-		}
+	const copy8 = (column, at, mask = 255, shift = 0) => {
+		if (column) bytesOf(u8, column, count, stride, at, mask, shift);
+	};
+	const copy16 = (column, at) => {
+		if (column) wordsOf(u16, viewAs(column, Uint16Array), count, w2, at >>> 1, 1);
+	};
+	copy16(a['a:intensity'], 12);
+	if (legacy) {
+		copy8(a['a:returnNumber'], 14, 7);
+		copy8(a['a:numberOfReturns'], 14, 7, 3);
+		copy8(a['a:classification'], 15, 31);
+		copy8(a['a:scanAngleRank'], 16); // Int8: the byte as it is
+		copy8(a['a:userData'], 17);
+		copy16(a['a:pointSourceId'], 18);
+	} else {
+		copy8(a['a:returnNumber'], 14, 15);
+		copy8(a['a:numberOfReturns'], 14, 15, 4);
+		copy8(a['a:classification'], 16);
+		copy8(a['a:userData'], 17);
+		copy16(a['a:scanAngle'], 18); // Int16: the bits as they are
+		copy16(a['a:pointSourceId'], 20);
 	}
-	const gpsAt = legacy ? 20 : 22;
-	if (gpsTime)
-		for (let i = 0, at = gpsAt; i < count; i++, at += L) gpsTime[i] = view.getFloat64(at, true);
+	const gpsTime = a['a:gpsTime'];
+	if (gpsTime) wordsOf(u16, viewAs(gpsTime, Uint16Array), count, w2, (legacy ? 20 : 22) >>> 1, 4);
 	const colorAt = { 2: 20, 3: 28, 5: 28, 7: 30, 8: 30, 10: 30 }[format];
-	const color = a.color;
-	if (color && colorAt !== undefined)
-		for (let i = 0, at = colorAt; i < count; i++, at += L) {
-			color[i * 3] = view.getUint16(at, true);
-			color[i * 3 + 1] = view.getUint16(at + 2, true);
-			color[i * 3 + 2] = view.getUint16(at + 4, true);
-		}
-	if (nir) for (let i = 0, at = 36; i < count; i++, at += L) nir[i] = view.getUint16(at, true);
+	if (a.color && colorAt !== undefined) wordsOf(u16, a.color, count, w2, colorAt >>> 1, 3);
+	copy16(a['a:nir'], 36);
+	const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
 	const extraAt = STANDARD_LENGTH[format];
 	for (const field of source.extraBytes) {
 		const out = a[`a:${field.attribute}`];
@@ -70,13 +60,37 @@ export function recordsToColumns(bytes, count, source, specs) {
 		const c = field.components;
 		const size = field.bytes / c;
 		const read = READERS[field.type];
-		for (let i = 0, at = extraAt + field.at; i < count; i++, at += L)
+		for (let i = 0, at = extraAt + field.at; i < count; i++, at += stride)
 			for (let k = 0; k < c; k++) {
 				const raw = read(view, at + k * size);
 				out[i * c + k] = field.scaled ? raw * field.scale[k] + field.offset[k] : raw;
 			}
 	}
 	return columns;
+}
+
+// recordsToColumns' loops, each in a function of its own (V8 compiles small functions' loops far better).
+
+const viewAs = (array, Type) =>
+	new Type(array.buffer, array.byteOffset, array.byteLength / Type.BYTES_PER_ELEMENT);
+
+/** position[i·3 + k] = X · scale + offset, X the record's Int32 word k. */
+function scaleAxis(i32, position, count, words, k, scale, offset) {
+	for (let i = 0, w = k; i < count; i++, w += words) position[i * 3 + k] = i32[w] * scale + offset;
+}
+
+/** column[i] = (byte `at` of record i >> shift) & mask, stored as the column's type stores the byte (Int8: as is). */
+function bytesOf(u8, column, count, stride, at, mask, shift) {
+	const out = viewAs(column, Uint8Array);
+	for (let i = 0, b = at; i < count; i++, b += stride) out[i] = (u8[b] >> shift) & mask;
+}
+
+/** c 16-bit words from word `at` of each record (`step` words apart) to out[i·c …]. */
+function wordsOf(u16, out, count, step, at, c) {
+	if (c === 1) for (let i = 0, w = at; i < count; i++, w += step) out[i] = u16[w];
+	else
+		for (let i = 0, w = at; i < count; i++, w += step)
+			for (let k = 0; k < c; k++) out[i * c + k] = u16[w + k];
 }
 
 const READERS = {

@@ -1,0 +1,169 @@
+// Points as rows between the passes: one row of `stride` bytes per point, every
+// value of a point together. The spill files hold rows, and a bucket is sorted
+// by moving rows: one random access per point instead of one per column, which
+// is what a permutation costs most (see ../README.md, "Numbers"). A bucket is
+// turned into columns (./columns.js) once it is in Morton order; from there on
+// every pass reads memory in order.
+//
+// LAS and LAZ rows are the point records themselves, as the file stores them
+// (padded to 4 bytes; laz-perf decodes into them directly): the decode pass
+// then never builds columns at all. Other inputs (PLY, text, points in memory)
+// decode to columns, interleaved into rows of their own.
+import { allocateColumns } from './columns.js';
+import { recordsToColumns } from './inputs/records.js';
+
+/**
+ * @typedef {object} RowCodec
+ * @property {number} stride  bytes per row, a multiple of 4
+ * @property {(rows: Uint8Array, count: number) => Float64Array} positions  x y z per row, exactly
+ *   as `columns` makes them
+ * @property {(rows: Uint8Array, count: number) => import('./columns.js').Columns} columns
+ * @property {(columns: import('./columns.js').Columns) => Uint8Array} [fromColumns]  rows of
+ *   columns (for inputs that decode to columns)
+ * @property {number} [colorAt]  byte offset of the Uint16 r g b in a row, when there are colours
+ */
+
+/** LAS record stride: the record length padded to 4 bytes. */
+export const lasStride = (recordLength) => (recordLength + 3) & ~3;
+
+/**
+ * @param {object} source  a reader's source (kind 'las' for LAS, LAZ, COPC)
+ * @param {import('./columns.js').ColumnSpec[]} specs
+ * @returns {RowCodec}
+ */
+export function rowCodec(source, specs) {
+	return source.kind === 'las' ? lasCodec(source, specs) : columnsCodec(specs);
+}
+
+const LAS_COLOR_AT = { 2: 20, 3: 28, 5: 28, 7: 30, 8: 30, 10: 30 };
+
+function lasCodec(source, specs) {
+	const stride = lasStride(source.recordLength);
+	const words = stride / 4;
+	const [sx, sy, sz] = source.scale;
+	const [ox, oy, oz] = source.offset;
+	return {
+		stride,
+		colorAt: specs.some((s) => s.key === 'color') ? LAS_COLOR_AT[source.format] : undefined,
+		positions(rows, count) {
+			const xyz = new Int32Array(rows.buffer, rows.byteOffset, count * words);
+			return lasPositions(xyz, count, words, sx, sy, sz, ox, oy, oz);
+		},
+		columns: (rows, count) => recordsToColumns(rows, count, source, specs, stride),
+	};
+}
+
+/** The formula of recordsToColumns (X · scale + offset), from the records' Int32 words. */
+function lasPositions(xyz, count, words, sx, sy, sz, ox, oy, oz) {
+	const p = new Float64Array(count * 3);
+	for (let i = 0, w = 0; i < count; i++, w += words) {
+		p[i * 3] = xyz[w] * sx + ox;
+		p[i * 3 + 1] = xyz[w + 1] * sy + oy;
+		p[i * 3 + 2] = xyz[w + 2] * sz + oz;
+	}
+	return p;
+}
+
+/** Columns interleaved: each at an offset aligned to its element size, positions first. */
+function columnsCodec(specs) {
+	let at = 0;
+	const fields = specs.map((s) => {
+		const bpe = s.ArrayType.BYTES_PER_ELEMENT;
+		at = Math.ceil(at / bpe) * bpe;
+		const field = { ...s, at, bpe };
+		at += bpe * s.components;
+		return field;
+	});
+	const stride = Math.ceil(at / 8) * 8;
+	const color = fields.find((f) => f.key === 'color');
+	return {
+		stride,
+		colorAt: color?.at,
+		positions(rows, count) {
+			const p = new Float64Array(count * 3);
+			const view = new Float64Array(rows.buffer, rows.byteOffset, (count * stride) / 8);
+			deinterleave(view, p, count, stride / 8, 0, 3);
+			return p;
+		},
+		columns(rows, count) {
+			const columns = allocateColumns(specs, count);
+			for (const f of fields) {
+				const view = new f.ArrayType(rows.buffer, rows.byteOffset, (count * stride) / f.bpe);
+				deinterleave(
+					view,
+					columns.arrays[f.key],
+					count,
+					stride / f.bpe,
+					f.at / f.bpe,
+					f.components,
+				);
+			}
+			return columns;
+		},
+		fromColumns(columns) {
+			const rows = new Uint8Array(columns.count * stride);
+			for (const f of fields) {
+				const view = new f.ArrayType(rows.buffer, 0, (columns.count * stride) / f.bpe);
+				interleave(
+					columns.arrays[f.key],
+					view,
+					columns.count,
+					stride / f.bpe,
+					f.at / f.bpe,
+					f.components,
+				);
+			}
+			return rows;
+		},
+	};
+}
+
+function deinterleave(view, out, count, step, first, c) {
+	for (let i = 0; i < count; i++)
+		for (let k = 0; k < c; k++) out[i * c + k] = view[i * step + first + k];
+}
+
+function interleave(from, view, count, step, first, c) {
+	for (let i = 0; i < count; i++)
+		for (let k = 0; k < c; k++) view[i * step + first + k] = from[i * c + k];
+}
+
+/**
+ * to's rows j = from's rows order[j] (rows of `words` 32-bit words; `to` has room for them).
+ * @param {Uint32Array} from
+ * @param {Uint32Array} to
+ * @param {Uint32Array} order
+ * @param {number} words
+ * @param {number} [at]  first row of `to` written
+ */
+export function gatherRows(from, to, order, words, at = 0) {
+	for (let j = 0; j < order.length; j++) {
+		const i = order[j] * words;
+		const o = (at + j) * words;
+		for (let k = 0; k < words; k++) to[o + k] = from[i + k];
+	}
+}
+
+/** A Uint32Array over the rows (their byte offset and stride are multiples of 4). */
+export const rowWords = (rows) =>
+	new Uint32Array(rows.buffer, rows.byteOffset, rows.byteLength >>> 2);
+
+/** Largest colour value and whether any low byte is set, over the Uint16 r g b at `colorAt` of each row. */
+export function rowColorStats(rows, count, stride, colorAt) {
+	const view = new Uint16Array(rows.buffer, rows.byteOffset, (count * stride) >>> 1);
+	return colorStats(view, count, stride >>> 1, colorAt >>> 1);
+}
+
+function colorStats(view, count, step, first) {
+	let max = 0;
+	let low = 0;
+	for (let i = 0, at = first; i < count; i++, at += step) {
+		const r = view[at];
+		const g = view[at + 1];
+		const b = view[at + 2];
+		const m = r > g ? (r > b ? r : b) : g > b ? g : b;
+		if (m > max) max = m;
+		low |= r | g | b;
+	}
+	return { max, lowBits: (low & 255) !== 0 };
+}
