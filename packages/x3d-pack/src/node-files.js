@@ -85,6 +85,41 @@ function quantizeAxis(position, source, target, k, origin, center, size, coords)
 	return error;
 }
 
+/** quantizeAxis for the three axes in one pass (every size > 0), the same arithmetic. */
+function quantize(position, source, target, origin, center, size, coords) {
+	const [ox, oy, oz] = origin;
+	const [cx, cy, cz] = center;
+	const fx = 32767 / size[0];
+	const fy = 32767 / size[1];
+	const fz = 32767 / size[2];
+	const gx = size[0] / 32767;
+	const gy = size[1] / 32767;
+	const gz = size[2] / 32767;
+	let ex = 0;
+	let ey = 0;
+	let ez = 0;
+	for (let j = 0; j < source.length; j++) {
+		const i = source[j] * 3;
+		const o = target[j] * 3;
+		const x = position[i] - ox;
+		const y = position[i + 1] - oy;
+		const z = position[i + 2] - oz;
+		const u = Math.round((x - cx) * fx);
+		const v = Math.round((y - cy) * fy);
+		const w = Math.round((z - cz) * fz);
+		coords[o] = u;
+		coords[o + 1] = v;
+		coords[o + 2] = w;
+		const a = Math.abs(cx + u * gx - x);
+		const b = Math.abs(cy + v * gy - y);
+		const c = Math.abs(cz + w * gz - z);
+		if (a > ex) ex = a;
+		if (b > ey) ey = b;
+		if (c > ez) ez = c;
+	}
+	return Math.max(ex, ey, ez);
+}
+
 /** rgb[target[j]] = table[color[source[j]]], per channel. */
 function mapColors(from, rgb, source, target, table) {
 	for (let j = 0; j < source.length; j++) {
@@ -113,21 +148,17 @@ export function writeNode(job, name, columns, { source, target, levelCounts }) {
 	const min = [0, 1, 2].map((k) => bounds[k] - job.origin[k]);
 	const max = [0, 1, 2].map((k) => bounds[k + 3] - job.origin[k]);
 	const coords = new Int16Array(n * 3);
+	const center = [0, 1, 2].map((k) => (min[k] + max[k]) / 2);
+	const size = [0, 1, 2].map((k) => max[k] - min[k]);
 	let error = 0;
-	for (let k = 0; k < 3; k++)
-		error = Math.max(
-			error,
-			quantizeAxis(
-				position,
-				source,
-				target,
-				k,
-				job.origin[k],
-				(min[k] + max[k]) / 2,
-				max[k] - min[k],
-				coords,
-			),
-		);
+	if (size.every((v) => v > 0))
+		error = quantize(position, source, target, job.origin, center, size, coords);
+	else
+		for (let k = 0; k < 3; k++)
+			error = Math.max(
+				error,
+				quantizeAxis(position, source, target, k, job.origin[k], center[k], size[k], coords),
+			);
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };

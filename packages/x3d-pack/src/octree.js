@@ -12,6 +12,8 @@
 // of each triple, so that a key's leading 3-bit digits are Potree's child
 // indices (x << 2) | (y << 1) | z), held exactly in float64 (51 bits).
 
+import { scratch } from './scratch.js';
+
 export const GRID_BITS = 7;
 export const GRID = 1 << GRID_BITS; // cells per axis of a node's grid: spacing = size / 128
 export const KEY_BITS = 17;
@@ -34,8 +36,15 @@ const spread = (v) => SPREAD_LOW[v & 1023] + SPREAD_HIGH[v >>> 10];
  * Morton keys of `count` points (or of `indices`) in the box [min, min + size)³, `bits` bits per axis.
  * @returns {Float64Array}
  */
-export function mortonKeys(position, indices, count, min, size, bits = KEY_BITS) {
-	const keys = new Float64Array(count);
+export function mortonKeys(
+	position,
+	indices,
+	count,
+	min,
+	size,
+	bits = KEY_BITS,
+	keys = new Float64Array(count),
+) {
 	const cells = 2 ** bits;
 	const f = cells / size;
 	const top = cells - 1;
@@ -161,8 +170,8 @@ export function radixSort(keys, values) {
 		const digitCounts = counts.subarray(pass * DIGIT_SIZE, (pass + 1) * DIGIT_SIZE);
 		if (digitCounts[(k[0] * scale) & DIGIT_MASK] === n) continue;
 		toOffsets(digitCounts);
-		k2 ??= new Float64Array(n);
-		v2 ??= new Uint32Array(n);
+		k2 ??= scratch('radix keys', Float64Array, n);
+		v2 ??= scratch('radix values', Uint32Array, n);
 		scatterByDigit(k, v, k2, v2, scale, digitCounts);
 		[k, k2] = [k2, k];
 		[v, v2] = [v2, v];
@@ -281,13 +290,13 @@ export function sampleBucket(
 	const P = bucket.length - 1;
 	const box = nodeBox(cube, bucket);
 	const keys = sortedKeys ?? mortonKeys(position, null, count, box.min, box.size);
-	const alive = new Uint32Array(count);
+	const alive = scratch('alive', Uint32Array, count);
 	for (let i = 0; i < count; i++) alive[i] = i;
 	if (!sortedKeys) radixSort(keys, alive);
 	const aliveKeys = keys;
 	let n = count;
-	const taken = new Uint8Array(count);
-	const selected = new Uint32Array(count);
+	const taken = scratch('taken', Uint8Array, count).fill(0);
+	const selected = scratch('selected', Uint32Array, count);
 	const cells = { alive, keys: aliveKeys, position, min: box.min, size: box.size, selected };
 	// A bucket deeper than GRID_BITS lies inside one cell of the ancestors above depth P − GRID_BITS:
 	// their points were taken out when the bucket was split off (worker.js, split).
@@ -397,7 +406,8 @@ function removeSelected(alive, keys, n, selected, m, taken) {
 /** The Morton keys of a bucket's points over the bucket's box (sampleBucket's keys). */
 export function bucketKeys(position, count, cube, bucket) {
 	const box = nodeBox(cube, bucket);
-	return mortonKeys(position, null, count, box.min, box.size);
+	const keys = scratch('bucket keys', Float64Array, count);
+	return mortonKeys(position, null, count, box.min, box.size, KEY_BITS, keys);
 }
 
 /** The base-8 digits of a node prefix, most significant first. */

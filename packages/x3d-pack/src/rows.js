@@ -17,7 +17,8 @@ import { recordsToColumns } from './inputs/records.js';
  * @property {number} stride  bytes per row, a multiple of 4
  * @property {(rows: Uint8Array, count: number) => Float64Array} positions  x y z per row, exactly
  *   as `columns` makes them
- * @property {(rows: Uint8Array, count: number) => import('./columns.js').Columns} columns
+ * @property {(rows: Uint8Array, count: number) => import('./columns.js').Columns} columns  over
+ *   worker memory reused by the next call (scratch.js)
  * @property {(columns: import('./columns.js').Columns) => Uint8Array} [fromColumns]  rows of
  *   columns (for inputs that decode to columns)
  * @property {number} [colorAt]  byte offset of the Uint16 r g b in a row, when there are colours
@@ -49,7 +50,7 @@ function lasCodec(source, specs) {
 			const xyz = new Int32Array(rows.buffer, rows.byteOffset, count * words);
 			return lasPositions(xyz, count, words, sx, sy, sz, ox, oy, oz);
 		},
-		columns: (rows, count) => recordsToColumns(rows, count, source, specs, stride),
+		columns: (rows, count) => recordsToColumns(rows, count, source, specs, stride, true),
 	};
 }
 
@@ -86,7 +87,7 @@ function columnsCodec(specs) {
 			return p;
 		},
 		columns(rows, count) {
-			const columns = allocateColumns(specs, count);
+			const columns = allocateColumns(specs, count, true);
 			for (const f of fields) {
 				const view = new f.ArrayType(rows.buffer, rows.byteOffset, (count * stride) / f.bpe);
 				deinterleave(

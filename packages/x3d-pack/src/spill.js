@@ -5,6 +5,7 @@
 import { closeSync, openSync, readSync, fstatSync, writeSync } from 'node:fs';
 import { join } from 'node:path';
 import { gatherRows } from './rows.js';
+import { scratch } from './scratch.js';
 
 export class SpillWriter {
 	/**
@@ -105,9 +106,12 @@ export function forEachBlock(files, stride, onBlock) {
 	}
 }
 
-/** Reads every block of `files` (`total` rows of `stride` bytes) into one buffer of rows. */
+/**
+ * Reads every block of `files` (`total` rows of `stride` bytes) into one buffer of rows (worker
+ * memory reused by the next call: scratch.js).
+ */
 export function readSpill(files, stride, total) {
-	const rows = new Uint8Array(total * stride);
+	const rows = scratch('spill rows', Uint8Array, total * stride);
 	let start = 0;
 	for (const file of files) {
 		const fd = openSync(file, 'r');

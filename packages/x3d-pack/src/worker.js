@@ -17,6 +17,7 @@ import {
 } from './octree.js';
 import { forEachBlock, readSpill, SpillWriter } from './spill.js';
 import { writeNode } from './node-files.js';
+import { scratch } from './scratch.js';
 import { gatherRows, rowCodec, rowColorStats, rowWords } from './rows.js';
 
 const { index } = workerData;
@@ -148,10 +149,10 @@ const handlers = {
  */
 function sortedBucket(rows, count, cube, bucket) {
 	const keys = bucketKeys(job.codec.positions(rows, count), count, cube, bucket);
-	const order = new Uint32Array(count);
+	const order = scratch('order', Uint32Array, count);
 	for (let i = 0; i < count; i++) order[i] = i;
 	radixSort(keys, order);
-	const sorted = new Uint8Array(rows.byteLength);
+	const sorted = scratch('sorted rows', Uint8Array, rows.byteLength);
 	gatherRows(rowWords(rows), rowWords(sorted), order, job.codec.stride >>> 2);
 	return { columns: job.codec.columns(sorted, count), keys, rows: rowWords(sorted) };
 }

@@ -10,12 +10,13 @@ import { STANDARD_LENGTH } from './las.js';
  * @param {object} source  from openLAS: format, recordLength, scale, offset, extraBytes
  * @param {import('../columns.js').ColumnSpec[]} specs
  * @param {number} stride  bytes from one record to the next (rows.js: lasStride)
+ * @param {boolean} [reuse]  columns over reused worker memory (columns.js: allocateColumns)
  */
-export function recordsToColumns(bytes, count, source, specs, stride) {
+export function recordsToColumns(bytes, count, source, specs, stride, reuse = false) {
 	if (stride % 4 || bytes.byteOffset % 4)
 		throw new Error('x3d-pack: internal error: LAS records must be 4-byte aligned');
 	const { format, scale, offset } = source;
-	const columns = allocateColumns(specs, count);
+	const columns = allocateColumns(specs, count, reuse);
 	const a = columns.arrays;
 	const n = count * stride;
 	const u8 = new Uint8Array(bytes.buffer, bytes.byteOffset, n);
@@ -51,6 +52,7 @@ export function recordsToColumns(bytes, count, source, specs, stride) {
 	if (gpsTime) wordsOf(u16, viewAs(gpsTime, Uint16Array), count, w2, (legacy ? 20 : 22) >>> 1, 4);
 	const colorAt = { 2: 20, 3: 28, 5: 28, 7: 30, 8: 30, 10: 30 }[format];
 	if (a.color && colorAt !== undefined) wordsOf(u16, a.color, count, w2, colorAt >>> 1, 3);
+	else a.color?.fill(0);
 	copy16(a['a:nir'], 36);
 	const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
 	const extraAt = STANDARD_LENGTH[format];
