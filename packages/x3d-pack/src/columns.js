@@ -5,8 +5,6 @@
 // to sRGB bytes once the whole input has been seen), normals (Float32 × 3)
 // and the extra attributes.
 
-import { scratch } from './scratch.js';
-
 export const ARRAY_TYPES = {
 	Int8: Int8Array,
 	Uint8: Uint8Array,
@@ -35,19 +33,10 @@ export function columnSpecs(schema) {
 	return specs;
 }
 
-/**
- * @param {ColumnSpec[]} specs
- * @param {number} count
- * @param {boolean} [reuse]  over worker memory reused by the next such call (scratch.js; not
- *   zeroed: the caller writes every value)
- * @returns {Columns}
- */
-export function allocateColumns(specs, count, reuse = false) {
+/** @returns {Columns} */
+export function allocateColumns(specs, count) {
 	const arrays = {};
-	for (const s of specs)
-		arrays[s.key] = reuse
-			? scratch(`column ${s.key}`, s.ArrayType, count * s.components)
-			: new s.ArrayType(count * s.components);
+	for (const s of specs) arrays[s.key] = new s.ArrayType(count * s.components);
 	return { count, arrays };
 }
 

@@ -1,5 +1,4 @@
-// Copies of typed-array elements in a given order (out[j] = from[order[j]],
-// or out[target[j]] = from[source[j]]),
+// Copies of typed-array elements in a given order (out[j] = from[order[j]]),
 // by element size rather than type: one loop per size keeps each loop
 // monomorphic (V8 slows down many times over when one loop sees Uint8, Int16,
 // Float64 … arrays), and 8-byte values are copied bit for bit as two 32-bit words.
@@ -82,75 +81,5 @@ export function gather(from, to, order, components, at = 0) {
 			return gather4(viewOf(from, Uint32Array), viewOf(to, Uint32Array), order, components * 2, at);
 		default:
 			throw new Error(`gather: ${from.BYTES_PER_ELEMENT}-byte elements`);
-	}
-}
-
-function scatter1(from, to, source, target, c) {
-	if (c === 1) for (let j = 0; j < source.length; j++) to[target[j]] = from[source[j]];
-	else
-		for (let j = 0; j < source.length; j++)
-			for (let k = 0; k < c; k++) to[target[j] * c + k] = from[source[j] * c + k];
-}
-
-function scatter2(from, to, source, target, c) {
-	if (c === 1) for (let j = 0; j < source.length; j++) to[target[j]] = from[source[j]];
-	else
-		for (let j = 0; j < source.length; j++)
-			for (let k = 0; k < c; k++) to[target[j] * c + k] = from[source[j] * c + k];
-}
-
-function scatter4(from, to, source, target, c) {
-	if (c === 1) for (let j = 0; j < source.length; j++) to[target[j]] = from[source[j]];
-	else if (c === 2)
-		for (let j = 0; j < source.length; j++) {
-			const i = source[j] * 2;
-			const o = target[j] * 2;
-			to[o] = from[i];
-			to[o + 1] = from[i + 1];
-		}
-	else
-		for (let j = 0; j < source.length; j++)
-			for (let k = 0; k < c; k++) to[target[j] * c + k] = from[source[j] * c + k];
-}
-
-/**
- * to[target[j]·c + k] = from[source[j]·c + k]: a permutation applied in the order of
- * `source` (memory read in order when it ascends; the writes land in `to`, which is small).
- * @param {ArrayBufferView} from
- * @param {ArrayBufferView} to  of the same element size
- * @param {Uint32Array} source
- * @param {Uint32Array} target
- * @param {number} components
- */
-export function scatter(from, to, source, target, components) {
-	switch (from.BYTES_PER_ELEMENT) {
-		case 1:
-			return scatter1(viewOf(from, Uint8Array), viewOf(to, Uint8Array), source, target, components);
-		case 2:
-			return scatter2(
-				viewOf(from, Uint16Array),
-				viewOf(to, Uint16Array),
-				source,
-				target,
-				components,
-			);
-		case 4:
-			return scatter4(
-				viewOf(from, Uint32Array),
-				viewOf(to, Uint32Array),
-				source,
-				target,
-				components,
-			);
-		case 8:
-			return scatter4(
-				viewOf(from, Uint32Array),
-				viewOf(to, Uint32Array),
-				source,
-				target,
-				components * 2,
-			);
-		default:
-			throw new Error(`scatter: ${from.BYTES_PER_ELEMENT}-byte elements`);
 	}
 }

@@ -3,7 +3,7 @@
 // and one file per extra attribute.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { scatter } from './gather.js';
+import { pickColors } from './rows.js';
 
 /** How 16-bit colour fields map to sRGB bytes, decided once over the whole input (see README). */
 export const COLOR_RULES = {
@@ -120,29 +120,19 @@ function quantize(position, source, target, origin, center, size, coords) {
 	return Math.max(ex, ey, ez);
 }
 
-/** rgb[target[j]] = table[color[source[j]]], per channel. */
-function mapColors(from, rgb, source, target, table) {
-	for (let j = 0; j < source.length; j++) {
-		const i = source[j] * 3;
-		const o = target[j] * 3;
-		rgb[o] = table[from[i]];
-		rgb[o + 1] = table[from[i + 1]];
-		rgb[o + 2] = table[from[i + 2]];
-	}
-}
-
 /**
  * Writes the node's files under `dir/n/` and returns its summary.
- * @param {object} job  { outDir, origin, colorRule, schema, specs }
+ * @param {object} job  { outDir, origin, colorRule, codec, specs, attributeFiles }
  * @param {string} name
- * @param {import('./columns.js').Columns} columns
+ * @param {{ position: Float64Array, rows: Uint8Array }} points  positions, and the rows (rows.js)
+ *   the other values are read from, straight into the node's places
  * @param {{ source: Uint32Array, target: Uint32Array, levelCounts: number[] }} order
  *   the node's points, read in the order of `source`, each written to its place `target` (levelOrder)
  */
-export function writeNode(job, name, columns, { source, target, levelCounts }) {
+export function writeNode(job, name, { position, rows }, { source, target, levelCounts }) {
 	const n = source.length;
+	const { codec } = job;
 	// Each loop in a function of its own: V8 compiles small functions' loops far better.
-	const position = columns.arrays.position;
 	const bounds = boxOf(position, source);
 	// p − origin rounds monotonically, so the box of the relative positions is the box minus origin.
 	const min = [0, 1, 2].map((k) => bounds[k] - job.origin[k]);
@@ -162,34 +152,33 @@ export function writeNode(job, name, columns, { source, target, levelCounts }) {
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };
-	if (columns.arrays.color) {
-		const table = colorTable(job.colorRule);
-		const from = columns.arrays.color;
+	if (codec.colorAt !== undefined) {
 		const rgb = new Uint8Array(n * 3);
-		mapColors(from, rgb, source, target, table);
+		pickColors(rows, codec.stride, codec.colorAt, source, target, colorTable(job.colorRule), rgb);
 		writeFileSync(`${base}.rgb.bin`, rgb);
 		files.rgb = `n/${name}.rgb.bin`;
 	}
-	if (columns.arrays.normal) {
-		const from = columns.arrays.normal;
-		const out = new Int8Array(n * 3);
-		for (let j = 0; j < n; j++) {
-			const i = source[j] * 3;
-			const o = target[j] * 3;
-			const length = Math.hypot(from[i], from[i + 1], from[i + 2]) || 1;
-			for (let k = 0; k < 3; k++) out[o + k] = Math.round((from[i + k] / length) * 127);
-		}
-		writeFileSync(`${base}.nrm.bin`, out);
+	if (codec.pick.normal) {
+		const normals = new Float32Array(n * 3);
+		codec.pick.normal(rows, source, target, normals);
+		writeFileSync(`${base}.nrm.bin`, unitBytes(normals));
 		files.nrm = `n/${name}.nrm.bin`;
 	}
 	for (const spec of job.specs) {
 		if (!spec.key.startsWith('a:')) continue;
-		const attribute = spec.key.slice(2);
-		const from = columns.arrays[spec.key];
-		const c = spec.components;
-		const out = new spec.ArrayType(n * c);
-		scatter(from, out, source, target, c);
-		writeFileSync(`${base}.${job.attributeFiles[attribute]}.bin`, out);
+		const out = new spec.ArrayType(n * spec.components);
+		codec.pick[spec.key](rows, source, target, out);
+		writeFileSync(`${base}.${job.attributeFiles[spec.key.slice(2)]}.bin`, out);
 	}
 	return { name, count: n, levelCounts, min, max, error, files };
+}
+
+/** Normals as BinaryGeometry's Int8 (n / |n| · 127). */
+function unitBytes(normals) {
+	const out = new Int8Array(normals.length);
+	for (let i = 0; i < normals.length; i += 3) {
+		const length = Math.hypot(normals[i], normals[i + 1], normals[i + 2]) || 1;
+		for (let k = 0; k < 3; k++) out[i + k] = Math.round((normals[i + k] / length) * 127);
+	}
+	return out;
 }

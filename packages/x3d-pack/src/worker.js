@@ -94,7 +94,7 @@ const handlers = {
 	},
 
 	build({ bucket, files, count, cube, maxDepth, leafPoints, tag }) {
-		const { columns, keys, rows } = sortedBucket(
+		const { position, keys, rows } = sortedBucket(
 			readSpill(files, job.codec.stride, count),
 			count,
 			cube,
@@ -105,14 +105,14 @@ const handlers = {
 		const writer = new SpillWriter(job.ancestorDir, tag, job.codec.stride, job.spillBudget);
 		const limits = { maxDepth, leafPoints };
 		sampleBucket(
-			columns.arrays.position,
+			position,
 			count,
 			cube,
 			bucket,
 			limits,
 			(depth, name, indices, leaf, keys) => {
 				if (depth < bucket.length - 1) {
-					writer.append(name, rows, indices);
+					writer.append(name, rowWords(rows), indices);
 					return;
 				}
 				// A leaf holds every point left: its sub-levels go on below the node's spacing,
@@ -121,8 +121,8 @@ const handlers = {
 				const levels = leaf ? below : GRID_BITS;
 				nodeKeys(keys, below, levels);
 				const box = nodeBox(cube, name);
-				const order = levelOrder(columns.arrays.position, indices, box, levels, keys);
-				nodes.push(writeNode(job, name, columns, order));
+				const order = levelOrder(position, indices, box, levels, keys);
+				nodes.push(writeNode(job, name, { position, rows }, order));
 			},
 			keys,
 		);
@@ -133,28 +133,40 @@ const handlers = {
 	},
 
 	finish({ name, files, count, cube, levels }) {
-		const columns = job.codec.columns(readSpill(files, job.codec.stride, count), count);
+		const rows = readSpill(files, job.codec.stride, count);
+		const position = job.codec.positions(
+			rows,
+			count,
+			scratch('positions', Float64Array, count * 3),
+		);
 		const all = new Uint32Array(count);
 		for (let i = 0; i < count; i++) all[i] = i;
-		const order = levelOrder(columns.arrays.position, all, nodeBox(cube, name), levels);
-		return { nodes: [writeNode(job, name, columns, order)] };
+		const order = levelOrder(position, all, nodeBox(cube, name), levels);
+		return { nodes: [writeNode(job, name, { position, rows }, order)] };
 	},
 };
 
 /**
  * The bucket's rows permuted into Morton order (one row moved per point: a permutation's cost is
- * its random accesses, one per row rather than one per column), then made columns, which every
- * pass of the build reads in order; with their sorted keys, and the sorted rows (for the
- * ancestors' spill files).
+ * its random accesses, one per row rather than one per column), with their positions (which
+ * every pass of the build reads in order) and sorted keys. The other values stay in the rows until
+ * a node is written (node-files.js: one row read per point, not one column each).
  */
 function sortedBucket(rows, count, cube, bucket) {
-	const keys = bucketKeys(job.codec.positions(rows, count), count, cube, bucket);
+	const { codec } = job;
+	const positions = codec.positions(rows, count, scratch('positions', Float64Array, count * 3));
+	const keys = bucketKeys(positions, count, cube, bucket);
 	const order = scratch('order', Uint32Array, count);
 	for (let i = 0; i < count; i++) order[i] = i;
 	radixSort(keys, order);
 	const sorted = scratch('sorted rows', Uint8Array, rows.byteLength);
-	gatherRows(rowWords(rows), rowWords(sorted), order, job.codec.stride >>> 2);
-	return { columns: job.codec.columns(sorted, count), keys, rows: rowWords(sorted) };
+	gatherRows(rowWords(rows), rowWords(sorted), order, codec.stride >>> 2);
+	const position = codec.positions(
+		sorted,
+		count,
+		scratch('sorted positions', Float64Array, count * 3),
+	);
+	return { position, keys, rows: sorted };
 }
 
 /** Bucket keys (`below` bits per axis left under the node) → the node's own keys of `levels` bits, in place. */

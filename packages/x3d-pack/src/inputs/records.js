@@ -10,13 +10,12 @@ import { STANDARD_LENGTH } from './las.js';
  * @param {object} source  from openLAS: format, recordLength, scale, offset, extraBytes
  * @param {import('../columns.js').ColumnSpec[]} specs
  * @param {number} stride  bytes from one record to the next (rows.js: lasStride)
- * @param {boolean} [reuse]  columns over reused worker memory (columns.js: allocateColumns)
  */
-export function recordsToColumns(bytes, count, source, specs, stride, reuse = false) {
+export function recordsToColumns(bytes, count, source, specs, stride) {
 	if (stride % 4 || bytes.byteOffset % 4)
 		throw new Error('x3d-pack: internal error: LAS records must be 4-byte aligned');
 	const { format, scale, offset } = source;
-	const columns = allocateColumns(specs, count, reuse);
+	const columns = allocateColumns(specs, count);
 	const a = columns.arrays;
 	const n = count * stride;
 	const u8 = new Uint8Array(bytes.buffer, bytes.byteOffset, n);
@@ -52,7 +51,6 @@ export function recordsToColumns(bytes, count, source, specs, stride, reuse = fa
 	if (gpsTime) wordsOf(u16, viewAs(gpsTime, Uint16Array), count, w2, (legacy ? 20 : 22) >>> 1, 4);
 	const colorAt = { 2: 20, 3: 28, 5: 28, 7: 30, 8: 30, 10: 30 }[format];
 	if (a.color && colorAt !== undefined) wordsOf(u16, a.color, count, w2, colorAt >>> 1, 3);
-	else a.color?.fill(0);
 	copy16(a['a:nir'], 36);
 	const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
 	const extraAt = STANDARD_LENGTH[format];
@@ -95,7 +93,7 @@ function wordsOf(u16, out, count, step, at, c) {
 			for (let k = 0; k < c; k++) out[i * c + k] = u16[w + k];
 }
 
-const READERS = {
+export const READERS = {
 	Uint8: (v, at) => v.getUint8(at),
 	Int8: (v, at) => v.getInt8(at),
 	Uint16: (v, at) => v.getUint16(at, true),
