@@ -3,7 +3,7 @@
 // and one file per extra attribute.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { pickColors } from './rows.js';
+import { rowWords, scatterRows } from './rows.js';
 
 /** How 16-bit colour fields map to sRGB bytes, decided once over the whole input (see README). */
 export const COLOR_RULES = {
@@ -152,25 +152,31 @@ export function writeNode(job, name, { position, rows }, { source, target, level
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };
-	if (codec.colorAt !== undefined) {
-		const rgb = new Uint8Array(n * 3);
-		pickColors(rows, codec.stride, codec.colorAt, source, target, colorTable(job.colorRule), rgb);
-		writeFileSync(`${base}.rgb.bin`, rgb);
+	// The node's rows in its own order (one random access per point), then its columns: each
+	// of them is then a file as it is.
+	const words = codec.stride >>> 2;
+	const nodeRows = new Uint8Array(n * codec.stride);
+	scatterRows(rowWords(rows), rowWords(nodeRows), source, target, words);
+	const { arrays } = codec.columns(nodeRows, n);
+	if (arrays.color) {
+		writeFileSync(`${base}.rgb.bin`, mapColors(arrays.color, colorTable(job.colorRule)));
 		files.rgb = `n/${name}.rgb.bin`;
 	}
-	if (codec.pick.normal) {
-		const normals = new Float32Array(n * 3);
-		codec.pick.normal(rows, source, target, normals);
-		writeFileSync(`${base}.nrm.bin`, unitBytes(normals));
+	if (arrays.normal) {
+		writeFileSync(`${base}.nrm.bin`, unitBytes(arrays.normal));
 		files.nrm = `n/${name}.nrm.bin`;
 	}
-	for (const spec of job.specs) {
-		if (!spec.key.startsWith('a:')) continue;
-		const out = new spec.ArrayType(n * spec.components);
-		codec.pick[spec.key](rows, source, target, out);
-		writeFileSync(`${base}.${job.attributeFiles[spec.key.slice(2)]}.bin`, out);
-	}
+	for (const spec of job.specs)
+		if (spec.key.startsWith('a:'))
+			writeFileSync(`${base}.${job.attributeFiles[spec.key.slice(2)]}.bin`, arrays[spec.key]);
 	return { name, count: n, levelCounts, min, max, error, files };
+}
+
+/** sRGB bytes of the 16-bit colour values, by the colour rule's table. */
+function mapColors(color, table) {
+	const rgb = new Uint8Array(color.length);
+	for (let i = 0; i < color.length; i++) rgb[i] = table[color[i]];
+	return rgb;
 }
 
 /** Normals as BinaryGeometry's Int8 (n / |n| · 127). */

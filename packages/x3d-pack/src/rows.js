@@ -2,15 +2,16 @@
 // value of a point together. The spill files hold rows, and a bucket is sorted
 // by moving rows: one random access per point instead of one per column, which
 // is what a permutation costs most (see ../README.md, "Numbers"). A bucket is
-// read by the build as positions (in Morton order, for every pass) and, when a
-// node is written, straight from the sorted rows into the node's files.
+// read by the build as positions (in Morton order, for every pass); when a
+// node is written, its rows are gathered into its own level order (one random
+// access per point) and made the columns its files hold.
 //
 // LAS and LAZ rows are the point records themselves, as the file stores them
 // (padded to 4 bytes; laz-perf decodes into them directly): the decode pass
 // then never builds columns at all. Other inputs (PLY, text, points in memory)
 // decode to columns, interleaved into rows of their own.
-import { READERS } from './inputs/records.js';
-import { STANDARD_LENGTH } from './inputs/las.js';
+import { allocateColumns } from './columns.js';
+import { recordsToColumns } from './inputs/records.js';
 
 /**
  * @typedef {object} RowCodec
@@ -20,10 +21,7 @@ import { STANDARD_LENGTH } from './inputs/las.js';
  * @property {(columns: import('./columns.js').Columns) => Uint8Array} [fromColumns]  rows of
  *   columns (for inputs that decode to columns)
  * @property {number} [colorAt]  byte offset of the Uint16 r g b in a row, when there are colours
- * @property {Record<string, Picker>} pick  per column key (but position and color): writes the
- *   column's values of rows `source[j]` to places `target[j]` of `out` (an array of the column's type)
- *
- * @typedef {(rows: Uint8Array, source: Uint32Array, target: Uint32Array, out: any) => void} Picker
+ * @property {(rows: Uint8Array, count: number) => import('./columns.js').Columns} columns
  */
 
 /** LAS record stride: the record length padded to 4 bytes. */
@@ -52,108 +50,8 @@ function lasCodec(source, specs) {
 			const xyz = new Int32Array(rows.buffer, rows.byteOffset, count * words);
 			return lasPositions(xyz, count, words, sx, sy, sz, ox, oy, oz, out);
 		},
-		pick: lasPickers(source, stride),
+		columns: (rows, count) => recordsToColumns(rows, count, source, specs, stride),
 	};
-}
-
-/** recordsToColumns' fields, read from the rows `source` straight into a node's places `target`. */
-function lasPickers(source, stride) {
-	const legacy = source.format < 6;
-	const u8 = (rows) => rows;
-	const u16 = (rows) => new Uint16Array(rows.buffer, rows.byteOffset, rows.byteLength >>> 1);
-	const bits =
-		(at, mask, shift = 0) =>
-		(rows, from, to, out) =>
-			pickBits(u8(rows), stride, at, mask, shift, from, to, asBytes(out, Uint8Array));
-	const words =
-		(at, c = 1) =>
-		(rows, from, to, out) =>
-			pick2(u16(rows), stride >>> 1, at >>> 1, c, from, to, asBytes(out, Uint16Array));
-	const pick = {
-		'a:intensity': words(12),
-		'a:returnNumber': legacy ? bits(14, 7) : bits(14, 15),
-		'a:numberOfReturns': legacy ? bits(14, 7, 3) : bits(14, 15, 4),
-		'a:classification': legacy ? bits(15, 31) : bits(16, 255),
-		'a:scanAngleRank': bits(16, 255), // Int8: the byte as it is
-		'a:scanAngle': words(18), // Int16: the bits as they are
-		'a:userData': bits(17, 255),
-		'a:pointSourceId': words(legacy ? 18 : 20),
-		'a:gpsTime': words(legacy ? 20 : 22, 4), // Float64, bit for bit
-		'a:nir': words(36),
-	};
-	const extraAt = STANDARD_LENGTH[source.format];
-	for (const field of source.extraBytes)
-		pick[`a:${field.attribute}`] = (rows, from, to, out) =>
-			pickExtra(
-				new DataView(rows.buffer, rows.byteOffset, rows.byteLength),
-				stride,
-				extraAt,
-				field,
-				from,
-				to,
-				out,
-			);
-	return pick;
-}
-
-const asBytes = (array, Type) =>
-	new Type(array.buffer, array.byteOffset, array.byteLength / Type.BYTES_PER_ELEMENT);
-
-function pickBits(u8, stride, at, mask, shift, source, target, out) {
-	for (let j = 0; j < source.length; j++)
-		out[target[j]] = (u8[source[j] * stride + at] >> shift) & mask;
-}
-
-function pickExtra(view, stride, extraAt, field, source, target, out) {
-	const c = field.components;
-	const size = field.bytes / c;
-	const read = READERS[field.type];
-	for (let j = 0; j < source.length; j++) {
-		const at = source[j] * stride + extraAt + field.at;
-		for (let k = 0; k < c; k++) {
-			const raw = read(view, at + k * size);
-			out[target[j] * c + k] = field.scaled ? raw * field.scale[k] + field.offset[k] : raw;
-		}
-	}
-}
-
-// One picker per element size, each monomorphic (as gather.js): out[target[j]·c + k] = rows[source[j]·step + first + k].
-function pick1(rows, step, first, c, source, target, out) {
-	for (let j = 0; j < source.length; j++) {
-		const i = source[j] * step + first;
-		const o = target[j] * c;
-		for (let k = 0; k < c; k++) out[o + k] = rows[i + k];
-	}
-}
-
-function pick2(rows, step, first, c, source, target, out) {
-	for (let j = 0; j < source.length; j++) {
-		const i = source[j] * step + first;
-		const o = target[j] * c;
-		for (let k = 0; k < c; k++) out[o + k] = rows[i + k];
-	}
-}
-
-function pick4(rows, step, first, c, source, target, out) {
-	for (let j = 0; j < source.length; j++) {
-		const i = source[j] * step + first;
-		const o = target[j] * c;
-		for (let k = 0; k < c; k++) out[o + k] = rows[i + k];
-	}
-}
-
-/** The Uint16 r g b at byte `colorAt` of rows `source[j]`, mapped by `table`, to places `target[j]` of `rgb`. */
-export function pickColors(rows, stride, colorAt, source, target, table, rgb) {
-	const u16 = new Uint16Array(rows.buffer, rows.byteOffset, rows.byteLength >>> 1);
-	const step = stride >>> 1;
-	const first = colorAt >>> 1;
-	for (let j = 0; j < source.length; j++) {
-		const i = source[j] * step + first;
-		const o = target[j] * 3;
-		rgb[o] = table[u16[i]];
-		rgb[o + 1] = table[u16[i + 1]];
-		rgb[o + 2] = table[u16[i + 2]];
-	}
 }
 
 /** The formula of recordsToColumns (X · scale + offset), from the records' Int32 words. */
@@ -186,22 +84,21 @@ function columnsCodec(specs) {
 			deinterleave(view, p, count, stride / 8, 0, 3);
 			return p;
 		},
-		pick: Object.fromEntries(
-			fields.map((f) => {
-				// By element size, 8-byte values as two words (bit for bit), as gather.js.
-				const size = Math.min(f.bpe, 4);
-				const Type = { 1: Uint8Array, 2: Uint16Array, 4: Uint32Array }[size];
-				const step = stride / size;
-				const first = f.at / size;
-				const c = (f.components * f.bpe) / size;
-				const picker = { 1: pick1, 2: pick2, 4: pick4 }[size];
-				return [
-					f.key,
-					(rows, from, to, out) =>
-						picker(asBytes(rows, Type), step, first, c, from, to, asBytes(out, Type)),
-				];
-			}),
-		),
+		columns(rows, count) {
+			const columns = allocateColumns(specs, count);
+			for (const f of fields) {
+				const view = new f.ArrayType(rows.buffer, rows.byteOffset, (count * stride) / f.bpe);
+				deinterleave(
+					view,
+					columns.arrays[f.key],
+					count,
+					stride / f.bpe,
+					f.at / f.bpe,
+					f.components,
+				);
+			}
+			return columns;
+		},
 		fromColumns(columns) {
 			const rows = new Uint8Array(columns.count * stride);
 			for (const f of fields) {
@@ -242,6 +139,22 @@ export function gatherRows(from, to, order, words, at = 0) {
 	for (let j = 0; j < order.length; j++) {
 		const i = order[j] * words;
 		const o = (at + j) * words;
+		for (let k = 0; k < words; k++) to[o + k] = from[i + k];
+	}
+}
+
+/**
+ * to's rows target[j] = from's rows source[j] (rows of `words` 32-bit words).
+ * @param {Uint32Array} from
+ * @param {Uint32Array} to
+ * @param {Uint32Array} source
+ * @param {Uint32Array} target
+ * @param {number} words
+ */
+export function scatterRows(from, to, source, target, words) {
+	for (let j = 0; j < source.length; j++) {
+		const i = source[j] * words;
+		const o = target[j] * words;
 		for (let k = 0; k < words; k++) to[o + k] = from[i + k];
 	}
 }

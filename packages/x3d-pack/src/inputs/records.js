@@ -93,7 +93,7 @@ function wordsOf(u16, out, count, step, at, c) {
 			for (let k = 0; k < c; k++) out[i * c + k] = u16[w + k];
 }
 
-export const READERS = {
+const READERS = {
 	Uint8: (v, at) => v.getUint8(at),
 	Int8: (v, at) => v.getInt8(at),
 	Uint16: (v, at) => v.getUint16(at, true),
