@@ -38,16 +38,15 @@ export function fileNameOf(name) {
 	return name.replace(/[^A-Za-z0-9_-]/g, '_');
 }
 
-/** [min x, min y, min z, max x, max y, max z] of the points `source` of `position`. */
-function boxOf(position, source) {
+/** [min x, min y, min z, max x, max y, max z] of x y z triples. */
+function boxOf(position) {
 	let x0 = Infinity;
 	let y0 = Infinity;
 	let z0 = Infinity;
 	let x1 = -Infinity;
 	let y1 = -Infinity;
 	let z1 = -Infinity;
-	for (let j = 0; j < source.length; j++) {
-		const i = source[j] * 3;
+	for (let i = 0; i < position.length; i += 3) {
 		const x = position[i];
 		const y = position[i + 1];
 		const z = position[i + 2];
@@ -62,23 +61,22 @@ function boxOf(position, source) {
 }
 
 /**
- * Axis k of the points `source` (relative to `origin`) quantised over [center − size/2,
- * center + size/2] into their places `target` of `coords`; returns the largest error.
+ * Axis k of x y z triples (relative to `origin`) quantised over [center − size/2, center + size/2]
+ * into `coords`; returns the largest error.
  */
-function quantizeAxis(position, source, target, k, origin, center, size, coords) {
-	const n = source.length;
+function quantizeAxis(position, k, origin, center, size, coords) {
 	let error = 0;
 	if (!(size > 0)) {
-		for (let j = 0; j < n; j++)
-			error = Math.max(error, Math.abs(position[source[j] * 3 + k] - origin - center));
+		for (let i = k; i < position.length; i += 3)
+			error = Math.max(error, Math.abs(position[i] - origin - center));
 		return error;
 	}
 	const f = 32767 / size;
 	const g = size / 32767;
-	for (let j = 0; j < n; j++) {
-		const p = position[source[j] * 3 + k] - origin;
+	for (let i = k; i < position.length; i += 3) {
+		const p = position[i] - origin;
 		const v = Math.round((p - center) * f);
-		coords[target[j] * 3 + k] = v;
+		coords[i] = v;
 		const e = Math.abs(center + v * g - p);
 		if (e > error) error = e;
 	}
@@ -86,7 +84,7 @@ function quantizeAxis(position, source, target, k, origin, center, size, coords)
 }
 
 /** quantizeAxis for the three axes in one pass (every size > 0), the same arithmetic. */
-function quantize(position, source, target, origin, center, size, coords) {
+function quantize(position, origin, center, size, coords) {
 	const [ox, oy, oz] = origin;
 	const [cx, cy, cz] = center;
 	const fx = 32767 / size[0];
@@ -98,18 +96,16 @@ function quantize(position, source, target, origin, center, size, coords) {
 	let ex = 0;
 	let ey = 0;
 	let ez = 0;
-	for (let j = 0; j < source.length; j++) {
-		const i = source[j] * 3;
-		const o = target[j] * 3;
+	for (let i = 0; i < position.length; i += 3) {
 		const x = position[i] - ox;
 		const y = position[i + 1] - oy;
 		const z = position[i + 2] - oz;
 		const u = Math.round((x - cx) * fx);
 		const v = Math.round((y - cy) * fy);
 		const w = Math.round((z - cz) * fz);
-		coords[o] = u;
-		coords[o + 1] = v;
-		coords[o + 2] = w;
+		coords[i] = u;
+		coords[i + 1] = v;
+		coords[i + 2] = w;
 		const a = Math.abs(cx + u * gx - x);
 		const b = Math.abs(cy + v * gy - y);
 		const c = Math.abs(cz + w * gz - z);
@@ -124,16 +120,21 @@ function quantize(position, source, target, origin, center, size, coords) {
  * Writes the node's files under `dir/n/` and returns its summary.
  * @param {object} job  { outDir, origin, colorRule, codec, specs, attributeFiles }
  * @param {string} name
- * @param {{ position: Float64Array, rows: Uint8Array }} points  positions, and the rows (rows.js)
- *   the other values are read from, straight into the node's places
+ * @param {Uint8Array} rows  the bucket's rows (rows.js)
  * @param {{ source: Uint32Array, target: Uint32Array, levelCounts: number[] }} order
- *   the node's points, read in the order of `source`, each written to its place `target` (levelOrder)
+ *   the node's points: row `source[j]` goes to place `target[j]` (levelOrder)
  */
-export function writeNode(job, name, { position, rows }, { source, target, levelCounts }) {
+export function writeNode(job, name, rows, { source, target, levelCounts }) {
 	const n = source.length;
 	const { codec } = job;
+	// The node's rows in its own order (one random access per point), then its columns: each
+	// of them is then a file as it is, and every loop below reads memory in order.
+	const nodeRows = new Uint8Array(n * codec.stride);
+	scatterRows(rowWords(rows), rowWords(nodeRows), source, target, codec.stride >>> 2);
+	const { arrays } = codec.columns(nodeRows, n);
+	const position = arrays.position;
 	// Each loop in a function of its own: V8 compiles small functions' loops far better.
-	const bounds = boxOf(position, source);
+	const bounds = boxOf(position);
 	// p − origin rounds monotonically, so the box of the relative positions is the box minus origin.
 	const min = [0, 1, 2].map((k) => bounds[k] - job.origin[k]);
 	const max = [0, 1, 2].map((k) => bounds[k + 3] - job.origin[k]);
@@ -141,23 +142,13 @@ export function writeNode(job, name, { position, rows }, { source, target, level
 	const center = [0, 1, 2].map((k) => (min[k] + max[k]) / 2);
 	const size = [0, 1, 2].map((k) => max[k] - min[k]);
 	let error = 0;
-	if (size.every((v) => v > 0))
-		error = quantize(position, source, target, job.origin, center, size, coords);
+	if (size.every((v) => v > 0)) error = quantize(position, job.origin, center, size, coords);
 	else
 		for (let k = 0; k < 3; k++)
-			error = Math.max(
-				error,
-				quantizeAxis(position, source, target, k, job.origin[k], center[k], size[k], coords),
-			);
+			error = Math.max(error, quantizeAxis(position, k, job.origin[k], center[k], size[k], coords));
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };
-	// The node's rows in its own order (one random access per point), then its columns: each
-	// of them is then a file as it is.
-	const words = codec.stride >>> 2;
-	const nodeRows = new Uint8Array(n * codec.stride);
-	scatterRows(rowWords(rows), rowWords(nodeRows), source, target, words);
-	const { arrays } = codec.columns(nodeRows, n);
 	if (arrays.color) {
 		writeFileSync(`${base}.rgb.bin`, mapColors(arrays.color, colorTable(job.colorRule)));
 		files.rgb = `n/${name}.rgb.bin`;

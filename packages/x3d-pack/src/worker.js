@@ -122,7 +122,7 @@ const handlers = {
 				nodeKeys(keys, below, levels);
 				const box = nodeBox(cube, name);
 				const order = levelOrder(position, indices, box, levels, keys);
-				nodes.push(writeNode(job, name, { position, rows }, order));
+				nodes.push(writeNode(job, name, rows, order));
 			},
 			keys,
 		);
@@ -142,7 +142,7 @@ const handlers = {
 		const all = new Uint32Array(count);
 		for (let i = 0; i < count; i++) all[i] = i;
 		const order = levelOrder(position, all, nodeBox(cube, name), levels);
-		return { nodes: [writeNode(job, name, { position, rows }, order)] };
+		return { nodes: [writeNode(job, name, rows, order)] };
 	},
 };
 
