@@ -218,7 +218,7 @@ async function throughput(points) {
 		const endToEndCpu = cpuSeconds(cpu) / points;
 		const us = (s) => `${(s * 1e6).toFixed(2)} µs`;
 		console.log(
-			`   decode only (laz-perf, to columns):   ${m(decode.rate)} points/s, CPU ${us(decode.cpu)} per point`,
+			`   decode only (laz-perf, the records): ${m(decode.rate)} points/s, CPU ${us(decode.cpu)} per point`,
 		);
 		console.log(
 			`   LAZ → X3D, end to end:                ${m(endToEnd)} points/s, CPU ${us(endToEndCpu)} per point  (decode + spill ${report.seconds.decode.toFixed(1)} s, build ${report.seconds.build.toFixed(1)} s, ${report.nodes} nodes)`,

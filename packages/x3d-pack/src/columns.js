@@ -1,6 +1,7 @@
 // Point data as columns of typed arrays (never one object per point): the
-// layout every reader produces, the spill files hold and the octree builder
-// consumes. A schema names the columns: positions (Float64 × 3, the input's
+// layout the PLY, text and memory readers produce, and each node's files hold
+// (between the passes, points travel as rows: ./rows.js). A schema names the
+// columns: positions (Float64 × 3, the input's
 // own coordinates), colours (Uint16 × 3: the raw values, 8 or 16 bit, mapped
 // to sRGB bytes once the whole input has been seen), normals (Float32 × 3)
 // and the extra attributes.

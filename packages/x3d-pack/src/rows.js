@@ -11,7 +11,7 @@
 // then never builds columns at all. Other inputs (PLY, text, points in memory)
 // decode to columns, interleaved into rows of their own.
 import { allocateColumns } from './columns.js';
-import { recordsToColumns } from './inputs/records.js';
+import { COLOR_AT, recordsToColumns } from './inputs/records.js';
 
 /**
  * @typedef {object} RowCodec
@@ -36,8 +36,6 @@ export function rowCodec(source, specs) {
 	return source.kind === 'las' ? lasCodec(source, specs) : columnsCodec(specs);
 }
 
-const LAS_COLOR_AT = { 2: 20, 3: 28, 5: 28, 7: 30, 8: 30, 10: 30 };
-
 function lasCodec(source, specs) {
 	const stride = lasStride(source.recordLength);
 	const words = stride / 4;
@@ -45,7 +43,7 @@ function lasCodec(source, specs) {
 	const [ox, oy, oz] = source.offset;
 	return {
 		stride,
-		colorAt: specs.some((s) => s.key === 'color') ? LAS_COLOR_AT[source.format] : undefined,
+		colorAt: specs.some((s) => s.key === 'color') ? COLOR_AT[source.format] : undefined,
 		positions(rows, count, out = new Float64Array(count * 3)) {
 			const xyz = new Int32Array(rows.buffer, rows.byteOffset, count * words);
 			return lasPositions(xyz, count, words, sx, sy, sz, ox, oy, oz, out);

@@ -39,22 +39,23 @@ const handlers = {
 		let positions;
 		let color;
 		if (source.kind === 'las') {
-			// The records are the rows: no columns are made before the build.
+			// The records are the rows: no columns are made before a node is written.
 			rows = await decodeRecords(source, chunk);
 			positions = codec.positions(rows, chunk.count);
-			color = codec.colorAt === undefined ? { max: 0, lowBits: false } : null;
+			color =
+				codec.colorAt === undefined
+					? { max: 0, lowBits: false }
+					: rowColorStats(rows, chunk.count, codec.stride, codec.colorAt);
 		} else {
 			const columns = await decodeChunk(source, chunk, job.specs);
 			rows = codec.fromColumns(columns);
 			positions = columns.arrays.position;
 			color = colorStats(columns.arrays.color);
 		}
-		const count = positions.length / 3;
-		const stats = { ...positionStats(positions, source.file, chunk) };
-		stats.color = color ?? rowColorStats(rows, count, codec.stride, codec.colorAt);
+		const stats = { ...positionStats(positions, source.file, chunk), color };
 		if (source.compressed && source.bounds) checkLazBounds(stats, source, chunk);
 		bucketize(positions, rowWords(rows), partition, decodeWriter);
-		return { count, ...stats, buckets: decodeWriter.take() };
+		return { count: positions.length / 3, ...stats, buckets: decodeWriter.take() };
 	},
 
 	async decodeOnly({ chunk }) {

@@ -3,6 +3,9 @@
 import { allocateColumns } from '../columns.js';
 import { STANDARD_LENGTH } from './las.js';
 
+/** Byte offset of the r g b fields in the records of each point format that has them. */
+export const COLOR_AT = { 2: 20, 3: 28, 5: 28, 7: 30, 8: 30, 10: 30 };
+
 /**
  * @param {Uint8Array} bytes  `count` records, one every `stride` bytes (byte offset and stride
  *   multiples of 4: the fields are read through typed arrays, one loop per field)
@@ -49,7 +52,7 @@ export function recordsToColumns(bytes, count, source, specs, stride) {
 	}
 	const gpsTime = a['a:gpsTime'];
 	if (gpsTime) wordsOf(u16, viewAs(gpsTime, Uint16Array), count, w2, (legacy ? 20 : 22) >>> 1, 4);
-	const colorAt = { 2: 20, 3: 28, 5: 28, 7: 30, 8: 30, 10: 30 }[format];
+	const colorAt = COLOR_AT[format];
 	if (a.color && colorAt !== undefined) wordsOf(u16, a.color, count, w2, colorAt >>> 1, 3);
 	copy16(a['a:nir'], 36);
 	const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
