@@ -43,7 +43,7 @@ export async function pack(input, options = {}) {
 		layout: 'octree',
 		hierarchyStep: 4,
 		workers: Math.max(1, availableParallelism()),
-		maxBucketPoints: 500_000, // a worker needs ≈ 2 × the columns + 35 bytes per point of its bucket (130 bytes for LAS format 3): the memory bound
+		maxBucketPoints: 500_000, // a worker needs ≈ 2 × the rows + 81 bytes per point of its bucket (≈ 150 bytes for LAS format 3): the memory bound
 		bucketPoints: 250_000,
 		leafPoints: 8192,
 		html: false,
