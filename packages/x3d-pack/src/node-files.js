@@ -3,7 +3,7 @@
 // and one file per extra attribute.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { scatter } from './gather.js';
+import { rowWords, scatterRows } from './rows.js';
 
 /** How 16-bit colour fields map to sRGB bytes, decided once over the whole input (see README). */
 export const COLOR_RULES = {
@@ -38,104 +38,144 @@ export function fileNameOf(name) {
 	return name.replace(/[^A-Za-z0-9_-]/g, '_');
 }
 
-/** local[target[j]·3 + k] = position[source[j]·3 + k] − origin; returns [min, max] of those. */
-function relativeAxis(position, source, target, k, origin, local) {
-	let lo = Infinity;
-	let hi = -Infinity;
-	for (let j = 0; j < source.length; j++) {
-		const p = position[source[j] * 3 + k] - origin;
-		local[target[j] * 3 + k] = p;
-		if (p < lo) lo = p;
-		if (p > hi) hi = p;
+/** [min x, min y, min z, max x, max y, max z] of x y z triples. */
+function boxOf(position) {
+	let x0 = Infinity;
+	let y0 = Infinity;
+	let z0 = Infinity;
+	let x1 = -Infinity;
+	let y1 = -Infinity;
+	let z1 = -Infinity;
+	for (let i = 0; i < position.length; i += 3) {
+		const x = position[i];
+		const y = position[i + 1];
+		const z = position[i + 2];
+		if (x < x0) x0 = x;
+		if (x > x1) x1 = x;
+		if (y < y0) y0 = y;
+		if (y > y1) y1 = y;
+		if (z < z0) z0 = z;
+		if (z > z1) z1 = z;
 	}
-	return [lo, hi];
+	return [x0, y0, z0, x1, y1, z1];
 }
 
-/** Axis k of `local` quantised over [center − size/2, center + size/2] into `coords`; returns the largest error. */
-function quantizeAxis(local, k, center, size, coords) {
-	const n = local.length / 3;
+/**
+ * Axis k of x y z triples (relative to `origin`) quantised over [center − size/2, center + size/2]
+ * into `coords`; returns the largest error.
+ */
+function quantizeAxis(position, k, origin, center, size, coords) {
 	let error = 0;
 	if (!(size > 0)) {
-		for (let j = 0; j < n; j++) error = Math.max(error, Math.abs(local[j * 3 + k] - center));
+		for (let i = k; i < position.length; i += 3)
+			error = Math.max(error, Math.abs(position[i] - origin - center));
 		return error;
 	}
 	const f = 32767 / size;
 	const g = size / 32767;
-	for (let j = 0; j < n; j++) {
-		const p = local[j * 3 + k];
+	for (let i = k; i < position.length; i += 3) {
+		const p = position[i] - origin;
 		const v = Math.round((p - center) * f);
-		coords[j * 3 + k] = v;
+		coords[i] = v;
 		const e = Math.abs(center + v * g - p);
 		if (e > error) error = e;
 	}
 	return error;
 }
 
-/** rgb[target[j]] = table[color[source[j]]], per channel. */
-function mapColors(from, rgb, source, target, table) {
-	for (let j = 0; j < source.length; j++) {
-		const i = source[j] * 3;
-		const o = target[j] * 3;
-		rgb[o] = table[from[i]];
-		rgb[o + 1] = table[from[i + 1]];
-		rgb[o + 2] = table[from[i + 2]];
+/** quantizeAxis for the three axes in one pass (every size > 0), the same arithmetic. */
+function quantize(position, origin, center, size, coords) {
+	const [ox, oy, oz] = origin;
+	const [cx, cy, cz] = center;
+	const fx = 32767 / size[0];
+	const fy = 32767 / size[1];
+	const fz = 32767 / size[2];
+	const gx = size[0] / 32767;
+	const gy = size[1] / 32767;
+	const gz = size[2] / 32767;
+	let ex = 0;
+	let ey = 0;
+	let ez = 0;
+	for (let i = 0; i < position.length; i += 3) {
+		const x = position[i] - ox;
+		const y = position[i + 1] - oy;
+		const z = position[i + 2] - oz;
+		const u = Math.round((x - cx) * fx);
+		const v = Math.round((y - cy) * fy);
+		const w = Math.round((z - cz) * fz);
+		coords[i] = u;
+		coords[i + 1] = v;
+		coords[i + 2] = w;
+		const a = Math.abs(cx + u * gx - x);
+		const b = Math.abs(cy + v * gy - y);
+		const c = Math.abs(cz + w * gz - z);
+		if (a > ex) ex = a;
+		if (b > ey) ey = b;
+		if (c > ez) ez = c;
 	}
+	return Math.max(ex, ey, ez);
 }
 
 /**
  * Writes the node's files under `dir/n/` and returns its summary.
- * @param {object} job  { outDir, origin, colorRule, schema, specs }
+ * @param {object} job  { outDir, origin, colorRule, codec, specs, attributeFiles }
  * @param {string} name
- * @param {import('./columns.js').Columns} columns
+ * @param {Uint8Array} rows  the bucket's rows (rows.js)
  * @param {{ source: Uint32Array, target: Uint32Array, levelCounts: number[] }} order
- *   the node's points, read in the order of `source`, each written to its place `target` (levelOrder)
+ *   the node's points: row `source[j]` goes to place `target[j]` (levelOrder)
  */
-export function writeNode(job, name, columns, { source, target, levelCounts }) {
+export function writeNode(job, name, rows, { source, target, levelCounts }) {
 	const n = source.length;
+	const { codec } = job;
+	// The node's rows in its own order (one random access per point), then its columns: each
+	// of them is then a file as it is, and every loop below reads memory in order.
+	const nodeRows = new Uint8Array(n * codec.stride);
+	scatterRows(rowWords(rows), rowWords(nodeRows), source, target, codec.stride >>> 2);
+	const { arrays } = codec.columns(nodeRows, n);
+	const position = arrays.position;
 	// Each loop in a function of its own: V8 compiles small functions' loops far better.
-	const local = new Float64Array(n * 3);
-	const min = [0, 0, 0];
-	const max = [0, 0, 0];
-	for (let k = 0; k < 3; k++) {
-		const range = relativeAxis(columns.arrays.position, source, target, k, job.origin[k], local);
-		min[k] = range[0];
-		max[k] = range[1];
-	}
+	const bounds = boxOf(position);
+	// p − origin rounds monotonically, so the box of the relative positions is the box minus origin.
+	const min = [0, 1, 2].map((k) => bounds[k] - job.origin[k]);
+	const max = [0, 1, 2].map((k) => bounds[k + 3] - job.origin[k]);
 	const coords = new Int16Array(n * 3);
+	const center = [0, 1, 2].map((k) => (min[k] + max[k]) / 2);
+	const size = [0, 1, 2].map((k) => max[k] - min[k]);
 	let error = 0;
-	for (let k = 0; k < 3; k++)
-		error = Math.max(error, quantizeAxis(local, k, (min[k] + max[k]) / 2, max[k] - min[k], coords));
+	if (size.every((v) => v > 0)) error = quantize(position, job.origin, center, size, coords);
+	else
+		for (let k = 0; k < 3; k++)
+			error = Math.max(error, quantizeAxis(position, k, job.origin[k], center[k], size[k], coords));
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };
-	if (columns.arrays.color) {
-		const table = colorTable(job.colorRule);
-		const from = columns.arrays.color;
-		const rgb = new Uint8Array(n * 3);
-		mapColors(from, rgb, source, target, table);
-		writeFileSync(`${base}.rgb.bin`, rgb);
+	if (arrays.color) {
+		writeFileSync(`${base}.rgb.bin`, mapColors(arrays.color, colorTable(job.colorRule)));
 		files.rgb = `n/${name}.rgb.bin`;
 	}
-	if (columns.arrays.normal) {
-		const from = columns.arrays.normal;
-		const out = new Int8Array(n * 3);
-		for (let j = 0; j < n; j++) {
-			const i = source[j] * 3;
-			const o = target[j] * 3;
-			const length = Math.hypot(from[i], from[i + 1], from[i + 2]) || 1;
-			for (let k = 0; k < 3; k++) out[o + k] = Math.round((from[i + k] / length) * 127);
-		}
-		writeFileSync(`${base}.nrm.bin`, out);
+	if (arrays.normal) {
+		writeFileSync(`${base}.nrm.bin`, unitBytes(arrays.normal));
 		files.nrm = `n/${name}.nrm.bin`;
 	}
-	for (const spec of job.specs) {
-		if (!spec.key.startsWith('a:')) continue;
-		const attribute = spec.key.slice(2);
-		const from = columns.arrays[spec.key];
-		const c = spec.components;
-		const out = new spec.ArrayType(n * c);
-		scatter(from, out, source, target, c);
-		writeFileSync(`${base}.${job.attributeFiles[attribute]}.bin`, out);
-	}
+	for (const spec of job.specs)
+		if (spec.key.startsWith('a:'))
+			writeFileSync(`${base}.${job.attributeFiles[spec.key.slice(2)]}.bin`, arrays[spec.key]);
 	return { name, count: n, levelCounts, min, max, error, files };
+}
+
+/** sRGB bytes of the 16-bit colour values, by the colour rule's table. */
+function mapColors(color, table) {
+	const rgb = new Uint8Array(color.length);
+	for (let i = 0; i < color.length; i++) rgb[i] = table[color[i]];
+	return rgb;
+}
+
+/** Normals as BinaryGeometry's Int8 (n / |n| · 127). */
+function unitBytes(normals) {
+	const out = new Int8Array(normals.length);
+	for (let i = 0; i < normals.length; i += 3) {
+		const length = Math.hypot(normals[i], normals[i + 1], normals[i + 2]) || 1;
+		for (let k = 0; k < 3; k++) out[i + k] = Math.round((normals[i + k] / length) * 127);
+	}
+	return out;
 }
