@@ -1,8 +1,8 @@
 // The octree's sampling, on columns (no per-point objects).
 //
 // A node at depth d has the spacing s_d = cube / (GRID · 2^d) and holds one
-// point in each occupied cell of its s_d grid (the point nearest the cell's
-// centre); the other points go to its children. Because the grids of all
+// point in each occupied cell of its s_d grid (the cell's point of lowest
+// pointRank, see below); the other points go to its children. Because the grids of all
 // depths nest (a cell of depth d is 8 cells of depth d + 1), a region of the
 // root cube (a "bucket": one node's subtree) can be sampled on its own, for
 // its own nodes and for its share of its ancestors' cells: this is what makes
@@ -219,31 +219,39 @@ function scatterByDigit(k, v, k2, v2, scale, offsets) {
 	}
 }
 
-/** Positions of the points `indices`, relative to `min`, in that order. */
-function relativePositions(position, indices, min) {
-	const m = indices.length;
-	const local = new Float64Array(m * 3);
-	const x0 = min[0];
-	const y0 = min[1];
-	const z0 = min[2];
-	for (let j = 0; j < m; j++) {
-		const i = indices[j] * 3;
-		local[j * 3] = position[i] - x0;
-		local[j * 3 + 1] = position[i + 1] - y0;
-		local[j * 3 + 2] = position[i + 2] - z0;
-	}
-	return local;
+const RANK_F64 = new Float64Array(3);
+const RANK_U32 = new Uint32Array(RANK_F64.buffer);
+
+/**
+ * Which point a cell keeps, in every grid of the build (a node's cells, a level order's
+ * sub-levels, a deep bucket's cut): the one of lowest rank, a fixed hash of its coordinates
+ * (the first of equals). A pseudo-random point per cell is a jittered grid: the point nearest
+ * each cell's centre, as Entwine keeps, makes the coarse levels lattices, which alias into
+ * stripes seen at a grazing angle. The lowest rank of a cell is the lowest of the sub-cell it
+ * lies in, so the choices of all depths agree.
+ */
+export function pointRank(x, y, z) {
+	RANK_F64[0] = x;
+	RANK_F64[1] = y;
+	RANK_F64[2] = z;
+	let h = 0x811c9dc5;
+	for (let w = 0; w < 6; w++) h = Math.imul(h ^ RANK_U32[w], 0x01000193);
+	h ^= h >>> 16;
+	h = Math.imul(h, 0x85ebca6b);
+	h ^= h >>> 13;
+	h = Math.imul(h, 0xc2b2ae35);
+	h ^= h >>> 16;
+	return h >>> 0;
 }
 
-/** Squared distance of point j of `local` (coordinates relative to the box) from the centre of its cell, f = cells per axis / box size (in cell units). */
-function localDistance(local, j, f) {
-	const u = local[j * 3] * f;
-	const v = local[j * 3 + 1] * f;
-	const w = local[j * 3 + 2] * f;
-	const a = u - Math.floor(u) - 0.5;
-	const b = v - Math.floor(v) - 0.5;
-	const c = w - Math.floor(w) - 0.5;
-	return a * a + b * b + c * c;
+/** The ranks of the points `indices` of `position`, in their order. */
+function ranksOf(position, indices) {
+	const ranks = new Uint32Array(indices.length);
+	for (let j = 0; j < indices.length; j++) {
+		const i = indices[j] * 3;
+		ranks[j] = pointRank(position[i], position[i + 1], position[i + 2]);
+	}
+	return ranks;
 }
 
 /** The box of a node of the root cube from its name ('r', 'r4', 'r47', …). */
@@ -304,10 +312,9 @@ export function sampleBucket(
 		const bits = GRID_BITS + d - P; // bits per axis of this depth's cells, relative to the bucket
 		const last = d >= maxDepth || bits >= KEY_BITS;
 		const scale = 2 ** -(3 * (KEY_BITS - bits));
-		const f = 2 ** bits / box.size;
 		let m = 0;
 		if (d < P) {
-			m = sampleCells(cells, scale, f, 0, n, 0);
+			m = sampleCells(cells, scale, 0, n, 0);
 			emit(d, bucket.slice(0, d + 1), indicesOf(alive, selected, 0, m), false);
 		} else {
 			const nodeScale = 2 ** -(3 * (KEY_BITS - (d - P)));
@@ -316,7 +323,7 @@ export function sampleBucket(
 				const from = m;
 				const leaf = last || end - start <= leafPoints;
 				if (leaf) for (let j = start; j < end; j++) selected[m++] = j;
-				else m = sampleCells(cells, scale, f, start, end, m);
+				else m = sampleCells(cells, scale, start, end, m);
 				const prefix = Math.floor(aliveKeys[start] * nodeScale);
 				emit(
 					d,
@@ -344,28 +351,19 @@ function rangeEnd(keys, scale, start, n) {
 
 /**
  * One point per occupied cell (key · scale's integer part) of the alive points [start, end): the one
- * nearest the cell's centre (f = cells per axis / box size), into selected[m…]; returns the new m.
+ * of lowest pointRank, into selected[m…]; returns the new m.
  */
-function sampleCells({ alive, keys, position, min, selected }, scale, f, start, end, m) {
-	const x0 = min[0];
-	const y0 = min[1];
-	const z0 = min[2];
+function sampleCells({ alive, keys, position, selected }, scale, start, end, m) {
 	while (start < end) {
 		const cell = Math.floor(keys[start] * scale);
 		let best = start;
-		let bestDistance = Infinity;
+		let bestRank = Infinity;
 		let j = start;
 		for (; j < end && Math.floor(keys[j] * scale) === cell; j++) {
 			const i = alive[j] * 3;
-			const u = (position[i] - x0) * f;
-			const v = (position[i + 1] - y0) * f;
-			const w = (position[i + 2] - z0) * f;
-			const a = u - Math.floor(u) - 0.5;
-			const b = v - Math.floor(v) - 0.5;
-			const c = w - Math.floor(w) - 0.5;
-			const distance = a * a + b * b + c * c;
-			if (distance < bestDistance) {
-				bestDistance = distance;
+			const rank = pointRank(position[i], position[i + 1], position[i + 2]);
+			if (rank < bestRank) {
+				bestRank = rank;
 				best = j;
 			}
 		}
@@ -420,20 +418,15 @@ function digits(prefix, length) {
 /**
  * levelOrder's sub-levels, cell by cell (depth first: a cell's points are then in cache for its
  * sub-cells, and a cell of one point ends there): a cell of sub-level k that holds no point of a
- * coarser sub-level gets its point nearest its centre (the first of equals); it holds at most one
+ * coarser sub-level gets its point of lowest rank (the first of equals); it holds at most one
  * such point (the finer cell of a point already placed is covered), which is all a sub-cell needs to
  * know. Fills `level` (255: no sub-level up to `levels` − 1).
  */
-function assignLevels(keys, local, levels, size, level) {
+function assignLevels(keys, ranks, levels, level) {
 	const stack = new Int32Array(4 * 8 * (levels + 1)); // start, end, sub-level, coarser point (−1: none)
-	// Per sub-level k: key · scales[k] is the cell, f[k] its cells per axis / box size (2 ** x
-	// with a variable x is a call: taken once here).
+	// Per sub-level k: key · scales[k] is the cell (2 ** x with a variable x is a call: taken once here).
 	const scales = new Float64Array(levels);
-	const f = new Float64Array(levels);
-	for (let k = 0; k < levels; k++) {
-		scales[k] = 2 ** -(3 * (levels - (k + 1)));
-		f[k] = 2 ** (k + 1) / size;
-	}
+	for (let k = 0; k < levels; k++) scales[k] = 2 ** -(3 * (levels - (k + 1)));
 	let top = 0;
 	// The node itself is sub-level −1: its cells of sub-level 0 first.
 	for (let from = 0; from < keys.length;) {
@@ -455,7 +448,7 @@ function assignLevels(keys, local, levels, size, level) {
 		}
 		let p = q;
 		if (p < 0) {
-			p = nearestToCentres(local, start, end, f[k]);
+			p = lowestRank(ranks, start, end);
 			level[p] = k;
 		}
 		if (k + 1 >= levels) continue;
@@ -471,17 +464,10 @@ function assignLevels(keys, local, levels, size, level) {
 	}
 }
 
-/** The point of local[start…end) nearest the centre of its cell (f = cells per axis / box size); the first of equals. */
-function nearestToCentres(local, start, end, f) {
+/** The point of ranks[start…end) of lowest rank; the first of equals. */
+function lowestRank(ranks, start, end) {
 	let best = start;
-	let bestDistance = Infinity;
-	for (let j = start; j < end; j++) {
-		const distance = localDistance(local, j, f);
-		if (distance < bestDistance) {
-			bestDistance = distance;
-			best = j;
-		}
-	}
+	for (let j = start + 1; j < end; j++) if (ranks[j] < ranks[best]) best = j;
 	return best;
 }
 
@@ -535,10 +521,10 @@ export function levelOrder(position, indices, box, levels, sortedKeys) {
 		sorted = indices.slice();
 		radixSort(keys, sorted);
 	}
-	// The node's points relative to its box, gathered once: every sub-level then reads them in order.
-	const local = relativePositions(position, sorted, box.min);
+	// The node's ranks, gathered once: every sub-level then reads them in order.
+	const ranks = ranksOf(position, sorted);
 	const level = new Uint8Array(m).fill(255);
-	assignLevels(keys, local, levels, box.size, level);
+	assignLevels(keys, ranks, levels, level);
 	let used = 0; // sub-levels that hold points: the last is the finest needed
 	const counts = new Array(levels).fill(0);
 	for (let j = 0; j < m; j++) {

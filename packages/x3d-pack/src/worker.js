@@ -9,6 +9,7 @@ import {
 	cellKeys,
 	levelOrder,
 	nodeBox,
+	pointRank,
 	radixSort,
 	sampleBucket,
 	sortByCell,
@@ -76,9 +77,9 @@ const handlers = {
 		const depth = bucket.length - 1;
 		try {
 			// Past depth GRID_BITS, the bucket is one cell of its ancestor at depth − GRID_BITS (the
-			// coarser ancestors' points are out already): that cell's point, the one nearest its
-			// centre, goes to the ancestor, before the children cut the cell.
-			const cut = depth >= GRID_BITS ? nearestToCentre(files, nodeBox(cube, bucket)) : null;
+			// coarser ancestors' points are out already): that cell's point, the one of lowest
+			// pointRank, goes to the ancestor, before the children cut the cell.
+			const cut = depth >= GRID_BITS ? lowestRankOf(files) : null;
 			const ancestor = bucket.slice(0, depth - GRID_BITS + 1);
 			forEachBlock(files, stride, (rows, count, block) => {
 				const words = rowWords(rows);
@@ -234,22 +235,16 @@ function checkLazBounds(stats, source, chunk) {
 	}
 }
 
-/** The point of the spill files nearest the centre of `box` (block and index in it; the first of equals). */
-function nearestToCentre(files, box) {
+/** The point of the spill files of lowest pointRank (block and index in it; the first of equals). */
+function lowestRankOf(files) {
 	let best = null;
-	let bestDistance = Infinity;
+	let bestRank = Infinity;
 	forEachBlock(files, job.codec.stride, (rows, count, block) => {
 		const p = job.codec.positions(rows, count);
-		const f = 1 / box.size; // a grid of one cell: the formula of sampleBucket's cells
 		for (let i = 0; i < count; i++) {
-			let distance = 0;
-			for (let k = 0; k < 3; k++) {
-				const u = (p[i * 3 + k] - box.min[k]) * f;
-				const a = u - Math.floor(u) - 0.5;
-				distance += a * a;
-			}
-			if (distance < bestDistance) {
-				bestDistance = distance;
+			const rank = pointRank(p[i * 3], p[i * 3 + 1], p[i * 3 + 2]);
+			if (rank < bestRank) {
+				bestRank = rank;
 				best = { block, index: i };
 			}
 		}
