@@ -244,14 +244,24 @@ export function pointRank(x, y, z) {
 	return h >>> 0;
 }
 
-/** The ranks of the points `indices` of `position`, in their order. */
-function ranksOf(position, indices) {
-	const ranks = new Uint32Array(indices.length);
-	for (let j = 0; j < indices.length; j++) {
-		const i = indices[j] * 3;
-		ranks[j] = pointRank(position[i], position[i + 1], position[i + 2]);
-	}
+/** The pointRank of each of the `count` points of `position`, hashed once per build task. */
+export function pointRanks(position, count) {
+	const ranks = new Uint32Array(count);
+	for (let i = 0; i < count; i++)
+		ranks[i] = pointRank(position[i * 3], position[i * 3 + 1], position[i * 3 + 2]);
 	return ranks;
+}
+
+/** The ranks of the points `indices`, in their order: taken from `ranks` (all points'), or hashed. */
+function ranksAt(position, indices, ranks) {
+	const out = new Uint32Array(indices.length);
+	if (ranks) for (let j = 0; j < indices.length; j++) out[j] = ranks[indices[j]];
+	else
+		for (let j = 0; j < indices.length; j++) {
+			const i = indices[j] * 3;
+			out[j] = pointRank(position[i], position[i + 1], position[i + 2]);
+		}
+	return out;
 }
 
 /** The box of a node of the root cube from its name ('r', 'r4', 'r47', …). */
@@ -285,6 +295,7 @@ export function nodeBox(cube, name) {
  *   keys: the points' Morton keys in the bucket (sorted), for nodes of the bucket's subtree
  * @param {Float64Array} [sortedKeys]  the points' keys (bucketKeys), when the points are sorted by them
  *   already (see sortBucket: then every pass reads memory in order)
+ * @param {Uint32Array} [ranks]  the points' pointRanks (computed here when not given)
  */
 export function sampleBucket(
 	position,
@@ -294,6 +305,7 @@ export function sampleBucket(
 	{ maxDepth, leafPoints },
 	emit,
 	sortedKeys,
+	ranks = pointRanks(position, count),
 ) {
 	const P = bucket.length - 1;
 	const box = nodeBox(cube, bucket);
@@ -305,7 +317,7 @@ export function sampleBucket(
 	let n = count;
 	const taken = scratch('taken', Uint8Array, count).fill(0);
 	const selected = scratch('selected', Uint32Array, count);
-	const cells = { alive, keys: aliveKeys, position, min: box.min, size: box.size, selected };
+	const cells = { alive, keys: aliveKeys, ranks, selected };
 	// A bucket deeper than GRID_BITS lies inside one cell of the ancestors above depth P − GRID_BITS:
 	// their points were taken out when the bucket was split off (worker.js, split).
 	for (let d = Math.max(0, P - GRID_BITS); n > 0; d++) {
@@ -353,15 +365,14 @@ function rangeEnd(keys, scale, start, n) {
  * One point per occupied cell (key · scale's integer part) of the alive points [start, end): the one
  * of lowest pointRank, into selected[m…]; returns the new m.
  */
-function sampleCells({ alive, keys, position, selected }, scale, start, end, m) {
+function sampleCells({ alive, keys, ranks, selected }, scale, start, end, m) {
 	while (start < end) {
 		const cell = Math.floor(keys[start] * scale);
 		let best = start;
 		let bestRank = Infinity;
 		let j = start;
 		for (; j < end && Math.floor(keys[j] * scale) === cell; j++) {
-			const i = alive[j] * 3;
-			const rank = pointRank(position[i], position[i + 1], position[i + 2]);
+			const rank = ranks[alive[j]];
 			if (rank < bestRank) {
 				bestRank = rank;
 				best = j;
@@ -505,10 +516,12 @@ function shuffleRange(slot, from, to, seed) {
  * @param {number} levels  ≤ KEY_BITS
  * @param {Float64Array} [sortedKeys]  the points' keys of `levels` bits per axis over the box, when
  *   `indices` are sorted by them already (cells are then compared on these)
+ * @param {Uint32Array} [ranks]  the pointRanks of all points of `position` (computed for the node's
+ *   points when not given)
  * @returns {{ source: Uint32Array, target: Uint32Array, levelCounts: number[] }}
  *   point `source[j]` goes to place `target[j]` of the level order; cumulative counts per sub-level
  */
-export function levelOrder(position, indices, box, levels, sortedKeys) {
+export function levelOrder(position, indices, box, levels, sortedKeys, ranks) {
 	const m = indices.length;
 	let keys;
 	let sorted;
@@ -522,9 +535,9 @@ export function levelOrder(position, indices, box, levels, sortedKeys) {
 		radixSort(keys, sorted);
 	}
 	// The node's ranks, gathered once: every sub-level then reads them in order.
-	const ranks = ranksOf(position, sorted);
+	const nodeRanks = ranksAt(position, sorted, ranks);
 	const level = new Uint8Array(m).fill(255);
-	assignLevels(keys, ranks, levels, level);
+	assignLevels(keys, nodeRanks, levels, level);
 	let used = 0; // sub-levels that hold points: the last is the finest needed
 	const counts = new Array(levels).fill(0);
 	for (let j = 0; j < m; j++) {

@@ -10,6 +10,7 @@ import {
 	levelOrder,
 	nodeBox,
 	pointRank,
+	pointRanks,
 	radixSort,
 	sampleBucket,
 	sortByCell,
@@ -106,6 +107,7 @@ const handlers = {
 		const ancestors = {};
 		const writer = new SpillWriter(job.ancestorDir, tag, job.codec.stride, job.spillBudget);
 		const limits = { maxDepth, leafPoints };
+		const ranks = pointRanks(position, count); // for the bucket's cells and its nodes' level orders
 		sampleBucket(
 			position,
 			count,
@@ -123,10 +125,11 @@ const handlers = {
 				const levels = leaf ? below : GRID_BITS;
 				nodeKeys(keys, below, levels);
 				const box = nodeBox(cube, name);
-				const order = levelOrder(position, indices, box, levels, keys);
+				const order = levelOrder(position, indices, box, levels, keys, ranks);
 				nodes.push(writeNode(job, name, rows, order));
 			},
 			keys,
+			ranks,
 		);
 		writer.end();
 		for (const [name, { count: n, file }] of Object.entries(writer.take()))
