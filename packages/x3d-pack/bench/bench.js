@@ -19,7 +19,6 @@ import { pack } from '../src/index.js';
 import { openInput } from '../src/inputs/open.js';
 import { decodeChunk } from '../src/inputs/decode.js';
 import { allocateColumns, columnSpecs } from '../src/columns.js';
-import { gather } from '../src/gather.js';
 import { WorkerPool } from '../src/pool.js';
 
 const here = fileURLToPath(new URL('.', import.meta.url));
@@ -42,9 +41,8 @@ async function autzenInMemory() {
 	const all = allocateColumns(specs, info.pointCount);
 	for (const chunk of info.chunks) {
 		const columns = await decodeChunk(info.source, chunk, specs);
-		const order = Uint32Array.from({ length: columns.count }, (_, i) => i);
 		for (const s of specs)
-			gather(columns.arrays[s.key], all.arrays[s.key], order, s.components, chunk.first);
+			all.arrays[s.key].set(columns.arrays[s.key], chunk.first * s.components);
 	}
 	const colors = Uint8Array.from(all.arrays.color);
 	const index = Uint32Array.from({ length: info.pointCount }, (_, i) => i);
