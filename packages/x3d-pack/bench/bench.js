@@ -41,8 +41,7 @@ async function autzenInMemory() {
 	const all = allocateColumns(specs, info.pointCount);
 	for (const chunk of info.chunks) {
 		const columns = await decodeChunk(info.source, chunk, specs);
-		for (const s of specs)
-			all.arrays[s.key].set(columns.arrays[s.key], chunk.first * s.components);
+		for (const s of specs) all.arrays[s.key].set(columns.arrays[s.key], chunk.first * s.components);
 	}
 	const colors = Uint8Array.from(all.arrays.color);
 	const index = Uint32Array.from({ length: info.pointCount }, (_, i) => i);
