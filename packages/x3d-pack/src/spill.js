@@ -83,27 +83,37 @@ export class SpillWriter {
 	}
 }
 
-/** Calls `onBlock(rows, count, block)` for each block of each file (numbered from 0), one block in memory at a time. */
-export function forEachBlock(files, stride, onBlock) {
-	let block = 0;
+/**
+ * Walks the blocks of `files` in order: `read(fd, count, at, file)` reads (or skips) the `count`
+ * rows that start at byte `at` of the open file.
+ */
+function eachBlock(files, read) {
+	const head = Buffer.alloc(8);
 	for (const file of files) {
 		const fd = openSync(file, 'r');
 		try {
 			const size = fstatSync(fd).size;
-			const head = Buffer.alloc(8);
 			for (let at = 0; at < size;) {
 				readSync(fd, head, 0, 8, at);
 				const count = head.readUInt32LE(0);
 				at += 8;
-				const rows = new Uint8Array(count * stride);
-				readSync(fd, rows, 0, rows.byteLength, at);
-				at += rows.byteLength;
-				onBlock(rows, count, block++);
+				at += read(fd, count, at, file);
 			}
 		} finally {
 			closeSync(fd);
 		}
 	}
+}
+
+/** Calls `onBlock(rows, count, block)` for each block of each file (numbered from 0), one block in memory at a time. */
+export function forEachBlock(files, stride, onBlock) {
+	let block = 0;
+	eachBlock(files, (fd, count, at) => {
+		const rows = new Uint8Array(count * stride);
+		readSync(fd, rows, 0, rows.byteLength, at);
+		onBlock(rows, count, block++);
+		return rows.byteLength;
+	});
 }
 
 /**
@@ -113,26 +123,14 @@ export function forEachBlock(files, stride, onBlock) {
 export function readSpill(files, stride, total) {
 	const rows = scratch('spill rows', Uint8Array, total * stride);
 	let start = 0;
-	for (const file of files) {
-		const fd = openSync(file, 'r');
-		try {
-			const size = fstatSync(fd).size;
-			const head = Buffer.alloc(8);
-			for (let at = 0; at < size;) {
-				readSync(fd, head, 0, 8, at);
-				const count = head.readUInt32LE(0);
-				at += 8;
-				if (start + count > total)
-					throw new Error(`x3d-pack: spill ${file} holds more than ${total} points`);
-				const bytes = count * stride;
-				readSync(fd, rows, start * stride, bytes, at);
-				at += bytes;
-				start += count;
-			}
-		} finally {
-			closeSync(fd);
-		}
-	}
+	eachBlock(files, (fd, count, at, file) => {
+		if (start + count > total)
+			throw new Error(`x3d-pack: spill ${file} holds more than ${total} points`);
+		const bytes = count * stride;
+		readSync(fd, rows, start * stride, bytes, at);
+		start += count;
+		return bytes;
+	});
 	if (start !== total)
 		throw new Error(`x3d-pack: spill files hold ${start} points, ${total} expected`);
 	return rows;
