@@ -82,17 +82,19 @@ export async function pack(input, options = {}) {
 			throw Object.assign(new Error('x3d-pack: stopped'), { name: 'AbortError' });
 	};
 	try {
-		const origin0 = [0, 0, 0];
-		await pool.broadcast('init', {
-			source: info.source,
-			schema,
-			attributeFiles,
-			spillDir,
-			ancestorDir,
-			outDir: staging,
-			origin: origin0,
-			spillBudget: o.spillBudget ?? 16 << 20,
-		});
+		// The workers' job: the same for both passes but for what the decode pass cannot know yet.
+		const initWorkers = (known) =>
+			pool.broadcast('init', {
+				source: info.source,
+				schema,
+				attributeFiles,
+				spillDir,
+				ancestorDir,
+				outDir: staging,
+				spillBudget: o.spillBudget ?? 16 << 20,
+				...known,
+			});
+		await initWorkers({ origin: [0, 0, 0] });
 
 		// 1. decode, into buckets of the header's cube when it has one.
 		let total = info.pointCount;
@@ -146,17 +148,7 @@ export async function pack(input, options = {}) {
 		const colorRule = colorRuleOf(color);
 		const resolution = info.resolution ?? cube.size * 2 ** -40;
 		const maxDepth = Math.max(0, Math.min(30, Math.ceil(Math.log2(cube.size / GRID / resolution))));
-		await pool.broadcast('init', {
-			source: info.source,
-			schema,
-			attributeFiles,
-			spillDir,
-			ancestorDir,
-			outDir: staging,
-			origin,
-			colorRule,
-			spillBudget: o.spillBudget ?? 16 << 20,
-		});
+		await initWorkers({ origin, colorRule });
 
 		// 2. build
 		const nodes = [];
