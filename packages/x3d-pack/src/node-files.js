@@ -4,6 +4,7 @@
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { rowWords, scatterRows } from './rows.js';
+import { scratch } from './scratch.js';
 
 /** How 16-bit colour fields map to sRGB bytes, decided once over the whole input (see README). */
 export const COLOR_RULES = {
@@ -129,23 +130,27 @@ export function writeNode(job, name, rows, { source, target, levelCounts }) {
 	const { codec } = job;
 	// The node's rows in its own order (one random access per point), then its columns: each
 	// of them is then a file as it is, and every loop below reads memory in order.
-	const nodeRows = new Uint8Array(n * codec.stride);
+	// Node-sized arrays are reused from node to node: fresh ones would be zeroed and
+	// page-faulted in by the kernel (about a third of writing a node, measured).
+	const nodeRows = scratch('node rows', Uint8Array, n * codec.stride);
 	scatterRows(rowWords(rows), rowWords(nodeRows), source, target, codec.stride >>> 2);
-	const { arrays } = codec.columns(nodeRows, n);
+	const { arrays } = codec.columns(nodeRows, n, 'node');
 	const position = arrays.position;
 	// Each loop in a function of its own: V8 compiles small functions' loops far better.
 	const bounds = boxOf(position);
 	// p − origin rounds monotonically, so the box of the relative positions is the box minus origin.
 	const min = [0, 1, 2].map((k) => bounds[k] - job.origin[k]);
 	const max = [0, 1, 2].map((k) => bounds[k + 3] - job.origin[k]);
-	const coords = new Int16Array(n * 3);
+	const coords = scratch('node coords', Int16Array, n * 3);
 	const center = [0, 1, 2].map((k) => (min[k] + max[k]) / 2);
 	const size = [0, 1, 2].map((k) => max[k] - min[k]);
 	let error = 0;
 	if (size.every((v) => v > 0)) error = quantize(position, job.origin, center, size, coords);
-	else
+	else {
+		coords.fill(0); // an axis of size 0 is all zeros
 		for (let k = 0; k < 3; k++)
 			error = Math.max(error, quantizeAxis(position, k, job.origin[k], center[k], size[k], coords));
+	}
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };
@@ -165,14 +170,14 @@ export function writeNode(job, name, rows, { source, target, levelCounts }) {
 
 /** sRGB bytes of the 16-bit colour values, by the colour rule's table. */
 function mapColors(color, table) {
-	const rgb = new Uint8Array(color.length);
+	const rgb = scratch('node rgb', Uint8Array, color.length);
 	for (let i = 0; i < color.length; i++) rgb[i] = table[color[i]];
 	return rgb;
 }
 
 /** Normals as BinaryGeometry's Int8 (n / |n| · 127). */
 function unitBytes(normals) {
-	const out = new Int8Array(normals.length);
+	const out = scratch('node normals', Int8Array, normals.length);
 	for (let i = 0; i < normals.length; i += 3) {
 		const length = Math.hypot(normals[i], normals[i + 1], normals[i + 2]) || 1;
 		for (let k = 0; k < 3; k++) out[i + k] = Math.round((normals[i + k] / length) * 127);

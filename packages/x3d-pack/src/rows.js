@@ -21,7 +21,8 @@ import { COLOR_AT, recordsToColumns } from './inputs/records.js';
  * @property {(columns: import('./columns.js').Columns) => Uint8Array} [fromColumns]  rows of
  *   columns (for inputs that decode to columns)
  * @property {number} [colorAt]  byte offset of the Uint16 r g b in a row, when there are colours
- * @property {(rows: Uint8Array, count: number) => import('./columns.js').Columns} columns
+ * @property {(rows: Uint8Array, count: number, reuse?: string) => import('./columns.js').Columns} columns
+ *   every column of the rows (reuse: see allocateColumns)
  */
 
 /** LAS record stride: the record length padded to 4 bytes. */
@@ -48,7 +49,7 @@ function lasCodec(source, specs) {
 			const xyz = new Int32Array(rows.buffer, rows.byteOffset, count * words);
 			return lasPositions(xyz, count, words, sx, sy, sz, ox, oy, oz, out);
 		},
-		columns: (rows, count) => recordsToColumns(rows, count, source, specs, stride),
+		columns: (rows, count, reuse) => recordsToColumns(rows, count, source, specs, stride, reuse),
 	};
 }
 
@@ -82,8 +83,8 @@ function columnsCodec(specs) {
 			deinterleave(view, p, count, stride / 8, 0, 3);
 			return p;
 		},
-		columns(rows, count) {
-			const columns = allocateColumns(specs, count);
+		columns(rows, count, reuse) {
+			const columns = allocateColumns(specs, count, reuse);
 			for (const f of fields) {
 				const view = new f.ArrayType(rows.buffer, rows.byteOffset, (count * stride) / f.bpe);
 				deinterleave(

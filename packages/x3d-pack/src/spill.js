@@ -117,11 +117,15 @@ export function forEachBlock(files, stride, onBlock) {
 }
 
 /**
- * Reads every block of `files` (`total` rows of `stride` bytes) into one buffer of rows (worker
- * memory reused by the next call: scratch.js).
+ * Reads every block of `files` (`total` rows of `stride` bytes) into one buffer of rows: `rows`
+ * when given, else worker memory reused by the next call (scratch.js).
  */
-export function readSpill(files, stride, total) {
-	const rows = scratch('spill rows', Uint8Array, total * stride);
+export function readSpill(
+	files,
+	stride,
+	total,
+	rows = scratch('spill rows', Uint8Array, total * stride),
+) {
 	let start = 0;
 	eachBlock(files, (fd, count, at, file) => {
 		if (start + count > total)

@@ -4,23 +4,11 @@
 import { parentPort, workerData } from 'node:worker_threads';
 import { columnSpecs } from './columns.js';
 import { decodeChunk, decodeRecords } from './inputs/decode.js';
-import {
-	bucketKeys,
-	cellKeys,
-	levelOrder,
-	nodeBox,
-	pointRank,
-	pointRanks,
-	radixSort,
-	sampleBucket,
-	sortByCell,
-	GRID_BITS,
-	KEY_BITS,
-} from './octree.js';
+import { cellKeys, digits, nodeBox, sortByCell, GRID_BITS } from './octree.js';
 import { forEachBlock, readSpill, SpillWriter } from './spill.js';
 import { writeNode } from './node-files.js';
-import { scratch } from './scratch.js';
-import { gatherRows, rowCodec, rowColorStats, rowWords } from './rows.js';
+import { buildBucket, levelOrderOf, pointRanks } from './kernels.js';
+import { rowCodec, rowColorStats, rowWords } from './rows.js';
 
 const { index } = workerData;
 let job = null;
@@ -97,39 +85,31 @@ const handlers = {
 	},
 
 	build({ bucket, files, count, cube, maxDepth, leafPoints, tag }) {
-		const { position, keys, rows } = sortedBucket(
-			readSpill(files, job.codec.stride, count),
-			count,
-			cube,
-			bucket,
-		);
+		const { codec } = job;
 		const nodes = [];
 		const ancestors = {};
-		const writer = new SpillWriter(job.ancestorDir, tag, job.codec.stride, job.spillBudget);
-		const limits = { maxDepth, leafPoints };
-		const ranks = pointRanks(position, count); // for the bucket's cells and its nodes' level orders
-		sampleBucket(
-			position,
-			count,
-			cube,
-			bucket,
-			limits,
-			(depth, name, indices, leaf, keys) => {
-				if (depth < bucket.length - 1) {
-					writer.append(name, rowWords(rows), indices);
-					return;
-				}
-				// A leaf holds every point left: its sub-levels go on below the node's spacing,
-				// as far as the bucket's keys resolve.
-				const below = KEY_BITS - (depth - (bucket.length - 1));
-				const levels = leaf ? below : GRID_BITS;
-				nodeKeys(keys, below, levels);
-				const box = nodeBox(cube, name);
-				const order = levelOrder(position, indices, box, levels, keys, ranks);
-				nodes.push(writeNode(job, name, rows, order));
+		const writer = new SpillWriter(job.ancestorDir, tag, codec.stride, job.spillBudget);
+		const bucketDepth = bucket.length - 1;
+		buildBucket(
+			{
+				count,
+				stride: codec.stride,
+				box: nodeBox(cube, bucket),
+				depth: bucketDepth,
+				maxDepth,
+				leafPoints,
 			},
-			keys,
-			ranks,
+			(rows, positions) => {
+				readSpill(files, codec.stride, count, rows);
+				codec.positions(rows, count, positions);
+			},
+			({ depth, prefix, indices, target, levelCounts, rows }) => {
+				if (depth < bucketDepth) writer.append(bucket.slice(0, depth + 1), rowWords(rows), indices);
+				else {
+					const name = bucket + digits(prefix, depth - bucketDepth);
+					nodes.push(writeNode(job, name, rows, { source: indices, target, levelCounts }));
+				}
+			},
 		);
 		writer.end();
 		for (const [name, { count: n, file }] of Object.entries(writer.take()))
@@ -139,51 +119,15 @@ const handlers = {
 
 	finish({ name, files, count, cube, levels }) {
 		const rows = readSpill(files, job.codec.stride, count);
-		const position = job.codec.positions(
-			rows,
+		const order = levelOrderOf(
 			count,
-			scratch('positions', Float64Array, count * 3),
+			(positions) => job.codec.positions(rows, count, positions),
+			nodeBox(cube, name),
+			levels,
 		);
-		const all = new Uint32Array(count);
-		for (let i = 0; i < count; i++) all[i] = i;
-		const order = levelOrder(position, all, nodeBox(cube, name), levels);
 		return { nodes: [writeNode(job, name, rows, order)] };
 	},
 };
-
-/**
- * The bucket's rows permuted into Morton order (one row moved per point: a permutation's cost is
- * its random accesses, one per row rather than one per column), with their positions (which
- * every pass of the build reads in order) and sorted keys. The other values stay in the rows until
- * a node is written (node-files.js: one row read per point, not one column each).
- */
-function sortedBucket(rows, count, cube, bucket) {
-	const { codec } = job;
-	const positions = codec.positions(rows, count, scratch('positions', Float64Array, count * 3));
-	const keys = bucketKeys(positions, count, cube, bucket);
-	const order = scratch('order', Uint32Array, count);
-	for (let i = 0; i < count; i++) order[i] = i;
-	radixSort(keys, order);
-	const sorted = scratch('sorted rows', Uint8Array, rows.byteLength);
-	gatherRows(rowWords(rows), rowWords(sorted), order, codec.stride >>> 2);
-	const position = codec.positions(
-		sorted,
-		count,
-		scratch('sorted positions', Float64Array, count * 3),
-	);
-	return { position, keys, rows: sorted };
-}
-
-/** Bucket keys (`below` bits per axis left under the node) → the node's own keys of `levels` bits, in place. */
-function nodeKeys(keys, below, levels) {
-	const drop = 2 ** -(3 * (below - levels));
-	const wrap = 8 ** levels;
-	const unwrap = 1 / wrap;
-	for (let i = 0; i < keys.length; i++) {
-		const k = Math.floor(keys[i] * drop);
-		keys[i] = k - Math.floor(k * unwrap) * wrap; // k mod 8^levels, without fmod
-	}
-}
 
 /** Bounds, and a check that every position is a finite number. */
 function positionStats(p, file, chunk) {
@@ -243,9 +187,9 @@ function lowestRankOf(files) {
 	let best = null;
 	let bestRank = Infinity;
 	forEachBlock(files, job.codec.stride, (rows, count, block) => {
-		const p = job.codec.positions(rows, count);
+		const ranks = pointRanks(job.codec.positions(rows, count));
 		for (let i = 0; i < count; i++) {
-			const rank = pointRank(p[i * 3], p[i * 3 + 1], p[i * 3 + 2]);
+			const rank = ranks[i];
 			if (rank < bestRank) {
 				bestRank = rank;
 				best = { block, index: i };

@@ -41,7 +41,7 @@ const APPEARANCE = `<Appearance DEF='points'><Material emissiveColor='1 1 1'/><P
 function nodeMetadata(node, tree, indent) {
 	const depth = node.name.length - 1;
 	const nodeSize = tree.cube.size / 2 ** depth;
-	// Sub-level k: one point per cell of nodeSize / 2^(k+1) (octree.js, levelOrder); a sub-level
+	// Sub-level k: one point per cell of nodeSize / 2^(k+1) (wasm/kernels.c, level_order); a sub-level
 	// that adds no point is left out, so that the counts strictly increase.
 	const levelSpacing = [];
 	const levelCounts = [];

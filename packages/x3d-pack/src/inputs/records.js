@@ -13,12 +13,13 @@ export const COLOR_AT = { 2: 20, 3: 28, 5: 28, 7: 30, 8: 30, 10: 30 };
  * @param {object} source  from openLAS: format, recordLength, scale, offset, extraBytes
  * @param {import('../columns.js').ColumnSpec[]} specs
  * @param {number} stride  bytes from one record to the next (rows.js: lasStride)
+ * @param {string} [reuse]  see allocateColumns: every column is written here
  */
-export function recordsToColumns(bytes, count, source, specs, stride) {
+export function recordsToColumns(bytes, count, source, specs, stride, reuse) {
 	if (stride % 4 || bytes.byteOffset % 4)
 		throw new Error('x3d-pack: internal error: LAS records must be 4-byte aligned');
 	const { format, scale, offset } = source;
-	const columns = allocateColumns(specs, count);
+	const columns = allocateColumns(specs, count, reuse);
 	const a = columns.arrays;
 	const n = count * stride;
 	const u8 = new Uint8Array(bytes.buffer, bytes.byteOffset, n);

@@ -1,0 +1,165 @@
+// The octree build in WebAssembly (../wasm/kernels.c: the sort, the sampling
+// and the level orders, and what they mean): the tasks of worker.js call it
+// through these functions. Every array of a task lies in one region of the
+// module's memory, laid out before the task, so views made after the layout
+// stay valid until the next task.
+import { readFileSync } from 'node:fs';
+import { KEY_BITS } from './octree.js';
+
+const wasm = new WebAssembly.Module(readFileSync(new URL('./kernels.wasm', import.meta.url)));
+let onEmit = null;
+const kernels = new WebAssembly.Instance(wasm, {
+	env: { emit: (...args) => onEmit(...args) },
+}).exports;
+
+/**
+ * One region of the module's memory for a task: `regions` are [name, bytes] in order, each
+ * 8-aligned; `shared` names regions that start where another does ([name, at, offset]).
+ * @param {string} task  what the region is for (for the error)
+ */
+function arena(task, regions, shared = []) {
+	const at = {};
+	let bytes = 0;
+	for (const [name, size] of regions) {
+		at[name] = bytes;
+		bytes += Math.ceil(size / 8) * 8;
+	}
+	for (const [name, over, offset] of shared) at[name] = at[over] + offset;
+	const base = bytes < 2 ** 32 ? kernels.arena(bytes) : 0;
+	if (!base)
+		throw new Error(
+			`x3d-pack: ${task} needs ${(bytes / 2 ** 20).toFixed(0)} MiB of build memory, more than WebAssembly's 4 GiB`,
+		);
+	const { buffer } = kernels.memory;
+	return {
+		ptr: (name) => base + at[name],
+		view: (Type, name, length) => new Type(buffer, base + at[name], length),
+	};
+}
+
+/**
+ * The build of one bucket (worker.js, build): `fill(rows, positions)` writes the bucket's rows
+ * and their x y z; then the rows are sorted into Morton order over `box`, sampled into the nodes
+ * of every depth, and each node of the bucket's subtree given its level order (kernels.c,
+ * sample_bucket). `emit` is called once per node and depth, with views valid until it returns.
+ * @param {{ count: number, stride: number, box: { min: number[], size: number }, depth: number,
+ *   maxDepth: number, leafPoints: number }} bucket  depth: the bucket's
+ * @param {(rows: Uint8Array, positions: Float64Array) => void} fill
+ * @param {(e: { depth: number, prefix: number, indices: Uint32Array, target: Uint32Array | null,
+ *   levelCounts: number[] | null, rows: Uint8Array }) => void} emit
+ *   indices: the points (rows of `rows`, which are in Morton order); prefix: the node's Morton
+ *   digits under the bucket (depth − bucket depth of them); target and levelCounts: its level
+ *   order (point indices[j] goes to place target[j]), for nodes at or below the bucket's depth
+ */
+export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints }, fill, emit) {
+	const rowBytes = n * stride;
+	// Regions used one after the other share memory: the unsorted positions, once gathered, hold
+	// the sampling's four index arrays; the sort's second buffers and the order hold a node's
+	// keys, ranks and slots.
+	const { ptr, view } = arena(
+		`a bucket of ${n} points`,
+		[
+			['rows', rowBytes],
+			['sortedRows', rowBytes],
+			['positions', 24 * n],
+			['sortedPositions', 24 * n],
+			['keys', 8 * n],
+			['keys2', 8 * n],
+			['order', 4 * n],
+			['order2', 4 * n],
+			['ranks', 4 * n],
+			['taken', n],
+			['level', n],
+			['levelCounts', 32 * 4],
+		],
+		[
+			['alive', 'positions', 0],
+			['selected', 'positions', 4 * n],
+			['out', 'positions', 8 * n],
+			['target', 'positions', 12 * n],
+		],
+	);
+	const sortedRows = view(Uint8Array, 'sortedRows', rowBytes);
+	fill(view(Uint8Array, 'rows', rowBytes), view(Float64Array, 'positions', n * 3));
+	const { min, size } = box;
+	kernels.morton_keys(ptr('positions'), n, min[0], min[1], min[2], size, KEY_BITS, ptr('keys'));
+	const order = view(Uint32Array, 'order', n);
+	for (let i = 0; i < n; i++) order[i] = i;
+	kernels.radix_sort(ptr('keys'), ptr('order'), ptr('keys2'), ptr('order2'), n);
+	kernels.gather(ptr('rows'), ptr('sortedRows'), ptr('order'), n, stride >>> 2);
+	kernels.gather(ptr('positions'), ptr('sortedPositions'), ptr('order'), n, 6);
+	kernels.point_ranks(ptr('sortedPositions'), n, ptr('ranks'));
+	const out = view(Uint32Array, 'out', n);
+	const target = view(Uint32Array, 'target', n);
+	const levelCounts = view(Uint32Array, 'levelCounts', 32);
+	onEmit = (d, leaf, prefix, from, to, used) =>
+		emit({
+			depth: d,
+			prefix,
+			indices: out.subarray(from, to),
+			target: d >= depth ? target.subarray(from, to) : null,
+			levelCounts: d >= depth ? Array.from(levelCounts.subarray(0, used)) : null,
+			rows: sortedRows,
+		});
+	try {
+		kernels.sample_bucket(
+			...[ptr('keys'), ptr('ranks'), n, depth, maxDepth, leafPoints],
+			...['alive', 'selected', 'taken', 'out', 'target'].map(ptr),
+			...['keys2', 'order2', 'level', 'order', 'levelCounts'].map(ptr),
+		);
+	} finally {
+		onEmit = null;
+	}
+}
+
+/**
+ * The level order of `count` points in any order (kernels.c, level_order_of): the single
+ * layout's node, and the ancestors of the buckets. `fill(positions)` writes their x y z.
+ * @param {number} count
+ * @param {(positions: Float64Array) => void} fill
+ * @param {{ min: number[], size: number }} box  the node's
+ * @param {number} levels  sub-levels, ≤ KEY_BITS
+ * @returns {{ source: Uint32Array, target: Uint32Array, levelCounts: number[] }}
+ *   point source[j] goes to place target[j]; views valid until the next task
+ */
+export function levelOrderOf(count, fill, { min, size }, levels) {
+	const n = count;
+	const { ptr, view } = arena(`a node of ${n} points`, [
+		['positions', 24 * n],
+		['keys', 8 * n],
+		['keys2', 8 * n],
+		['order', 4 * n],
+		['order2', 4 * n],
+		['ranks', 4 * n],
+		['level', n],
+		['target', 4 * n],
+		['levelCounts', 32 * 4],
+	]);
+	fill(view(Float64Array, 'positions', n * 3));
+	const used = kernels.level_order_of(
+		...[ptr('positions'), n, min[0], min[1], min[2], size, levels],
+		...['keys', 'keys2', 'order', 'order2', 'ranks', 'level', 'target', 'levelCounts'].map(ptr),
+	);
+	return {
+		source: view(Uint32Array, 'order', n),
+		target: view(Uint32Array, 'target', n),
+		levelCounts: Array.from(view(Uint32Array, 'levelCounts', used)),
+	};
+}
+
+/**
+ * The rank of each point of `positions` (x y z triples; kernels.c, point_rank): a cell keeps its
+ * point of lowest rank.
+ * @param {Float64Array} positions
+ * @returns {Uint32Array}
+ */
+export function pointRanks(positions) {
+	const n = positions.length / 3;
+	const { ptr, view } = arena(`${n} points`, [
+		['positions', 24 * n],
+		['ranks', 4 * n],
+	]);
+	view(Float64Array, 'positions', n * 3).set(positions);
+	kernels.point_ranks(ptr('positions'), n, ptr('ranks'));
+	return view(Uint32Array, 'ranks', n).slice();
+}

@@ -1,0 +1,20 @@
+#!/bin/sh
+# Builds src/kernels.wasm from kernels.c (clang and lld with the wasm32 target: Debian's
+# clang and lld packages). `build.sh --check` builds into a temporary file and fails if it
+# differs from the committed one.
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+out="$here/../src/kernels.wasm"
+[ "${1:-}" = "--check" ] && out=$(mktemp)
+clang --target=wasm32 -O3 -std=c11 -Wall -Wextra -Werror -mbulk-memory -nostdlib \
+	-ffile-prefix-map="$here"=. \
+	-Wl,--no-entry -Wl,--strip-all -Wl,--initial-memory=1048576 -Wl,--max-memory=4294967296 \
+	-o "$out" "$here/kernels.c"
+if [ "${1:-}" = "--check" ]; then
+	if cmp -s "$out" "$here/../src/kernels.wasm"; then
+		echo "x3d-pack: src/kernels.wasm is kernels.c's"; rm -f "$out"
+	else
+		echo "x3d-pack: src/kernels.wasm is not what kernels.c builds to: run packages/x3d-pack/wasm/build.sh" >&2
+		rm -f "$out"; exit 1
+	fi
+fi

@@ -1,0 +1,411 @@
+// x3d-pack's octree build: sorting, sampling and level order, compiled to
+// WebAssembly (build.sh; the output, src/kernels.wasm, is committed, and CI
+// checks that it is this file's). src/kernels.js calls it.
+//
+// A node at depth d has the spacing s_d = cube / (GRID · 2^d) and holds one
+// point in each occupied cell of its s_d grid (the cell's point of lowest
+// rank, see point_rank); the other points go to its children. Because the
+// grids of all depths nest (a cell of depth d is 8 cells of depth d + 1), a
+// region of the root cube (a "bucket": one node's subtree) can be sampled on
+// its own, for its own nodes and for its share of its ancestors' cells: this
+// is what makes the build out-of-core (see ../README.md, "Design").
+//
+// Keys are Morton codes of up to KEY_BITS bits per axis (x the most
+// significant bit of each triple, so that a key's leading 3-bit digits are
+// Potree's child indices (x << 2) | (y << 1) | z), below 2^51.
+//
+// Why WebAssembly: the same loops in JavaScript held keys in float64 (the
+// only exact integers beyond 32 bits that typed arrays give) and took their
+// digits by multiplying; here they are integers, and the build runs 2–3 ×
+// faster (../README.md, "Numbers").
+//
+// Memory: JavaScript lays out every array of a task in one region (arena)
+// before the task, so nothing grows the memory while JavaScript holds views
+// of it.
+
+#include <stdint.h>
+
+typedef uint64_t u64;
+typedef uint32_t u32;
+typedef int32_t i32;
+typedef uint8_t u8;
+
+#define EXPORT(name) __attribute__((export_name(#name)))
+
+enum { GRID_BITS = 7, KEY_BITS = 17, DIGIT_BITS = 13, DIGIT_SIZE = 1 << DIGIT_BITS };
+
+extern unsigned char __heap_base;
+
+/** The region's start, with at least `bytes` of memory after it (0: the memory cannot grow). */
+EXPORT(arena) u32 arena(u32 bytes) {
+	uintptr_t base = ((uintptr_t)&__heap_base + 15) & ~(uintptr_t)15;
+	u64 need = (u64)base + bytes;
+	u64 have = (u64)__builtin_wasm_memory_size(0) << 16;
+	if (need > have && __builtin_wasm_memory_grow(0, (need - have + 65535) >> 16) == (uintptr_t)-1)
+		return 0;
+	return (u32)base;
+}
+
+/** The low 17 bits of v, each moved to every third bit (bit i to bit 3i). */
+static inline u64 spread(u64 v) {
+	v &= 0x1fffff;
+	v = (v | v << 32) & 0x1f00000000ffffULL;
+	v = (v | v << 16) & 0x1f0000ff0000ffULL;
+	v = (v | v << 8) & 0x100f00f00f00f00fULL;
+	v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+	v = (v | v << 2) & 0x1249249249249249ULL;
+	return v;
+}
+
+static inline u64 cell(double p, double min, double f, double top) {
+	double c = __builtin_floor((p - min) * f);
+	return (u64)(c < 0 ? 0 : c > top ? top : c);
+}
+
+/**
+ * Morton keys of the x y z triples p over [min, min + size)³, `bits` ≤ KEY_BITS per axis (x the
+ * most significant bit of each triple: a key's leading 3-bit digits are Potree's child indices).
+ */
+EXPORT(morton_keys)
+void morton_keys(const double *p, u32 n, double x0, double y0, double z0, double size, u32 bits,
+				 u64 *keys) {
+	const double cells = (double)(1 << bits);
+	const double f = cells / size;
+	const double top = cells - 1;
+	for (u32 i = 0; i < n; i++, p += 3)
+		keys[i] = spread(cell(p[0], x0, f, top)) << 2 | spread(cell(p[1], y0, f, top)) << 1 |
+				  spread(cell(p[2], z0, f, top));
+}
+
+static u32 counts[4 * DIGIT_SIZE];
+
+/**
+ * A stable LSD radix sort of `keys` (below 2^52) and `values` in place: four 13-bit digits,
+ * counted in one pass; a pass whose digit is the same for every key is skipped. k2 and v2 hold
+ * n each.
+ */
+EXPORT(radix_sort) void radix_sort(u64 *keys, u32 *values, u64 *k2, u32 *v2, u32 n) {
+	if (n == 0) return;
+	for (u32 i = 0; i < 4 * DIGIT_SIZE; i++) counts[i] = 0;
+	for (u32 i = 0; i < n; i++) {
+		u64 key = keys[i];
+		counts[key & (DIGIT_SIZE - 1)]++;
+		counts[DIGIT_SIZE + ((key >> DIGIT_BITS) & (DIGIT_SIZE - 1))]++;
+		counts[2 * DIGIT_SIZE + ((key >> (2 * DIGIT_BITS)) & (DIGIT_SIZE - 1))]++;
+		counts[3 * DIGIT_SIZE + ((key >> (3 * DIGIT_BITS)) & (DIGIT_SIZE - 1))]++;
+	}
+	u64 *k = keys;
+	u32 *v = values;
+	for (u32 pass = 0; pass < 4; pass++) {
+		u32 *c = counts + pass * DIGIT_SIZE;
+		u32 shift = pass * DIGIT_BITS;
+		if (c[(k[0] >> shift) & (DIGIT_SIZE - 1)] == n) continue;
+		for (u32 d = 0, sum = 0; d < DIGIT_SIZE; d++) {
+			u32 t = c[d];
+			c[d] = sum;
+			sum += t;
+		}
+		for (u32 i = 0; i < n; i++) {
+			u64 key = k[i];
+			u32 at = c[(key >> shift) & (DIGIT_SIZE - 1)]++;
+			k2[at] = key;
+			v2[at] = v[i];
+		}
+		u64 *tk = k;
+		k = k2;
+		k2 = tk;
+		u32 *tv = v;
+		v = v2;
+		v2 = tv;
+	}
+	if (k != keys)
+		for (u32 i = 0; i < n; i++) {
+			keys[i] = k[i];
+			values[i] = v[i];
+		}
+}
+
+/** to's rows j = from's rows order[j], rows of `words` 32-bit words. */
+EXPORT(gather) void gather(const u32 *from, u32 *to, const u32 *order, u32 n, u32 words) {
+	for (u32 j = 0; j < n; j++, to += words) {
+		const u32 *row = from + (u64)order[j] * words;
+		for (u32 k = 0; k < words; k++) to[k] = row[k];
+	}
+}
+
+/**
+ * Which point a cell keeps, in every grid of the build (a node's cells, a level order's
+ * sub-levels, a deep bucket's cut): the one of lowest rank, a fixed hash of its coordinates (the
+ * first of equals): FNV-1a over the six 32-bit words of the triple at p, then a mix. A
+ * pseudo-random point per cell is a jittered grid: the point nearest each cell's centre, as
+ * Entwine keeps, makes the coarse levels lattices, which alias into stripes seen at a grazing
+ * angle. The lowest rank of a cell is the lowest of the sub-cell it lies in, so the choices of
+ * all depths agree.
+ */
+static inline u32 point_rank(const double *p) {
+	const u32 *w = (const u32 *)p;
+	u32 h = 0x811c9dc5u;
+	for (u32 k = 0; k < 6; k++) h = (h ^ w[k]) * 0x01000193u;
+	h ^= h >> 16;
+	h *= 0x85ebca6bu;
+	h ^= h >> 13;
+	h *= 0xc2b2ae35u;
+	h ^= h >> 16;
+	return h;
+}
+
+EXPORT(point_ranks) void point_ranks(const double *p, u32 n, u32 *ranks) {
+	for (u32 i = 0; i < n; i++) ranks[i] = point_rank(p + 3 * (u64)i);
+}
+
+/** The end of the run of keys from `start` that share key >> shift. */
+static inline u32 range_end(const u64 *keys, u32 shift, u32 start, u32 end) {
+	u64 prefix = keys[start] >> shift;
+	u32 j = start + 1;
+	while (j < end && keys[j] >> shift == prefix) j++;
+	return j;
+}
+
+/**
+ * One point per occupied cell (key >> shift) of the alive points [start, end): the one of lowest
+ * rank, into selected[m…]; returns the new m.
+ */
+static u32 sample_cells(const u32 *alive, const u64 *keys, const u32 *ranks, u32 *selected, u32 shift,
+						u32 start, u32 end, u32 m) {
+	while (start < end) {
+		u64 c = keys[start] >> shift;
+		u32 best = start;
+		u64 bestRank = UINT64_MAX;
+		u32 j = start;
+		for (; j < end && keys[j] >> shift == c; j++) {
+			u32 rank = ranks[alive[j]];
+			if (rank < bestRank) {
+				bestRank = rank;
+				best = j;
+			}
+		}
+		selected[m++] = best;
+		start = j;
+	}
+	return m;
+}
+
+/** Removes the points selected[0…m) from the alive ones (kept in order); returns how many are left. */
+static u32 remove_selected(u32 *alive, u64 *keys, u32 n, const u32 *selected, u32 m, u8 *taken) {
+	for (u32 j = 0; j < m; j++) taken[selected[j]] = 1;
+	u32 kept = 0;
+	for (u32 j = 0; j < n; j++) {
+		if (taken[j]) {
+			taken[j] = 0;
+			continue;
+		}
+		alive[kept] = alive[j];
+		keys[kept] = keys[j];
+		kept++;
+	}
+	return kept;
+}
+
+static u32 lowest_rank(const u32 *ranks, u32 start, u32 end) {
+	u32 best = start;
+	for (u32 j = start + 1; j < end; j++)
+		if (ranks[j] < ranks[best]) best = j;
+	return best;
+}
+
+/**
+ * A node's sub-levels, cell by cell (depth first: a cell's points are then in cache for its
+ * sub-cells, and a cell of one point ends there): a cell of sub-level k that holds no point of a
+ * coarser sub-level gets its point of lowest rank (the first of equals); it holds at most one
+ * such point (the finer cell of a point already placed is covered), which is all a sub-cell
+ * needs to know. Fills `level` (255: no sub-level up to `levels` − 1).
+ */
+static void assign_levels(const u64 *keys, const u32 *ranks, u32 levels, u8 *level, u32 m) {
+	i32 stack[4 * 8 * (KEY_BITS + 2)];
+	u32 shifts[KEY_BITS + 1];
+	for (u32 k = 0; k < levels; k++) shifts[k] = 3 * (levels - (k + 1));
+	u32 top = 0;
+	for (u32 from = 0; from < m;) {
+		u32 to = range_end(keys, shifts[0], from, m);
+		stack[top++] = (i32)from;
+		stack[top++] = (i32)to;
+		stack[top++] = 0;
+		stack[top++] = -1;
+		from = to;
+	}
+	while (top > 0) {
+		i32 q = stack[--top];
+		u32 k = (u32)stack[--top];
+		u32 end = (u32)stack[--top];
+		u32 start = (u32)stack[--top];
+		if (end - start == 1) {
+			if (q < 0) level[start] = (u8)k;
+			continue;
+		}
+		i32 p = q;
+		if (p < 0) {
+			p = (i32)lowest_rank(ranks, start, end);
+			level[p] = (u8)k;
+		}
+		if (k + 1 >= levels) continue;
+		u32 shift = shifts[k + 1];
+		for (u32 from = start; from < end;) {
+			u32 to = range_end(keys, shift, from, end);
+			stack[top++] = (i32)from;
+			stack[top++] = (i32)to;
+			stack[top++] = (i32)(k + 1);
+			stack[top++] = p >= (i32)from && p < (i32)to ? p : -1;
+			from = to;
+		}
+	}
+}
+
+/** Fisher–Yates shuffle of slot[from…to) by an LCG from `seed`; returns the seed after it. */
+static u32 shuffle_range(u32 *slot, u32 from, u32 to, u32 seed) {
+	for (u32 j = to - 1; j > from && to > 0; j--) {
+		seed = seed * 1664525u + 1013904223u;
+		u32 r = from + seed % (j - from + 1);
+		u32 t = slot[j];
+		slot[j] = slot[r];
+		slot[r] = t;
+	}
+	return seed;
+}
+
+/**
+ * Level order of a node's m points, in Morton order (`keys`: `levels` bits per axis over the
+ * node's box; `ranks`: theirs): sub-level k keeps one point in each occupied cell of a grid of
+ * 2^(k+1) cells per axis (assign_levels), for k = 0 … levels − 1; points left after the last
+ * sub-level (closer together than its cells) join the last, and sub-levels after the last that
+ * holds a point are left out. Within a sub-level a fixed shuffle: a prefix that ends inside it is
+ * spread over the whole node (in Morton order it would be one corner of it).
+ *
+ * target[j] receives point j's place: a writer then reads the points in Morton order (memory in
+ * order) and writes each to its place in the node's file. levelCounts receives the cumulative
+ * count of each sub-level that holds points; returns how many do.
+ */
+static u32 level_order(const u64 *keys, const u32 *ranks, u32 m, u32 levels, u8 *level, u32 *slot,
+					   u32 *target, u32 *levelCounts) {
+	for (u32 j = 0; j < m; j++) level[j] = 255;
+	assign_levels(keys, ranks, levels, level, m);
+	u32 counts[KEY_BITS + 1] = {0};
+	u32 used = 0;
+	for (u32 j = 0; j < m; j++) {
+		if (level[j] == 255) level[j] = (u8)(levels - 1);
+		counts[level[j]]++;
+		if (level[j] + 1u > used) used = level[j] + 1u;
+	}
+	u32 starts[KEY_BITS + 1];
+	for (u32 k = 0, sum = 0; k < used; k++) {
+		starts[k] = sum;
+		sum += counts[k];
+		levelCounts[k] = sum;
+	}
+	for (u32 j = 0; j < m; j++) slot[starts[level[j]]++] = j;
+	u32 seed = 0x9e3779b9u;
+	for (u32 k = 0, from = 0; k < used; from = levelCounts[k++])
+		seed = shuffle_range(slot, from, levelCounts[k], seed);
+	for (u32 p = 0; p < m; p++) target[slot[p]] = p;
+	return used;
+}
+
+/**
+ * The level order of n points in any order (the single layout, and the ancestors of the
+ * buckets): keys of `levels` bits over the box, sorted with the points (order: the points in
+ * Morton order), then level_order. order2 holds n and becomes the slots.
+ */
+EXPORT(level_order_of)
+u32 level_order_of(const double *p, u32 n, double x0, double y0, double z0, double size, u32 levels,
+				   u64 *keys, u64 *keys2, u32 *order, u32 *order2, u32 *ranks, u8 *level, u32 *target,
+				   u32 *levelCounts) {
+	morton_keys(p, n, x0, y0, z0, size, levels, keys);
+	for (u32 i = 0; i < n; i++) order[i] = i;
+	radix_sort(keys, order, keys2, order2, n);
+	for (u32 j = 0; j < n; j++) ranks[j] = point_rank(p + 3 * (u64)order[j]);
+	return level_order(keys, ranks, n, levels, level, order2, target, levelCounts);
+}
+
+/**
+ * What the sampling hands to JavaScript, once per node and depth:
+ * the points out[from…to) (indices into the bucket, in Morton order); for a node of the bucket's
+ * subtree (depth ≥ the bucket's) also its place (prefix: the node's Morton digits under the
+ * bucket), whether it is a leaf, and its level order (target[from…to), levelCounts[0…used)).
+ */
+__attribute__((import_module("env"), import_name("emit"))) void emit(u32 depth, u32 leaf,
+																		double prefix, u32 from,
+																		u32 to, u32 used);
+
+typedef struct {
+	const u64 *keys;	// the bucket's keys (sorted; consumed)
+	const u32 *ranks; // pointRanks, by point
+	u32 *alive, *selected, *out, *target, *slot, *levelCounts;
+	u64 *nodeKeys;
+	u32 *nodeRanks;
+	u8 *taken, *level;
+} Sampling;
+
+/**
+ * Samples the n points of one bucket (the subtree of a node of depth `bucketDepth`), in Morton
+ * order over the bucket's box (keys sorted, KEY_BITS per axis), into the nodes of every depth:
+ * emit is called once per node and depth with its points; for depths above the bucket, they are
+ * this bucket's share of its ancestor there. A node whose box holds at most `leafPoints` points
+ * left (or at maxDepth, or where the keys run out of bits) takes all of them and is a leaf. Each
+ * node of the bucket's subtree gets its level order: GRID_BITS sub-levels for an inner node (its
+ * children hold the finer points); a leaf's go on as far as the keys resolve.
+ *
+ * A bucket deeper than GRID_BITS lies inside one cell of the ancestors above depth
+ * bucketDepth − GRID_BITS: their points were taken out when the bucket was split off (worker.js,
+ * split).
+ */
+EXPORT(sample_bucket)
+void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxDepth, u32 leafPoints,
+				   u32 *alive, u32 *selected, u8 *taken, u32 *out, u32 *target, u64 *nodeKeys,
+				   u32 *nodeRanks, u8 *level, u32 *slot, u32 *levelCounts) {
+	const u32 P = bucketDepth;
+	for (u32 i = 0; i < n; i++) {
+		alive[i] = i;
+		taken[i] = 0;
+	}
+	u32 written = 0;
+	for (u32 d = P > GRID_BITS ? P - GRID_BITS : 0; n > 0; d++) {
+		i32 bits = (i32)(GRID_BITS + d) - (i32)P; // per axis, of this depth's cells in the bucket
+		int last = d >= maxDepth || bits >= KEY_BITS;
+		u32 shift = 3 * (u32)(KEY_BITS - bits);
+		u32 m = 0;
+		if (d < P) {
+			m = sample_cells(alive, keys, ranks, selected, shift, 0, n, 0);
+			for (u32 j = 0; j < m; j++) out[written + j] = alive[selected[j]];
+			emit(d, 0, 0, written, written + m, 0);
+			written += m;
+		} else {
+			u32 nodeShift = 3 * (KEY_BITS - (d - P));
+			u32 below = KEY_BITS - (d - P);
+			for (u32 start = 0; start < n;) {
+				u32 end = range_end(keys, nodeShift, start, n);
+				u32 from = m;
+				int leaf = last || end - start <= leafPoints;
+				if (leaf)
+					for (u32 j = start; j < end; j++) selected[m++] = j;
+				else
+					m = sample_cells(alive, keys, ranks, selected, shift, start, end, m);
+				u32 count = m - from;
+				u32 levels = leaf ? below : GRID_BITS;
+				u32 drop = 3 * (below - levels);
+				u64 mask = ((u64)1 << (3 * levels)) - 1;
+				u32 *indices = out + written;
+				for (u32 j = 0; j < count; j++) {
+					u32 s = selected[from + j];
+					indices[j] = alive[s];
+					nodeKeys[j] = (keys[s] >> drop) & mask;
+					nodeRanks[j] = ranks[alive[s]];
+				}
+				u32 used =
+					level_order(nodeKeys, nodeRanks, count, levels, level, slot, target + written, levelCounts);
+				emit(d, leaf, (double)(keys[start] >> nodeShift), written, written + count, used);
+				written += count;
+				start = end;
+			}
+		}
+		n = remove_selected(alive, keys, n, selected, m, taken);
+	}
+}
