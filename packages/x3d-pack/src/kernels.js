@@ -38,6 +38,48 @@ function arena(task, regions, shared = []) {
 }
 
 /**
+ * A node's points and their order, for writeNode: point source[j] goes to place target[j] of its
+ * level order; `geometry(origin)` gives its positions quantised to Int16 over its box, less
+ * origin (docs/point-octree.md), the box and the largest error. Views valid until the next task.
+ * @typedef {{ source: Uint32Array, target: Uint32Array, levelCounts: number[],
+ *   geometry: (origin: number[]) => { coords: Int16Array, min: number[], max: number[],
+ *   error: number } }} NodeOrder
+ */
+
+/** The regions `geometry` needs, for nodes of up to n points. */
+const geometryRegions = (n) => [
+	['nodePositions', 24 * n],
+	['coords', 6 * n],
+	['box', 6 * 8],
+	['frame', 9 * 8],
+];
+
+/** NodeOrder's geometry for the points of `source`, whose positions are the region `positions`. */
+function geometryOf({ ptr, view }, positions, source, target) {
+	return (origin) => {
+		const m = source.length;
+		kernels.scatter(
+			ptr(positions),
+			ptr('nodePositions'),
+			source.byteOffset,
+			target.byteOffset,
+			m,
+			6,
+		);
+		kernels.box_of(ptr('nodePositions'), m, ptr('box'));
+		const box = view(Float64Array, 'box', 6);
+		// p − origin rounds monotonically, so the box of the relative positions is the box less origin.
+		const min = [0, 1, 2].map((k) => box[k] - origin[k]);
+		const max = [0, 1, 2].map((k) => box[k + 3] - origin[k]);
+		const center = [0, 1, 2].map((k) => (min[k] + max[k]) / 2);
+		const size = [0, 1, 2].map((k) => max[k] - min[k]);
+		view(Float64Array, 'frame', 9).set([...origin, ...center, ...size]);
+		const error = kernels.quantize(ptr('nodePositions'), m, ptr('frame'), ptr('coords'));
+		return { coords: view(Int16Array, 'coords', 3 * m), min, max, error };
+	};
+}
+
+/**
  * The build of one bucket (worker.js, build): `fill(rows, positions)` writes the bucket's rows
  * and their x y z; then the rows are sorted into Morton order over `box`, sampled into the nodes
  * of every depth, and each node of the bucket's subtree given its level order (kernels.c,
@@ -45,18 +87,18 @@ function arena(task, regions, shared = []) {
  * @param {{ count: number, stride: number, box: { min: number[], size: number }, depth: number,
  *   maxDepth: number, leafPoints: number }} bucket  depth: the bucket's
  * @param {(rows: Uint8Array, positions: Float64Array) => void} fill
- * @param {(e: { depth: number, prefix: number, indices: Uint32Array, target: Uint32Array | null,
- *   levelCounts: number[] | null, rows: Uint8Array }) => void} emit
+ * @param {(e: { depth: number, prefix: number, indices: Uint32Array, rows: Uint8Array,
+ *   node: NodeOrder | null }) => void} emit
  *   indices: the points (rows of `rows`, which are in Morton order); prefix: the node's Morton
- *   digits under the bucket (depth − bucket depth of them); target and levelCounts: its level
- *   order (point indices[j] goes to place target[j]), for nodes at or below the bucket's depth
+ *   digits under the bucket (depth − bucket depth of them); node: its level order, for nodes at
+ *   or below the bucket's depth
  */
 export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints }, fill, emit) {
 	const rowBytes = n * stride;
 	// Regions used one after the other share memory: the unsorted positions, once gathered, hold
 	// the sampling's four index arrays; the sort's second buffers and the order hold a node's
 	// keys, ranks and slots.
-	const { ptr, view } = arena(
+	const memory = arena(
 		`a bucket of ${n} points`,
 		[
 			['rows', rowBytes],
@@ -71,6 +113,7 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 			['taken', n],
 			['level', n],
 			['levelCounts', 32 * 4],
+			...geometryRegions(n),
 		],
 		[
 			['alive', 'positions', 0],
@@ -79,6 +122,7 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 			['target', 'positions', 12 * n],
 		],
 	);
+	const { ptr, view } = memory;
 	const sortedRows = view(Uint8Array, 'sortedRows', rowBytes);
 	fill(view(Uint8Array, 'rows', rowBytes), view(Float64Array, 'positions', n * 3));
 	const { min, size } = box;
@@ -92,15 +136,19 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 	const out = view(Uint32Array, 'out', n);
 	const target = view(Uint32Array, 'target', n);
 	const levelCounts = view(Uint32Array, 'levelCounts', 32);
-	onEmit = (d, leaf, prefix, from, to, used) =>
-		emit({
-			depth: d,
-			prefix,
-			indices: out.subarray(from, to),
-			target: d >= depth ? target.subarray(from, to) : null,
-			levelCounts: d >= depth ? Array.from(levelCounts.subarray(0, used)) : null,
-			rows: sortedRows,
-		});
+	onEmit = (d, leaf, prefix, from, to, used) => {
+		const indices = out.subarray(from, to);
+		const node = () => {
+			const nodeTarget = target.subarray(from, to);
+			return {
+				source: indices,
+				target: nodeTarget,
+				levelCounts: Array.from(levelCounts.subarray(0, used)),
+				geometry: geometryOf(memory, 'sortedPositions', indices, nodeTarget),
+			};
+		};
+		emit({ depth: d, prefix, indices, rows: sortedRows, node: d >= depth ? node() : null });
+	};
 	try {
 		kernels.sample_bucket(
 			...[ptr('keys'), ptr('ranks'), n, depth, maxDepth, leafPoints],
@@ -119,12 +167,11 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
  * @param {(positions: Float64Array) => void} fill
  * @param {{ min: number[], size: number }} box  the node's
  * @param {number} levels  sub-levels, ≤ KEY_BITS
- * @returns {{ source: Uint32Array, target: Uint32Array, levelCounts: number[] }}
- *   point source[j] goes to place target[j]; views valid until the next task
+ * @returns {NodeOrder}
  */
 export function levelOrderOf(count, fill, { min, size }, levels) {
 	const n = count;
-	const { ptr, view } = arena(`a node of ${n} points`, [
+	const memory = arena(`a node of ${n} points`, [
 		['positions', 24 * n],
 		['keys', 8 * n],
 		['keys2', 8 * n],
@@ -134,16 +181,21 @@ export function levelOrderOf(count, fill, { min, size }, levels) {
 		['level', n],
 		['target', 4 * n],
 		['levelCounts', 32 * 4],
+		...geometryRegions(n),
 	]);
+	const { ptr, view } = memory;
 	fill(view(Float64Array, 'positions', n * 3));
 	const used = kernels.level_order_of(
 		...[ptr('positions'), n, min[0], min[1], min[2], size, levels],
 		...['keys', 'keys2', 'order', 'order2', 'ranks', 'level', 'target', 'levelCounts'].map(ptr),
 	);
+	const source = view(Uint32Array, 'order', n);
+	const target = view(Uint32Array, 'target', n);
 	return {
-		source: view(Uint32Array, 'order', n),
-		target: view(Uint32Array, 'target', n),
+		source,
+		target,
 		levelCounts: Array.from(view(Uint32Array, 'levelCounts', used)),
+		geometry: geometryOf(memory, 'positions', source, target),
 	};
 }
 

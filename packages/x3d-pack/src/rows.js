@@ -21,9 +21,13 @@ import { COLOR_AT, recordsToColumns } from './inputs/records.js';
  * @property {(columns: import('./columns.js').Columns) => Uint8Array} [fromColumns]  rows of
  *   columns (for inputs that decode to columns)
  * @property {number} [colorAt]  byte offset of the Uint16 r g b in a row, when there are colours
- * @property {(rows: Uint8Array, count: number, reuse?: string) => import('./columns.js').Columns} columns
- *   every column of the rows (reuse: see allocateColumns)
+ * @property {(rows: Uint8Array, count: number, reuse?: string) => import('./columns.js').Columns} values
+ *   the columns of the rows but positions (which `positions` gives): colours, normals, attributes
+ *   (reuse: see allocateColumns)
  */
+
+/** Every column but positions. */
+const valueSpecs = (specs) => specs.filter((s) => s.key !== 'position');
 
 /** LAS record stride: the record length padded to 4 bytes. */
 export const lasStride = (recordLength) => (recordLength + 3) & ~3;
@@ -49,7 +53,8 @@ function lasCodec(source, specs) {
 			const xyz = new Int32Array(rows.buffer, rows.byteOffset, count * words);
 			return lasPositions(xyz, count, words, sx, sy, sz, ox, oy, oz, out);
 		},
-		columns: (rows, count, reuse) => recordsToColumns(rows, count, source, specs, stride, reuse),
+		values: (rows, count, reuse) =>
+			recordsToColumns(rows, count, source, valueSpecs(specs), stride, reuse),
 	};
 }
 
@@ -83,9 +88,10 @@ function columnsCodec(specs) {
 			deinterleave(view, p, count, stride / 8, 0, 3);
 			return p;
 		},
-		columns(rows, count, reuse) {
-			const columns = allocateColumns(specs, count, reuse);
+		values(rows, count, reuse) {
+			const columns = allocateColumns(valueSpecs(specs), count, reuse);
 			for (const f of fields) {
+				if (f.key === 'position') continue;
 				const view = new f.ArrayType(rows.buffer, rows.byteOffset, (count * stride) / f.bpe);
 				deinterleave(
 					view,

@@ -103,12 +103,10 @@ const handlers = {
 				readSpill(files, codec.stride, count, rows);
 				codec.positions(rows, count, positions);
 			},
-			({ depth, prefix, indices, target, levelCounts, rows }) => {
-				if (depth < bucketDepth) writer.append(bucket.slice(0, depth + 1), rowWords(rows), indices);
-				else {
-					const name = bucket + digits(prefix, depth - bucketDepth);
-					nodes.push(writeNode(job, name, rows, { source: indices, target, levelCounts }));
-				}
+			({ depth, prefix, indices, rows, node }) => {
+				if (node)
+					nodes.push(writeNode(job, bucket + digits(prefix, depth - bucketDepth), rows, node));
+				else writer.append(bucket.slice(0, depth + 1), rowWords(rows), indices);
 			},
 		);
 		writer.end();

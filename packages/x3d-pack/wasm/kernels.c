@@ -409,3 +409,67 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 		n = remove_selected(alive, keys, n, selected, m, taken);
 	}
 }
+
+/** to's rows target[j] = from's rows source[j], rows of `words` 32-bit words. */
+EXPORT(scatter)
+void scatter(const u32 *from, u32 *to, const u32 *source, const u32 *target, u32 n, u32 words) {
+	for (u32 j = 0; j < n; j++) {
+		const u32 *row = from + (u64)source[j] * words;
+		u32 *into = to + (u64)target[j] * words;
+		for (u32 k = 0; k < words; k++) into[k] = row[k];
+	}
+}
+
+/** JavaScript's Math.round (halves up, as V8 computes it), for the same coordinates. */
+static inline double round_half_up(double v) {
+	double r = __builtin_ceil(v);
+	return r - 0.5 > v ? r - 1.0 : r;
+}
+
+/** The box of the n triples at p: box[0…2] the least x y z, box[3…5] the greatest. */
+EXPORT(box_of) void box_of(const double *p, u32 n, double *box) {
+	double lo[3] = {__builtin_inf(), __builtin_inf(), __builtin_inf()};
+	double hi[3] = {-__builtin_inf(), -__builtin_inf(), -__builtin_inf()};
+	for (u32 i = 0; i < n; i++, p += 3)
+		for (u32 k = 0; k < 3; k++) {
+			if (p[k] < lo[k]) lo[k] = p[k];
+			if (p[k] > hi[k]) hi[k] = p[k];
+		}
+	for (u32 k = 0; k < 3; k++) {
+		box[k] = lo[k];
+		box[k + 3] = hi[k];
+	}
+}
+
+/**
+ * A node's positions as BinaryGeometry's Int16 (docs/point-octree.md): axis k of the triples at
+ * p, less origin[k], quantised over [center[k] − size[k]/2, center[k] + size[k]/2] (an axis of
+ * size 0 is all zeros); `frame` holds origin, center and size. Returns the largest error.
+ */
+EXPORT(quantize) double quantize(const double *p, u32 n, const double *frame, int16_t *coords) {
+	double o[3], c[3], f[3], g[3];
+	int flat[3];
+	for (u32 k = 0; k < 3; k++) {
+		o[k] = frame[k];
+		c[k] = frame[3 + k];
+		flat[k] = !(frame[6 + k] > 0);
+		f[k] = 32767 / frame[6 + k];
+		g[k] = frame[6 + k] / 32767;
+	}
+	double error = 0;
+	for (u32 i = 0; i < n; i++, p += 3, coords += 3)
+		for (u32 k = 0; k < 3; k++) {
+			double x = p[k] - o[k];
+			if (flat[k]) {
+				double e = __builtin_fabs(x - c[k]);
+				if (e > error) error = e;
+				coords[k] = 0;
+				continue;
+			}
+			double v = round_half_up((x - c[k]) * f[k]);
+			coords[k] = (int16_t)(i32)v;
+			double e = __builtin_fabs(c[k] + v * g[k] - x);
+			if (e > error) error = e;
+		}
+	return error;
+}

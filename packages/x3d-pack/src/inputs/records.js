@@ -27,7 +27,8 @@ export function recordsToColumns(bytes, count, source, specs, stride, reuse) {
 	const i32 = new Int32Array(bytes.buffer, bytes.byteOffset, n >>> 2);
 	const w2 = stride >>> 1;
 	const w4 = stride >>> 2;
-	for (let k = 0; k < 3; k++) scaleAxis(i32, a.position, count, w4, k, scale[k], offset[k]);
+	if (a.position)
+		for (let k = 0; k < 3; k++) scaleAxis(i32, a.position, count, w4, k, scale[k], offset[k]);
 	const legacy = format < 6;
 	const copy8 = (column, at, mask = 255, shift = 0) => {
 		if (column) bytesOf(u8, column, count, stride, at, mask, shift);
