@@ -39,11 +39,12 @@ function arena(task, regions, shared = []) {
 
 /**
  * A node's points and their order, for writeNode: point source[j] goes to place target[j] of its
- * level order; `geometry(origin)` gives its positions quantised to Int16 over its box, less
- * origin (docs/point-octree.md), the box and the largest error. Views valid until the next task.
+ * level order. `geometry(fill, origin)`: fill(positions) writes the node's x y z in its level
+ * order, and gets back the positions quantised to Int16 over the node's box, less origin
+ * (docs/point-octree.md), the box and the largest error. Views valid until the next task.
  * @typedef {{ source: Uint32Array, target: Uint32Array, levelCounts: number[],
- *   geometry: (origin: number[]) => { coords: Int16Array, min: number[], max: number[],
- *   error: number } }} NodeOrder
+ *   geometry: (fill: (positions: Float64Array) => void, origin: number[]) => { coords: Int16Array,
+ *   min: number[], max: number[], error: number } }} NodeOrder
  */
 
 /** The regions `geometry` needs, for nodes of up to n points. */
@@ -54,18 +55,10 @@ const geometryRegions = (n) => [
 	['frame', 9 * 8],
 ];
 
-/** NodeOrder's geometry for the points of `source`, whose positions are the region `positions`. */
-function geometryOf({ ptr, view }, positions, source, target) {
-	return (origin) => {
-		const m = source.length;
-		kernels.scatter(
-			ptr(positions),
-			ptr('nodePositions'),
-			source.byteOffset,
-			target.byteOffset,
-			m,
-			6,
-		);
+/** NodeOrder's geometry, for a node of m points. */
+function geometryOf({ ptr, view }, m) {
+	return (fill, origin) => {
+		fill(view(Float64Array, 'nodePositions', 3 * m));
 		kernels.box_of(ptr('nodePositions'), m, ptr('box'));
 		const box = view(Float64Array, 'box', 6);
 		// p − origin rounds monotonically, so the box of the relative positions is the box less origin.
@@ -95,8 +88,8 @@ function geometryOf({ ptr, view }, positions, source, target) {
  */
 export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints }, fill, emit) {
 	const rowBytes = n * stride;
-	// Regions used one after the other share memory: the unsorted positions, once gathered, hold
-	// the sampling's four index arrays; the sort's second buffers and the order hold a node's
+	// Regions used one after the other share memory: the positions, once hashed, hold the
+	// sampling's four index arrays; the sort's second buffers and the order hold a node's
 	// keys, ranks and slots.
 	const memory = arena(
 		`a bucket of ${n} points`,
@@ -104,7 +97,6 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 			['rows', rowBytes],
 			['sortedRows', rowBytes],
 			['positions', 24 * n],
-			['sortedPositions', 24 * n],
 			['keys', 8 * n],
 			['keys2', 8 * n],
 			['order', 4 * n],
@@ -131,22 +123,20 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 	for (let i = 0; i < n; i++) order[i] = i;
 	kernels.radix_sort(ptr('keys'), ptr('order'), ptr('keys2'), ptr('order2'), n);
 	kernels.gather(ptr('rows'), ptr('sortedRows'), ptr('order'), n, stride >>> 2);
-	kernels.gather(ptr('positions'), ptr('sortedPositions'), ptr('order'), n, 6);
-	kernels.point_ranks(ptr('sortedPositions'), n, ptr('ranks'));
+	// The ranks hashed in the points' order, then moved into Morton order with them.
+	kernels.point_ranks(ptr('positions'), n, ptr('order2'));
+	kernels.gather(ptr('order2'), ptr('ranks'), ptr('order'), n, 1);
 	const out = view(Uint32Array, 'out', n);
 	const target = view(Uint32Array, 'target', n);
 	const levelCounts = view(Uint32Array, 'levelCounts', 32);
 	onEmit = (d, leaf, prefix, from, to, used) => {
 		const indices = out.subarray(from, to);
-		const node = () => {
-			const nodeTarget = target.subarray(from, to);
-			return {
-				source: indices,
-				target: nodeTarget,
-				levelCounts: Array.from(levelCounts.subarray(0, used)),
-				geometry: geometryOf(memory, 'sortedPositions', indices, nodeTarget),
-			};
-		};
+		const node = () => ({
+			source: indices,
+			target: target.subarray(from, to),
+			levelCounts: Array.from(levelCounts.subarray(0, used)),
+			geometry: geometryOf(memory, to - from),
+		});
 		emit({ depth: d, prefix, indices, rows: sortedRows, node: d >= depth ? node() : null });
 	};
 	try {
@@ -195,7 +185,7 @@ export function levelOrderOf(count, fill, { min, size }, levels) {
 		source,
 		target,
 		levelCounts: Array.from(view(Uint32Array, 'levelCounts', used)),
-		geometry: geometryOf(memory, 'positions', source, target),
+		geometry: geometryOf(memory, n),
 	};
 }
 

@@ -57,7 +57,11 @@ export function writeNode(job, name, rows, { source, target, levelCounts, geomet
 	const nodeRows = scratch('node rows', Uint8Array, n * codec.stride);
 	scatterRows(rowWords(rows), rowWords(nodeRows), source, target, codec.stride >>> 2);
 	const { arrays } = codec.values(nodeRows, n, 'node');
-	const { coords, min, max, error } = geometry(job.origin);
+	// Positions from the node's rows, in cache (not gathered again from the bucket's).
+	const { coords, min, max, error } = geometry(
+		(positions) => codec.positions(nodeRows, n, positions),
+		job.origin,
+	);
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };

@@ -410,16 +410,6 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 	}
 }
 
-/** to's rows target[j] = from's rows source[j], rows of `words` 32-bit words. */
-EXPORT(scatter)
-void scatter(const u32 *from, u32 *to, const u32 *source, const u32 *target, u32 n, u32 words) {
-	for (u32 j = 0; j < n; j++) {
-		const u32 *row = from + (u64)source[j] * words;
-		u32 *into = to + (u64)target[j] * words;
-		for (u32 k = 0; k < words; k++) into[k] = row[k];
-	}
-}
-
 /** JavaScript's Math.round (halves up, as V8 computes it), for the same coordinates. */
 static inline double round_half_up(double v) {
 	double r = __builtin_ceil(v);
