@@ -2,11 +2,15 @@
 # Builds src/kernels.wasm from kernels.c (clang and lld with the wasm32 target: Debian's
 # clang and lld packages). `build.sh --check` builds into a temporary file and fails if it
 # differs from the committed one.
+# -mbulk-memory: the zeroing loops compile to memory.fill, not to a memset this build has not;
+# -mnontrapping-fptoint: float-to-integer conversions saturate in one instruction instead of a
+# range check around a trapping one (the quantisation's and the cell keys' conversions: twice
+# as fast). No -ffast-math: the arithmetic must be JavaScript's, bit for bit.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 out="$here/../src/kernels.wasm"
 [ "${1:-}" = "--check" ] && out=$(mktemp)
-clang --target=wasm32 -O3 -std=c11 -Wall -Wextra -Werror -mbulk-memory -nostdlib \
+clang --target=wasm32 -O3 -std=c11 -Wall -Wextra -Werror -mbulk-memory -mnontrapping-fptoint -nostdlib \
 	-ffile-prefix-map="$here"=. \
 	-Wl,--no-entry -Wl,--strip-all -Wl,--initial-memory=1048576 -Wl,--max-memory=4294967296 \
 	-o "$out" "$here/kernels.c"

@@ -418,17 +418,22 @@ static inline double round_half_up(double v) {
 
 /** The box of the n triples at p: box[0…2] the least x y z, box[3…5] the greatest. */
 EXPORT(box_of) void box_of(const double *p, u32 n, double *box) {
-	double lo[3] = {__builtin_inf(), __builtin_inf(), __builtin_inf()};
-	double hi[3] = {-__builtin_inf(), -__builtin_inf(), -__builtin_inf()};
-	for (u32 i = 0; i < n; i++, p += 3)
-		for (u32 k = 0; k < 3; k++) {
-			if (p[k] < lo[k]) lo[k] = p[k];
-			if (p[k] > hi[k]) hi[k] = p[k];
-		}
-	for (u32 k = 0; k < 3; k++) {
-		box[k] = lo[k];
-		box[k + 3] = hi[k];
+	double x0 = __builtin_inf(), y0 = x0, z0 = x0, x1 = -x0, y1 = x1, z1 = x1;
+	for (u32 i = 0; i < n; i++, p += 3) {
+		const double x = p[0], y = p[1], z = p[2];
+		x0 = x < x0 ? x : x0;
+		x1 = x > x1 ? x : x1;
+		y0 = y < y0 ? y : y0;
+		y1 = y > y1 ? y : y1;
+		z0 = z < z0 ? z : z0;
+		z1 = z > z1 ? z : z1;
 	}
+	box[0] = x0;
+	box[1] = y0;
+	box[2] = z0;
+	box[3] = x1;
+	box[4] = y1;
+	box[5] = z1;
 }
 
 /**
@@ -437,29 +442,27 @@ EXPORT(box_of) void box_of(const double *p, u32 n, double *box) {
  * size 0 is all zeros); `frame` holds origin, center and size. Returns the largest error.
  */
 EXPORT(quantize) double quantize(const double *p, u32 n, const double *frame, int16_t *coords) {
-	double o[3], c[3], f[3], g[3];
-	int flat[3];
-	for (u32 k = 0; k < 3; k++) {
-		o[k] = frame[k];
-		c[k] = frame[3 + k];
-		flat[k] = !(frame[6 + k] > 0);
-		f[k] = 32767 / frame[6 + k];
-		g[k] = frame[6 + k] / 32767;
+	// An axis of size 0 gets factors 0: every value is then 0 and its error |x − center|.
+	const double ox = frame[0], oy = frame[1], oz = frame[2];
+	const double cx = frame[3], cy = frame[4], cz = frame[5];
+	const double fx = frame[6] > 0 ? 32767 / frame[6] : 0, gx = frame[6] > 0 ? frame[6] / 32767 : 0;
+	const double fy = frame[7] > 0 ? 32767 / frame[7] : 0, gy = frame[7] > 0 ? frame[7] / 32767 : 0;
+	const double fz = frame[8] > 0 ? 32767 / frame[8] : 0, gz = frame[8] > 0 ? frame[8] / 32767 : 0;
+	double ex = 0, ey = 0, ez = 0;
+	for (u32 i = 0; i < n; i++, p += 3, coords += 3) {
+		const double x = p[0] - ox, y = p[1] - oy, z = p[2] - oz;
+		const double u = round_half_up((x - cx) * fx);
+		const double v = round_half_up((y - cy) * fy);
+		const double w = round_half_up((z - cz) * fz);
+		coords[0] = (int16_t)(i32)u;
+		coords[1] = (int16_t)(i32)v;
+		coords[2] = (int16_t)(i32)w;
+		const double a = __builtin_fabs(cx + u * gx - x);
+		const double b = __builtin_fabs(cy + v * gy - y);
+		const double c = __builtin_fabs(cz + w * gz - z);
+		ex = a > ex ? a : ex;
+		ey = b > ey ? b : ey;
+		ez = c > ez ? c : ez;
 	}
-	double error = 0;
-	for (u32 i = 0; i < n; i++, p += 3, coords += 3)
-		for (u32 k = 0; k < 3; k++) {
-			double x = p[k] - o[k];
-			if (flat[k]) {
-				double e = __builtin_fabs(x - c[k]);
-				if (e > error) error = e;
-				coords[k] = 0;
-				continue;
-			}
-			double v = round_half_up((x - c[k]) * f[k]);
-			coords[k] = (int16_t)(i32)v;
-			double e = __builtin_fabs(c[k] + v * g[k] - x);
-			if (e > error) error = e;
-		}
-	return error;
+	return ex > ey ? (ex > ez ? ex : ez) : (ey > ez ? ey : ez);
 }
