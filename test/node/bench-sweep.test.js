@@ -307,6 +307,50 @@ describe('PNG, image error, Pareto front, baseline ratios', () => {
 		expect(error.psnr).toBeCloseTo(psnr(error.rmse), 12);
 	});
 
+	it('image error over 4 × 4 blocks: a speckle moved within its blocks costs nothing there, and random frames match the block means computed apart', () => {
+		const width = 12;
+		const height = 8;
+		const frame = (lit) => {
+			const data = new Uint8Array(width * height * 4);
+			for (let p = 0; p < width * height; p++) {
+				const v = lit(p % width, Math.floor(p / width));
+				data.set([v, v >> 1, 255 - v, 255], p * 4);
+			}
+			return data;
+		};
+		// Every other pixel lit, on the even columns, then on the odd ones: the same block means.
+		const even = frame((x, y) => ((x + y) % 2 === 0 ? 200 : 0));
+		const odd = frame((x, y) => ((x + y) % 2 === 1 ? 200 : 0));
+		const speckle = createImageError(2, { width }).add(even, odd).result();
+		expect(speckle.psnr).toBeLessThan(10);
+		expect(speckle.blockRmse).toBe(0);
+		expect(speckle.blockPsnr).toBe(Infinity);
+		// Random frames: the blocks' means taken here as sums over each block's 16 pixels, then
+		// compared; the partial row of blocks (rows 8–9 of a 10-row frame) is left out.
+		let seed = 5;
+		const random = () => (seed = (seed * 1103515245 + 12345) % 2 ** 31) % 256;
+		const tall = (n) => new Uint8Array(width * 10 * 4).map((_, i) => (i % 4 === 3 ? 255 : n()));
+		const a = tall(random);
+		const b = tall(random);
+		let squared = 0;
+		for (let by = 0; by < 2; by++)
+			for (let bx = 0; bx < 3; bx++)
+				for (let c = 0; c < 3; c++) {
+					let sa = 0;
+					let sb = 0;
+					for (let k = 0; k < 16; k++) {
+						const i = ((by * 4 + (k >> 2)) * width + bx * 4 + (k & 3)) * 4 + c;
+						sa += a[i];
+						sb += b[i];
+					}
+					squared += ((sa - sb) / 16) ** 2;
+				}
+		const error = createImageError(2, { width }).add(a, b).result();
+		expect(error.blockRmse).toBeCloseTo(Math.sqrt(squared / 18), 12);
+		expect(error.blockPsnr).toBeCloseTo(psnr(error.blockRmse), 12);
+		expect(createImageError().add(a, b).result().blockPsnr).toBeNaN(); // no width, no blocks
+	});
+
 	it('the Pareto front keeps the conditions nothing beats on time and error', () => {
 		const front = paretoFront([
 			{ time: 5, error: 9 },

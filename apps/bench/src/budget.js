@@ -103,7 +103,7 @@ export async function runBudgetSweep(call, files, survey, path, options, log) {
 			});
 			conditions.push({ budget, densitySize, ...measured });
 			log(
-				`bench: budget ${Number.isFinite(budget) ? budget : 'all'}, density ${densitySize ? 'on' : 'off'}: median ${median(measured.wall).toFixed(0)} ms, PSNR ${measured.error.psnr.toFixed(1)} dB`,
+				`bench: budget ${Number.isFinite(budget) ? budget : 'all'}, density ${densitySize ? 'on' : 'off'}: median ${median(measured.wall).toFixed(0)} ms, PSNR ${measured.error.psnr.toFixed(1)} dB (4 × 4 blocks ${measured.error.blockPsnr.toFixed(1)} dB)`,
 			);
 		}
 	}

@@ -7,7 +7,13 @@
 // the foreground only (pixels that either frame draws, so that an empty sky
 // does not dilute the error), holes (reference pixels the frame leaves black)
 // and spill (pixels the frame draws where the reference is black), both as
-// fractions of the reference's drawn pixels. Runs in the page and in Node.
+// fractions of the reference's drawn pixels. For frames of a known width it
+// also gives the RMSE and PSNR of their 4 × 4 block means (the frames at a
+// quarter of their resolution: 320×180 for 1280×720, about the thesis's
+// 320×200 canvas): where single points are single pixels, which pixels they
+// light is a speckle that no other set of points reproduces, and the
+// full-resolution PSNR mostly measures that speckle; the block means measure
+// what the points show at a size a viewer resolves. Runs in the page and in Node.
 
 /**
  * Accumulates the error over several frame pairs (RGBA8, same size).
@@ -25,6 +31,8 @@ export function createImageError(threshold = 2, { width = 0 } = {}) {
 	let drawn = 0;
 	let holes = 0;
 	let spill = 0;
+	let blockSquared = 0;
+	let blockChannels = 0;
 	return {
 		add(image, reference) {
 			if (image.length !== reference.length) {
@@ -53,13 +61,18 @@ export function createImageError(threshold = 2, { width = 0 } = {}) {
 			if (width > 0) {
 				ssimSum += ssim(image, reference, width);
 				ssimFrames++;
+				const blocks = blockError(image, reference, width);
+				blockSquared += blocks.squared;
+				blockChannels += blocks.channels;
 			}
 			return this;
 		},
 		/**
 		 * @returns {{ rmse: number, psnr: number, ssim: number, differing: number,
-		 *   foregroundRmse: number, foregroundPsnr: number, holes: number, spill: number }} differing as a
-		 *   fraction of pixels; PSNR in dB (Infinity for equal images); SSIM the mean over frames (NaN without a width)
+		 *   foregroundRmse: number, foregroundPsnr: number, holes: number, spill: number,
+		 *   blockRmse: number, blockPsnr: number }} differing as a fraction of pixels; PSNR in dB
+		 *   (Infinity for equal images); SSIM the mean over frames and the block error over the
+		 *   frames' 4 × 4 block means (NaN without a width)
 		 */
 		result() {
 			const rmse = channels ? Math.sqrt(squared / channels) : NaN;
@@ -73,6 +86,8 @@ export function createImageError(threshold = 2, { width = 0 } = {}) {
 				foregroundPsnr: psnr(foregroundRmse),
 				holes: drawn ? holes / drawn : 0,
 				spill: drawn ? spill / drawn : 0,
+				blockRmse: blockChannels ? Math.sqrt(blockSquared / blockChannels) : NaN,
+				blockPsnr: blockChannels ? psnr(Math.sqrt(blockSquared / blockChannels)) : NaN,
 			};
 		},
 	};
@@ -81,6 +96,33 @@ export function createImageError(threshold = 2, { width = 0 } = {}) {
 /** PSNR of 8-bit images from their RMSE: 20 · log10(255 / RMSE) dB. */
 export function psnr(rmse) {
 	return rmse === 0 ? Infinity : 20 * Math.log10(255 / rmse);
+}
+
+/** The edge in pixels of the blocks whose means blockError compares. */
+export const BLOCK = 4;
+
+/**
+ * Squared differences of the RGB means of the BLOCK × BLOCK blocks of two RGBA8 frames (a
+ * partial last row or column of blocks left out), and how many block channels they sum.
+ */
+export function blockError(image, reference, width) {
+	const height = image.length / 4 / width;
+	const across = Math.floor(width / BLOCK);
+	const down = Math.floor(height / BLOCK);
+	const n = BLOCK * BLOCK;
+	let squared = 0;
+	for (let by = 0; by < down; by++)
+		for (let bx = 0; bx < across; bx++)
+			for (let c = 0; c < 3; c++) {
+				let d = 0;
+				for (let y = by * BLOCK; y < (by + 1) * BLOCK; y++)
+					for (let x = bx * BLOCK; x < (bx + 1) * BLOCK; x++) {
+						const i = (y * width + x) * 4 + c;
+						d += image[i] - reference[i];
+					}
+				squared += (d / n) ** 2;
+			}
+	return { squared, channels: across * down * 3 };
 }
 
 /** SSIM's window edge and step in pixels, and its constants for 8-bit values (Wang et al.'s K1, K2). */

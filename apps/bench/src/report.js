@@ -250,6 +250,7 @@ function budgetSection(summary, sweep) {
 		fixed(r.gpuBytes / 2 ** 20, 1),
 		fixed(r.rmse),
 		fixed(r.psnr, 1),
+		fixed(r.blockPsnr, 1),
 		fixed(r.ssim, 3),
 		fixed(r.differing * 100, 1),
 		fixed(r.foregroundPsnr, 1),
@@ -258,19 +259,20 @@ function budgetSection(summary, sweep) {
 	]);
 	const noise = sweep.full.noise;
 	const noiseLine = noise
-		? `Noise floor (the full draw of the same points in another order, against the full draw): RMSE ${fixed(noise.rmse)}, PSNR ${fixed(noise.psnr, 1)} dB, SSIM ${fixed(noise.ssim, 3)}, foreground PSNR ${fixed(noise.foregroundPsnr, 1)} dB, holes ${fixed(noise.holes * 100, 1)} %, spill ${fixed(noise.spill * 100, 1)} %.`
+		? `Noise floor (the full draw of the same points in another order, against the full draw): RMSE ${fixed(noise.rmse)}, PSNR ${fixed(noise.psnr, 1)} dB (4 × 4 blocks ${fixed(noise.blockPsnr, 1)} dB), SSIM ${fixed(noise.ssim, 3)}, foreground PSNR ${fixed(noise.foregroundPsnr, 1)} dB, holes ${fixed(noise.holes * 100, 1)} %, spill ${fixed(noise.spill * 100, 1)} %.`
 		: '';
 	const randomRows = (sweep.random ?? []).map((r) => [
 		r.count.toLocaleString('en-US'),
 		r.size,
 		fixed(r.psnr, 1),
+		fixed(r.blockPsnr, 1),
 		fixed(r.ssim, 3),
 		fixed(r.foregroundPsnr, 1),
 		fixed(r.holes * 100, 1),
 		fixed(r.spill * 100, 1),
 	]);
 	const randomSection = randomRows.length
-		? `\n\nFor comparison, a uniform random subset of the same points (the first of the shuffled order, no octree) at constant sizes, against the full draw:\n\n${table(['points', 'size px', 'PSNR dB', 'SSIM', 'foreground PSNR dB', '% holes', '% spill'], randomRows)}`
+		? `\n\nFor comparison, a uniform random subset of the same points (the first of the shuffled order, no octree) at constant sizes, against the full draw:\n\n${table(['points', 'size px', 'PSNR dB', 'PSNR dB, 4 × 4 blocks', 'SSIM', 'foreground PSNR dB', '% holes', '% spill'], randomRows)}`
 		: '';
 	const targets = summary.targets.map((t) => `- ${t.met ? '✅' : '❌'} ${t.name}: ${t.value}`);
 	return `## Point budget (streaming octree, ${sweep.points.toLocaleString('en-US')} points, ${sweep.width}×${sweep.height})
@@ -281,9 +283,9 @@ Full draw: median ${fixed(summary.fullMedian)} ms (${sweep.full.wall.length} fra
 
 ${noiseLine}
 
-${table(['budget', 'density sizes', 'frames', 'median ms', '× full draw', 'points shown', 'GPU MiB', 'RMSE', 'PSNR dB', 'SSIM', '% px > 2/255', 'foreground PSNR dB', '% holes', '% spill'], body)}
+${table(['budget', 'density sizes', 'frames', 'median ms', '× full draw', 'points shown', 'GPU MiB', 'RMSE', 'PSNR dB', 'PSNR dB, 4 × 4 blocks', 'SSIM', '% px > 2/255', 'foreground PSNR dB', '% holes', '% spill'], body)}
 
-Foreground: the pixels either frame draws (the black sky left out). Holes: pixels of the full draw this frame leaves black; spill: pixels this frame draws where the full draw is black; both per pixel of the full draw.${randomSection}
+PSNR over 4 × 4 blocks: of the frames' block means, the frames at a quarter of their resolution (about the thesis's 320×200 canvas); the full draw's 1 px points light a speckle of pixels that no other set of points reproduces, which the full-resolution PSNR mostly measures, and which the block means average out. Foreground: the pixels either frame draws (the black sky left out). Holes: pixels of the full draw this frame leaves black; spill: pixels this frame draws where the full draw is black; both per pixel of the full draw.${randomSection}
 
 Targets (ratios within this run):
 
@@ -302,6 +304,7 @@ function budgetCSV(summary) {
 			'gpuBytes',
 			'rmse',
 			'psnr',
+			'blockPsnr',
 			'ssim',
 			'differing',
 			'foregroundPsnr',
@@ -318,6 +321,7 @@ function budgetCSV(summary) {
 			r.gpuBytes,
 			r.rmse,
 			r.psnr,
+			r.blockPsnr,
 			r.ssim,
 			r.differing,
 			r.foregroundPsnr,
