@@ -79,6 +79,15 @@ function coverage(positions, order, min, cell, columns = false) {
 	return cells(positions, order, Math.ceil(order.length * 0.1), min, cell, columns) / full;
 }
 
+/**
+ * A file of Uint32 values. (Not `readFileSync(f).buffer`: a file under 4 KiB is read into Node's
+ * shared pool, whose ArrayBuffer holds other bytes too.)
+ */
+function readUint32(file) {
+	const bytes = readFileSync(file);
+	return new Uint32Array(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.length));
+}
+
 const pct = (v) => `${(v * 100).toFixed(1)} %`;
 
 async function quality() {
@@ -93,9 +102,7 @@ async function quality() {
 			{ positions: cloud.positions, colors: cloud.colors, attributes: { index: cloud.index } },
 			{ output: join(out, 'single'), layout: 'single' },
 		);
-		const levelOrder = new Uint32Array(
-			readFileSync(join(out, 'single/n/r.index.bin')).buffer.slice(0),
-		);
+		const levelOrder = readUint32(join(out, 'single/n/r.index.bin'));
 		const min = [0, 1, 2].map((k) => single.cube.min[k] + single.origin[k]);
 		const scan = Uint32Array.from({ length: cloud.count }, (_, i) => i);
 		const rows = [
@@ -124,7 +131,7 @@ async function quality() {
 				f.endsWith('.index.bin'),
 			)) {
 				const name = file.split('.')[0];
-				const order = new Uint32Array(readFileSync(join(out, 'octree/n', file)).buffer.slice(0));
+				const order = readUint32(join(out, 'octree/n', file));
 				if (order.length < 1000) continue;
 				const depth = name.length - 1;
 				const cell = (tree.spacing / 2 ** depth) * factor;
