@@ -169,6 +169,40 @@ describe('x3d-pack: bad input', { timeout: 60_000 }, () => {
 		expect(readdirSync(output).sort()).toEqual(['again.x3d', 'h', 'n']);
 	});
 
+	it('a bucket beyond the 4 GiB WebAssembly addresses is refused before anything is read into it', async () => {
+		// 30 M points can only make one bucket when they lie closer together than the input's
+		// resolution (or with maxBucketPoints raised): the build kernels then cannot hold it.
+		const { buildBucket } = await import('../../packages/x3d-pack/src/kernels.js');
+		let filled = false;
+		const bucket = {
+			count: 30_000_000,
+			stride: 36,
+			box: { min: [0, 0, 0], size: 1 },
+			depth: 17,
+			maxDepth: 17,
+			leafPoints: 8192,
+		};
+		expect(() =>
+			buildBucket(
+				bucket,
+				() => (filled = true),
+				() => {},
+			),
+		).toThrow(
+			/a bucket of 30000000 points needs \d+ MiB of build memory, more than the 4 GiB WebAssembly addresses: lower maxBucketPoints, or thin/,
+		);
+		expect(filled).toBe(false);
+		// A bucket that fits still builds, with the same module (the failed layout left it usable).
+		const positions = Float64Array.of(0.1, 0.2, 0.3, 0.7, 0.8, 0.9);
+		const nodes = [];
+		buildBucket(
+			{ ...bucket, count: 2, depth: 0, maxDepth: 17 },
+			(rows, p) => p.set(positions),
+			(e) => nodes.push([e.depth, Array.from(e.indices)]),
+		);
+		expect(nodes).toEqual([[0, [0, 1]]]);
+	});
+
 	it('an output folder holding other files is refused', async () => {
 		const output = join(dir, 'busy');
 		await pack(join(dir, 'good.las'), { output: join(output, 'sub'), workers: 1 });
