@@ -19,6 +19,10 @@
 // digits by multiplying; here they are integers, and the build runs 2–3 ×
 // faster (../README.md, "Numbers").
 //
+// Tests: test/node/pack-kernels.test.js holds these kernels to the JavaScript
+// implementation they replaced (test/support/octree-reference.js), point for
+// point, on buckets of every kind.
+//
 // Memory: JavaScript lays out every array of a task in one region (arena)
 // before the task, so nothing grows the memory while JavaScript holds views
 // of it.

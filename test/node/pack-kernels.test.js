@@ -1,0 +1,178 @@
+// x3d-pack's WebAssembly kernels (wasm/kernels.c, through src/kernels.js) against the
+// JavaScript implementation they replaced (test/support/octree-reference.js): for the same
+// points, the same nodes at every depth, the same points in each (in the same order), the
+// same level orders and ranks. Buckets of every kind: the root, deep buckets (past depth 7,
+// where the ancestors above depth − 7 are out), clusters, coincident points, points on the
+// box's faces, leaves that run out of key bits.
+import { describe, expect, it } from 'vitest';
+import {
+	buildBucket,
+	levelOrderOf,
+	pointRanks as kernelRanks,
+} from '../../packages/x3d-pack/src/kernels.js';
+import {
+	GRID_BITS,
+	KEY_BITS,
+	bucketKeys,
+	levelOrder,
+	nodeBox,
+	pointRanks,
+	radixSort,
+	sampleBucket,
+} from '../support/octree-reference.js';
+
+/** A seeded generator, so that failures repeat. */
+function random(seed) {
+	let s = seed >>> 0;
+	return () => {
+		s = (Math.imul(s, 1664525) + 1013904223) >>> 0;
+		return s / 2 ** 32;
+	};
+}
+
+/**
+ * Points in the box of `bucket` (of the unit-free cube below): a surface, a tight cluster,
+ * coincident points and points on the box's faces, in a random order.
+ */
+function pointsIn(box, n, seed) {
+	const rand = random(seed);
+	const p = new Float64Array(n * 3);
+	for (let i = 0; i < n; i++) {
+		const kind = rand();
+		const u = rand();
+		const v = rand();
+		let xyz;
+		if (kind < 0.6) xyz = [u, v, 0.4 + 0.1 * Math.sin(u * 9) * Math.cos(v * 7) + rand() * 0.01];
+		else if (kind < 0.8) xyz = [0.3 + u * 1e-4, 0.6 + v * 1e-4, 0.2 + rand() * 1e-4];
+		else if (kind < 0.9) xyz = [0.75, 0.25, 0.5];
+		else xyz = [u < 0.5 ? 0 : 1 - 2 ** -53, v, rand() < 0.5 ? 0 : rand()];
+		for (let k = 0; k < 3; k++) p[i * 3 + k] = box.min[k] + xyz[k] * box.size;
+	}
+	return p;
+}
+
+const cube = { min: [1000.5, -2000.25, 30], size: 512 };
+
+/** The reference's build of one bucket (x3d-pack's worker.js, build, at 243bf56). */
+function referenceBuild(positions, bucket, limits) {
+	const n = positions.length / 3;
+	const keys = bucketKeys(positions, n, cube, bucket).slice();
+	const order = Uint32Array.from({ length: n }, (_, i) => i);
+	radixSort(keys, order);
+	const position = new Float64Array(n * 3);
+	order.forEach((i, j) => position.set(positions.subarray(i * 3, i * 3 + 3), j * 3));
+	const ranks = pointRanks(position, n);
+	const emits = [];
+	sampleBucket(
+		position,
+		n,
+		cube,
+		bucket,
+		limits,
+		(depth, name, indices, leaf, nodeKeys) => {
+			if (depth < bucket.length - 1) {
+				emits.push({ depth, name, indices: Array.from(indices) });
+				return;
+			}
+			const below = KEY_BITS - (depth - (bucket.length - 1));
+			const levels = leaf ? below : GRID_BITS;
+			const drop = 2 ** -(3 * (below - levels));
+			const wrap = 8 ** levels;
+			for (let i = 0; i < nodeKeys.length; i++) {
+				const k = Math.floor(nodeKeys[i] * drop);
+				nodeKeys[i] = k - Math.floor(k / wrap) * wrap;
+			}
+			const { source, target, levelCounts } = levelOrder(
+				position,
+				indices,
+				nodeBox(cube, name),
+				levels,
+				nodeKeys,
+				ranks,
+			);
+			emits.push({
+				depth,
+				name,
+				indices: Array.from(source),
+				target: Array.from(target),
+				levelCounts,
+			});
+		},
+		keys,
+		ranks,
+	);
+	return { emits, order: Array.from(order) };
+}
+
+/** The kernels' build of the same bucket (src/kernels.js, buildBucket). */
+function kernelBuild(positions, bucket, limits) {
+	const n = positions.length / 3;
+	const emits = [];
+	let rowOrder;
+	buildBucket(
+		{ count: n, stride: 4, box: nodeBox(cube, bucket), depth: bucket.length - 1, ...limits },
+		(rows, p) => {
+			// Each row holds its point's index, to see the order the kernels sorted the rows into.
+			new Uint32Array(rows.buffer, rows.byteOffset, n).forEach((_, i, a) => (a[i] = i));
+			p.set(positions);
+		},
+		({ depth, prefix, indices, rows, node }) => {
+			rowOrder ??= Array.from(new Uint32Array(rows.buffer, rows.byteOffset, n));
+			let digits = '';
+			for (let i = depth - bucket.length; i >= 0; i--) digits += Math.floor(prefix / 8 ** i) % 8;
+			const name = node ? bucket + digits : bucket.slice(0, depth + 1);
+			const emit = { depth, name, indices: Array.from(indices) };
+			if (node)
+				Object.assign(emit, { target: Array.from(node.target), levelCounts: node.levelCounts });
+			emits.push(emit);
+		},
+	);
+	return { emits, order: rowOrder };
+}
+
+describe('x3d-pack kernels against the JavaScript implementation', () => {
+	const cases = [
+		['the root bucket', 'r', 20_000, 1],
+		['a bucket of depth 3 (its share of 3 ancestors)', 'r415', 12_000, 2],
+		['a deep bucket (depth 9: the ancestors above depth 2 are out)', 'r4150263', 8_000, 3],
+		['small leaves, every depth', 'r2', 6_000, 4],
+	];
+	for (const [what, bucket, n, seed] of cases)
+		it(`${what}: the same nodes, points, orders and level counts`, () => {
+			const positions = pointsIn(nodeBox(cube, bucket), n, seed);
+			const limits = { maxDepth: 30, leafPoints: seed === 4 ? 64 : 1024 };
+			const reference = referenceBuild(positions, bucket, limits);
+			const kernels = kernelBuild(positions, bucket, limits);
+			expect(reference.emits.length).toBeGreaterThan(3);
+			expect(kernels.order).toEqual(reference.order);
+			expect(kernels.emits.length).toBe(reference.emits.length);
+			kernels.emits.forEach((emit, i) => expect(emit, `emit ${i}`).toEqual(reference.emits[i]));
+		});
+
+	it('a maxDepth that stops the sampling: its nodes are leaves that keep every point', () => {
+		const positions = pointsIn(nodeBox(cube, 'r'), 5_000, 5);
+		const limits = { maxDepth: 2, leafPoints: 100 };
+		const reference = referenceBuild(positions, 'r', limits);
+		expect(kernelBuild(positions, 'r', limits).emits).toEqual(reference.emits);
+		expect(Math.max(...reference.emits.map((e) => e.depth))).toBe(2);
+	});
+
+	it('the level order of points in any order (single layout, ancestors) and the ranks', () => {
+		const box = nodeBox(cube, 'r');
+		const positions = pointsIn(box, 10_000, 6);
+		const n = positions.length / 3;
+		for (const levels of [1, GRID_BITS, KEY_BITS]) {
+			const reference = levelOrder(
+				positions,
+				Uint32Array.from({ length: n }, (_, i) => i),
+				box,
+				levels,
+			);
+			const kernels = levelOrderOf(n, (p) => p.set(positions), box, levels);
+			expect(Array.from(kernels.source), `levels ${levels}`).toEqual(Array.from(reference.source));
+			expect(Array.from(kernels.target), `levels ${levels}`).toEqual(Array.from(reference.target));
+			expect(kernels.levelCounts).toEqual(reference.levelCounts);
+		}
+		expect(Array.from(kernelRanks(positions))).toEqual(Array.from(pointRanks(positions, n)));
+	});
+});
