@@ -15,9 +15,9 @@ const kernels = new WebAssembly.Instance(wasm, {
 /**
  * One region of the module's memory for a task: `regions` are [name, bytes] in order, each
  * 8-aligned; `shared` names regions that start where another does ([name, at, offset]).
- * @param {string} task  what the region is for, and what to do when it does not fit (the error)
+ * @param {{ what: string, advice?: string }} task  for the error when it does not fit
  */
-function arena(task, regions, shared = []) {
+function arena({ what, advice }, regions, shared = []) {
 	const at = {};
 	let bytes = 0;
 	for (const [name, size] of regions) {
@@ -28,7 +28,7 @@ function arena(task, regions, shared = []) {
 	const base = bytes < 2 ** 32 ? kernels.arena(bytes) : 0;
 	if (!base)
 		throw new Error(
-			`x3d-pack: ${task.replace('%', `${(bytes / 2 ** 20).toFixed(0)} MiB of build memory, more than the 4 GiB WebAssembly addresses`)}`,
+			`x3d-pack: ${what} needs ${(bytes / 2 ** 20).toFixed(0)} MiB of build memory, more than the 4 GiB WebAssembly addresses${advice ? `: ${advice}` : ''}`,
 		);
 	const { buffer } = kernels.memory;
 	return {
@@ -92,7 +92,11 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 	// sampling's four index arrays; the sort's second buffers and the order hold a node's
 	// keys, ranks and slots.
 	const memory = arena(
-		`a bucket of ${n} points needs %: lower maxBucketPoints, or thin the points that lie closer together than the input's resolution (a bucket of them cannot be split)`,
+		{
+			what: `a bucket of ${n} points`,
+			advice:
+				"lower maxBucketPoints, or thin the points that lie closer together than the input's resolution (a bucket of them cannot be split)",
+		},
 		[
 			['rows', rowBytes],
 			['sortedRows', rowBytes],
@@ -161,7 +165,7 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
  */
 export function levelOrderOf(count, fill, { min, size }, levels) {
 	const n = count;
-	const memory = arena(`a node of ${n} points needs %: use the octree layout`, [
+	const memory = arena({ what: `a node of ${n} points`, advice: 'use the octree layout' }, [
 		['positions', 24 * n],
 		['keys', 8 * n],
 		['keys2', 8 * n],
@@ -197,7 +201,7 @@ export function levelOrderOf(count, fill, { min, size }, levels) {
  */
 export function pointRanks(positions) {
 	const n = positions.length / 3;
-	const { ptr, view } = arena(`ranking ${n} points needs %`, [
+	const { ptr, view } = arena({ what: `ranking ${n} points` }, [
 		['positions', 24 * n],
 		['ranks', 4 * n],
 	]);
