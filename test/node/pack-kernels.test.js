@@ -173,6 +173,8 @@ describe('x3d-pack kernels against the JavaScript implementation', () => {
 			expect(Array.from(kernels.target), `levels ${levels}`).toEqual(Array.from(reference.target));
 			expect(kernels.levelCounts).toEqual(reference.levelCounts);
 		}
-		expect(Array.from(kernelRanks(positions))).toEqual(Array.from(pointRanks(positions, n)));
+		expect(Array.from(kernelRanks(n, (p) => p.set(positions)))).toEqual(
+			Array.from(pointRanks(positions, n)),
+		);
 	});
 });

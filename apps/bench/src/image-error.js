@@ -77,6 +77,7 @@ export function createImageError(threshold = 2, { width = 0 } = {}) {
 		result() {
 			const rmse = channels ? Math.sqrt(squared / channels) : NaN;
 			const foregroundRmse = foreground ? Math.sqrt(foregroundSquared / (foreground * 3)) : 0;
+			const blockRmse = blockChannels ? Math.sqrt(blockSquared / blockChannels) : NaN;
 			return {
 				rmse,
 				psnr: psnr(rmse),
@@ -86,8 +87,8 @@ export function createImageError(threshold = 2, { width = 0 } = {}) {
 				foregroundPsnr: psnr(foregroundRmse),
 				holes: drawn ? holes / drawn : 0,
 				spill: drawn ? spill / drawn : 0,
-				blockRmse: blockChannels ? Math.sqrt(blockSquared / blockChannels) : NaN,
-				blockPsnr: blockChannels ? psnr(Math.sqrt(blockSquared / blockChannels)) : NaN,
+				blockRmse,
+				blockPsnr: blockChannels ? psnr(blockRmse) : NaN,
 			};
 		},
 	};

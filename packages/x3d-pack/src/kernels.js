@@ -47,6 +47,17 @@ function arena({ what, advice }, regions, shared = []) {
  *   min: number[], max: number[], error: number } }} NodeOrder
  */
 
+/** The regions of a sort and of the level orders of up to n points (both tasks have them). */
+const orderRegions = (n) => [
+	['keys', 8 * n],
+	['keys2', 8 * n],
+	['order', 4 * n],
+	['order2', 4 * n],
+	['ranks', 4 * n],
+	['level', n],
+	['levelCounts', 32 * 4],
+];
+
 /** The regions `geometry` needs, for nodes of up to n points. */
 const geometryRegions = (n) => [
 	['nodePositions', 24 * n],
@@ -101,14 +112,8 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 			['rows', rowBytes],
 			['sortedRows', rowBytes],
 			['positions', 24 * n],
-			['keys', 8 * n],
-			['keys2', 8 * n],
-			['order', 4 * n],
-			['order2', 4 * n],
-			['ranks', 4 * n],
 			['taken', n],
-			['level', n],
-			['levelCounts', 32 * 4],
+			...orderRegions(n),
 			...geometryRegions(n),
 		],
 		[
@@ -133,7 +138,7 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 	const out = view(Uint32Array, 'out', n);
 	const target = view(Uint32Array, 'target', n);
 	const levelCounts = view(Uint32Array, 'levelCounts', 32);
-	onEmit = (d, leaf, prefix, from, to, used) => {
+	onEmit = (d, prefix, from, to, used) => {
 		const indices = out.subarray(from, to);
 		const node = () => ({
 			source: indices,
@@ -167,14 +172,8 @@ export function levelOrderOf(count, fill, { min, size }, levels) {
 	const n = count;
 	const memory = arena({ what: `a node of ${n} points`, advice: 'use the octree layout' }, [
 		['positions', 24 * n],
-		['keys', 8 * n],
-		['keys2', 8 * n],
-		['order', 4 * n],
-		['order2', 4 * n],
-		['ranks', 4 * n],
-		['level', n],
 		['target', 4 * n],
-		['levelCounts', 32 * 4],
+		...orderRegions(n),
 		...geometryRegions(n),
 	]);
 	const { ptr, view } = memory;
@@ -194,18 +193,18 @@ export function levelOrderOf(count, fill, { min, size }, levels) {
 }
 
 /**
- * The rank of each point of `positions` (x y z triples; kernels.c, point_rank): a cell keeps its
- * point of lowest rank.
- * @param {Float64Array} positions
- * @returns {Uint32Array}
+ * The rank of each of `count` points (kernels.c, point_rank): a cell keeps its point of lowest
+ * rank. `fill(positions)` writes their x y z.
+ * @param {number} count
+ * @param {(positions: Float64Array) => void} fill
+ * @returns {Uint32Array} a view valid until the next task
  */
-export function pointRanks(positions) {
-	const n = positions.length / 3;
-	const { ptr, view } = arena({ what: `ranking ${n} points` }, [
-		['positions', 24 * n],
-		['ranks', 4 * n],
+export function pointRanks(count, fill) {
+	const { ptr, view } = arena({ what: `ranking ${count} points` }, [
+		['positions', 24 * count],
+		['ranks', 4 * count],
 	]);
-	view(Float64Array, 'positions', n * 3).set(positions);
-	kernels.point_ranks(ptr('positions'), n, ptr('ranks'));
-	return view(Uint32Array, 'ranks', n).slice();
+	fill(view(Float64Array, 'positions', count * 3));
+	kernels.point_ranks(ptr('positions'), count, ptr('ranks'));
+	return view(Uint32Array, 'ranks', count);
 }

@@ -46,6 +46,7 @@ function lasCodec(source, specs) {
 	const words = stride / 4;
 	const [sx, sy, sz] = source.scale;
 	const [ox, oy, oz] = source.offset;
+	const valueColumns = valueSpecs(specs);
 	return {
 		stride,
 		colorAt: specs.some((s) => s.key === 'color') ? COLOR_AT[source.format] : undefined,
@@ -54,7 +55,7 @@ function lasCodec(source, specs) {
 			return lasPositions(xyz, count, words, sx, sy, sz, ox, oy, oz, out);
 		},
 		values: (rows, count, reuse) =>
-			recordsToColumns(rows, count, source, valueSpecs(specs), stride, reuse),
+			recordsToColumns(rows, count, source, valueColumns, stride, reuse),
 	};
 }
 
@@ -80,6 +81,8 @@ function columnsCodec(specs) {
 	});
 	const stride = Math.ceil(at / 8) * 8;
 	const color = fields.find((f) => f.key === 'color');
+	const valueColumns = valueSpecs(specs);
+	const valueFields = fields.filter((f) => f.key !== 'position');
 	return {
 		stride,
 		colorAt: color?.at,
@@ -89,9 +92,8 @@ function columnsCodec(specs) {
 			return p;
 		},
 		values(rows, count, reuse) {
-			const columns = allocateColumns(valueSpecs(specs), count, reuse);
-			for (const f of fields) {
-				if (f.key === 'position') continue;
+			const columns = allocateColumns(valueColumns, count, reuse);
+			for (const f of valueFields) {
 				const view = new f.ArrayType(rows.buffer, rows.byteOffset, (count * stride) / f.bpe);
 				deinterleave(
 					view,

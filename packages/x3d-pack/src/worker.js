@@ -185,7 +185,7 @@ function lowestRankOf(files) {
 	let best = null;
 	let bestRank = Infinity;
 	forEachBlock(files, job.codec.stride, (rows, count, block) => {
-		const ranks = pointRanks(job.codec.positions(rows, count));
+		const ranks = pointRanks(count, (positions) => job.codec.positions(rows, count, positions));
 		for (let i = 0; i < count; i++) {
 			const rank = ranks[i];
 			if (rank < bestRank) {

@@ -16,8 +16,8 @@
 //
 // Why WebAssembly: the same loops in JavaScript held keys in float64 (the
 // only exact integers beyond 32 bits that typed arrays give) and took their
-// digits by multiplying; here they are integers, and the build runs 2–3 ×
-// faster (../README.md, "Numbers").
+// digits by multiplying; here they are integers, and the build pass takes a
+// little over half its former time (../README.md, "Numbers").
 //
 // Tests: test/node/pack-kernels.test.js holds these kernels to the JavaScript
 // implementation they replaced (test/support/octree-reference.js), point for
@@ -50,7 +50,7 @@ EXPORT(arena) u32 arena(u32 bytes) {
 	return (u32)base;
 }
 
-/** The low 17 bits of v, each moved to every third bit (bit i to bit 3i). */
+/** The low 21 bits of v (keys use up to KEY_BITS), each moved to every third bit (bit i to 3i). */
 static inline u64 spread(u64 v) {
 	v &= 0x1fffff;
 	v = (v | v << 32) & 0x1f00000000ffffULL;
@@ -266,7 +266,8 @@ static void assign_levels(const u64 *keys, const u32 *ranks, u32 levels, u8 *lev
 
 /** Fisher–Yates shuffle of slot[from…to) by an LCG from `seed`; returns the seed after it. */
 static u32 shuffle_range(u32 *slot, u32 from, u32 to, u32 seed) {
-	for (u32 j = to - 1; j > from && to > 0; j--) {
+	if (to <= from + 1) return seed;
+	for (u32 j = to - 1; j > from; j--) {
 		seed = seed * 1664525u + 1013904223u;
 		u32 r = from + seed % (j - from + 1);
 		u32 t = slot[j];
@@ -333,20 +334,10 @@ u32 level_order_of(const double *p, u32 n, double x0, double y0, double z0, doub
  * What the sampling hands to JavaScript, once per node and depth:
  * the points out[from…to) (indices into the bucket, in Morton order); for a node of the bucket's
  * subtree (depth ≥ the bucket's) also its place (prefix: the node's Morton digits under the
- * bucket), whether it is a leaf, and its level order (target[from…to), levelCounts[0…used)).
+ * bucket) and its level order (target[from…to), levelCounts[0…used)).
  */
-__attribute__((import_module("env"), import_name("emit"))) void emit(u32 depth, u32 leaf,
-																		double prefix, u32 from,
-																		u32 to, u32 used);
-
-typedef struct {
-	const u64 *keys;	// the bucket's keys (sorted; consumed)
-	const u32 *ranks; // pointRanks, by point
-	u32 *alive, *selected, *out, *target, *slot, *levelCounts;
-	u64 *nodeKeys;
-	u32 *nodeRanks;
-	u8 *taken, *level;
-} Sampling;
+__attribute__((import_module("env"), import_name("emit"))) void emit(u32 depth, double prefix,
+																		u32 from, u32 to, u32 used);
 
 /**
  * Samples the n points of one bucket (the subtree of a node of depth `bucketDepth`), in Morton
@@ -379,7 +370,7 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 		if (d < P) {
 			m = sample_cells(alive, keys, ranks, selected, shift, 0, n, 0);
 			for (u32 j = 0; j < m; j++) out[written + j] = alive[selected[j]];
-			emit(d, 0, 0, written, written + m, 0);
+			emit(d, 0, written, written + m, 0);
 			written += m;
 		} else {
 			u32 nodeShift = 3 * (KEY_BITS - (d - P));
@@ -405,7 +396,7 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 				}
 				u32 used =
 					level_order(nodeKeys, nodeRanks, count, levels, level, slot, target + written, levelCounts);
-				emit(d, leaf, (double)(keys[start] >> nodeShift), written, written + count, used);
+				emit(d, (double)(keys[start] >> nodeShift), written, written + count, used);
 				written += count;
 				start = end;
 			}
