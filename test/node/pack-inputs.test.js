@@ -6,6 +6,7 @@ import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSy
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { pack } from '@pointprops/x3d-pack';
 import {
 	expectedColors,
 	laspyRead,
@@ -244,6 +245,22 @@ describe('x3d-pack inputs', { timeout: 60_000 }, () => {
 			},
 			points,
 		);
+	});
+
+	it("stageTimes: the workers' time per step, within the run's", async () => {
+		const c = cloud(20_000, 8);
+		const out = mkdtempSync(join(tmpdir(), 'x3d-pack-stages-'));
+		outputs.push(out);
+		const points = { positions: c.positions, colors: c.colors, attributes: { id: c.id } };
+		const report = await pack(points, { output: join(out, 'o'), workers: 2, stageTimes: true });
+		const steps = Object.keys(report.stageTimes);
+		for (const step of ['decode', 'build: sampling and level orders', 'node: colours and files'])
+			expect(steps).toContain(step);
+		const values = Object.values(report.stageTimes);
+		expect(values.every((s) => s >= 0)).toBe(true);
+		expect(values.reduce((a, b) => a + b, 0)).toBeLessThanOrEqual(2 * report.seconds.total);
+		const plain = await pack(points, { output: join(out, 'plain') });
+		expect(plain.stageTimes).toBeUndefined();
 	});
 
 	it('the single layout: one level-ordered BinaryGeometry, every prefix one point per cell', async () => {

@@ -217,7 +217,7 @@ async function throughput(points) {
 	try {
 		const started = performance.now();
 		const cpu = process.cpuUsage();
-		const report = await pack(file, { output: join(out, 'o'), workers });
+		const report = await pack(file, { output: join(out, 'o'), workers, stageTimes: true });
 		const endToEnd = points / ((performance.now() - started) / 1000);
 		const endToEndCpu = cpuSeconds(cpu) / points;
 		const us = (s) => `${(s * 1e6).toFixed(2)} µs`;
@@ -231,8 +231,12 @@ async function throughput(points) {
 			`   ratio: ${(endToEnd / decode.rate).toFixed(2)} × by wall time, ${(decode.cpu / endToEndCpu).toFixed(2)} × by CPU time (target ≥ 0.7;`,
 		);
 		console.log(
-			'   on shared cores the CPU ratio is the steadier one: it is what the wall ratio would be on idle cores if every core is busy)\n',
+			'   on shared cores the CPU ratio is the steadier one: it is what the wall ratio would be on idle cores if every core is busy)',
 		);
+		console.log("   where the workers' time goes (stageTimes), µs of a worker thread per point:");
+		for (const [step, seconds] of Object.entries(report.stageTimes))
+			console.log(`     ${step.padEnd(52)} ${us(seconds / points).padStart(9)}`);
+		console.log('');
 	} finally {
 		rmSync(out, { recursive: true, force: true });
 	}

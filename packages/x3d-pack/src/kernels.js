@@ -5,6 +5,7 @@
 // stay valid until the next task.
 import { readFileSync } from 'node:fs';
 import { KEY_BITS } from './octree.js';
+import { lap } from './stages.js';
 
 const wasm = new WebAssembly.Module(readFileSync(new URL('./kernels.wasm', import.meta.url)));
 let onEmit = null;
@@ -126,6 +127,7 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 	const { ptr, view } = memory;
 	const sortedRows = view(Uint8Array, 'sortedRows', rowBytes);
 	fill(view(Uint8Array, 'rows', rowBytes), view(Float64Array, 'positions', n * 3));
+	lap('build: reading the spill');
 	const { min, size } = box;
 	kernels.morton_keys(ptr('positions'), n, min[0], min[1], min[2], size, KEY_BITS, ptr('keys'));
 	const order = view(Uint32Array, 'order', n);
@@ -135,6 +137,7 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 	// The ranks hashed in the points' order, then moved into Morton order with them.
 	kernels.point_ranks(ptr('positions'), n, ptr('order2'));
 	kernels.gather(ptr('order2'), ptr('ranks'), ptr('order'), n, 1);
+	lap('build: keys, sort, rows into Morton order, ranks');
 	const out = view(Uint32Array, 'out', n);
 	const target = view(Uint32Array, 'target', n);
 	const levelCounts = view(Uint32Array, 'levelCounts', 32);

@@ -5,6 +5,7 @@ import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { rowWords, scatterRows } from './rows.js';
 import { scratch } from './scratch.js';
+import { lap } from './stages.js';
 
 /** How 16-bit colour fields map to sRGB bytes, decided once over the whole input (see README). */
 export const COLOR_RULES = {
@@ -56,12 +57,15 @@ export function writeNode(job, name, rows, { source, target, levelCounts, geomet
 	// page-faulted in by the kernel.
 	const nodeRows = scratch('node rows', Uint8Array, n * codec.stride);
 	scatterRows(rowWords(rows), rowWords(nodeRows), source, target, codec.stride >>> 2);
+	lap('node: rows into level order');
 	const { arrays } = codec.values(nodeRows, n, 'node');
+	lap('node: value columns');
 	// Positions from the node's rows, in cache (not gathered again from the bucket's).
 	const { coords, min, max, error } = geometry(
 		(positions) => codec.positions(nodeRows, n, positions),
 		job.origin,
 	);
+	lap('node: positions, box, quantisation');
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };
@@ -76,6 +80,7 @@ export function writeNode(job, name, rows, { source, target, levelCounts, geomet
 	for (const spec of job.specs)
 		if (spec.key.startsWith('a:'))
 			writeFileSync(`${base}.${job.attributeFiles[spec.key.slice(2)]}.bin`, arrays[spec.key]);
+	lap('node: colours and files');
 	return { name, count: n, levelCounts, min, max, error, files };
 }
 

@@ -33,6 +33,14 @@ import { htmlPage, sceneFiles } from './x3d.js';
 
 const SINGLE_LIMIT = 40_000_000;
 
+/** Seconds per step, summed over the workers (stages.js: milliseconds, each worker's). */
+function sumStageTimes(perWorker) {
+	const sum = {};
+	for (const times of perWorker)
+		for (const [step, ms] of Object.entries(times)) sum[step] = (sum[step] ?? 0) + ms / 1000;
+	return sum;
+}
+
 /**
  * @param {string | object} input  a file path, or points in memory (see README)
  * @param {object} options  see types/index.d.ts
@@ -92,6 +100,7 @@ export async function pack(input, options = {}) {
 				ancestorDir,
 				outDir: staging,
 				spillBudget: o.spillBudget ?? 16 << 20,
+				stageTimes: Boolean(o.stageTimes),
 				...known,
 			});
 		await initWorkers({ origin: [0, 0, 0] });
@@ -239,6 +248,7 @@ export async function pack(input, options = {}) {
 		}
 		bar?.end();
 		const buildSeconds = (performance.now() - buildStarted) / 1000;
+		const stageTimes = o.stageTimes ? sumStageTimes(await pool.broadcast('stageTimes')) : undefined;
 
 		// 4. the X3D files, then everything into place.
 		const tree = assembleTree(nodes);
@@ -293,6 +303,7 @@ export async function pack(input, options = {}) {
 				build: buildSeconds,
 				total: (performance.now() - started) / 1000,
 			},
+			stageTimes,
 		};
 	} catch (error) {
 		bar?.stream.write('\n');

@@ -9,6 +9,7 @@ import { forEachBlock, readSpill, SpillWriter } from './spill.js';
 import { writeNode } from './node-files.js';
 import { buildBucket, levelOrderOf, pointRanks } from './kernels.js';
 import { rowCodec, rowColorStats, rowWords } from './rows.js';
+import { lap, stageTimes, startTask, timeStages } from './stages.js';
 
 const { index } = workerData;
 let job = null;
@@ -16,6 +17,7 @@ let decodeWriter = null;
 
 const handlers = {
 	init(message) {
+		if (message.stageTimes) timeStages();
 		decodeWriter?.end();
 		const specs = columnSpecs(message.schema);
 		job = { ...message, specs, codec: rowCodec(message.source, specs) };
@@ -31,6 +33,7 @@ const handlers = {
 		if (source.kind === 'las') {
 			// The records are the rows: no columns are made before a node is written.
 			rows = await decodeRecords(source, chunk);
+			lap('decode');
 			positions = codec.positions(rows, chunk.count);
 			color =
 				codec.colorAt === undefined
@@ -38,13 +41,16 @@ const handlers = {
 					: rowColorStats(rows, chunk.count, codec.stride, codec.colorAt);
 		} else {
 			const columns = await decodeChunk(source, chunk, job.specs);
+			lap('decode');
 			rows = codec.fromColumns(columns);
 			positions = columns.arrays.position;
 			color = colorStats(columns.arrays.color);
 		}
 		const stats = { ...positionStats(positions, source.file, chunk), color };
 		if (source.compressed && source.bounds) checkLazBounds(stats, source, chunk);
+		lap('decode: positions and checks');
 		bucketize(positions, rowWords(rows), partition, decodeWriter);
+		lap('decode: bucketing and spill');
 		return { count: positions.length / 3, ...stats, buckets: decodeWriter.take() };
 	},
 
@@ -56,8 +62,11 @@ const handlers = {
 
 	flush() {
 		decodeWriter.end();
+		lap('decode: bucketing and spill');
 		return {};
 	},
+
+	stageTimes,
 
 	split({ bucket, files, levels, cube, tag }) {
 		const { stride } = job.codec;
@@ -81,6 +90,7 @@ const handlers = {
 			writer.end();
 			ancestorWriter.end();
 		}
+		lap('split');
 		return { buckets: writer.take(), ancestors: ancestorWriter.take() };
 	},
 
@@ -104,12 +114,18 @@ const handlers = {
 				codec.positions(rows, count, positions);
 			},
 			({ depth, prefix, indices, rows, node }) => {
+				lap('build: sampling and level orders');
 				if (node)
 					nodes.push(writeNode(job, bucket + digits(prefix, depth - bucketDepth), rows, node));
-				else writer.append(bucket.slice(0, depth + 1), rowWords(rows), indices);
+				else {
+					writer.append(bucket.slice(0, depth + 1), rowWords(rows), indices);
+					lap('build: ancestors spill');
+				}
 			},
 		);
+		lap('build: sampling and level orders');
 		writer.end();
+		lap('build: ancestors spill');
 		for (const [name, { count: n, file }] of Object.entries(writer.take()))
 			ancestors[name] = { count: n, file };
 		return { nodes, ancestors };
@@ -123,6 +139,7 @@ const handlers = {
 			nodeBox(cube, name),
 			levels,
 		);
+		lap('finish: level order');
 		return { nodes: [writeNode(job, name, rows, order)] };
 	},
 };
@@ -237,6 +254,7 @@ function bucketize(positions, rows, partition, writer, exclude = -1) {
 
 parentPort.on('message', async ({ id, type, args }) => {
 	try {
+		startTask();
 		const result = await handlers[type](args);
 		parentPort.postMessage({ id, result });
 	} catch (error) {

@@ -72,6 +72,8 @@ export interface PackOptions {
 	leafPoints?: number;
 	/** Points per decoded chunk for LAS and in-memory input. */
 	chunkPoints?: number;
+	/** Time each step of the workers (PackResult.stageTimes): for finding where a run's time goes. */
+	stageTimes?: boolean;
 }
 
 export interface PackResult {
@@ -101,6 +103,8 @@ export interface PackResult {
 	/** Points of the largest bucket one worker loaded whole (at most `maxBucketPoints`, but for duplicates at the deepest depth). */
 	largestBucket: number;
 	seconds: { decode: number; build: number; total: number };
+	/** With PackOptions.stageTimes: seconds per step of the workers, summed over them. */
+	stageTimes?: Record<string, number>;
 }
 
 /**
