@@ -1,7 +1,7 @@
 // The bench's plan and data: options, the grid and its order, frame times, the
 // point clouds made from the survey, the X3D scene, PNGs, image error, the
 // Pareto front and the baseline ratios. Expected values are worked out by hand.
-import { inflateSync } from 'node:zlib';
+import { deflateSync, inflateSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 import { allNodeTypes, NodeRegistry, parseX3D } from '@pointprops/x3d-loader/core';
 import {
@@ -22,7 +22,7 @@ import {
 	seededRandom,
 } from '../../apps/bench/src/cloud.js';
 import { cameraPath, benchScene } from '../../apps/bench/src/scene.js';
-import { crc32, encodePNG, greyCircle } from '../../apps/bench/src/png.js';
+import { crc32, decodePNG, encodePNG, greyCircle } from '../../apps/bench/src/png.js';
 import { createImageError, psnr, ssim } from '../../apps/bench/src/image-error.js';
 import { fitModels, paretoFront } from '../../apps/bench/src/analysis.js';
 import { featureRatios, VARIANTS } from '../../apps/bench/src/baselines.js';
@@ -245,6 +245,27 @@ describe('PNG, image error, Pareto front, baseline ratios', () => {
 		expect(png.subarray(37, 41).toString('latin1')).toBe('IDAT');
 		const raw = inflateSync(png.subarray(41, 41 + idatLength));
 		expect(Array.from(raw)).toEqual([0, ...rgba.slice(0, 8), 0, ...rgba.slice(8)]);
+	});
+
+	it('decodes what it encodes, and refuses PNGs it did not write (filtered rows, other formats)', () => {
+		const rgba = Uint8Array.from({ length: 5 * 3 * 4 }, (_, i) => (i * 37) % 256);
+		const back = decodePNG(encodePNG(5, 3, rgba));
+		expect([back.width, back.height]).toEqual([5, 3]);
+		expect(Array.from(back.data)).toEqual(Array.from(rgba));
+		// The same image with row 1 marked as Sub-filtered (type 1), its checksums redone.
+		const png = Buffer.from(encodePNG(5, 3, rgba));
+		const idatLength = png.readUInt32BE(33);
+		const raw = inflateSync(png.subarray(41, 41 + idatLength));
+		raw[21] = 1;
+		const data = deflateSync(raw);
+		const idat = Buffer.alloc(12 + data.length);
+		idat.writeUInt32BE(data.length, 0);
+		idat.write('IDAT', 4, 'latin1');
+		data.copy(idat, 8);
+		idat.writeUInt32BE(crc32(idat.subarray(4, 8 + data.length)), 8 + data.length);
+		const filtered = Buffer.concat([png.subarray(0, 33), idat, png.subarray(45 + idatLength)]);
+		expect(() => decodePNG(filtered)).toThrow(/row 1 is filtered/);
+		expect(() => decodePNG(Buffer.from('not a png'))).toThrow(/not a PNG/);
 	});
 
 	it('draws the sprite as an opaque grey disc, transparent corners', () => {

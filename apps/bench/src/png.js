@@ -1,6 +1,7 @@
 // A minimal PNG encoder (8-bit RGBA, no filtering) for the bench's sprite
-// textures and saved frames, on Node's zlib: no image dependency needed.
-import { deflateSync } from 'node:zlib';
+// textures and saved frames, and the decoder of what it writes (bands.js reads
+// saved frames back), on Node's zlib: no image dependency needed.
+import { deflateSync, inflateSync } from 'node:zlib';
 
 const SIGNATURE = Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
 
@@ -56,6 +57,41 @@ export function encodePNG(width, height, rgba) {
 		chunk('IDAT', deflateSync(raw)),
 		chunk('IEND', Buffer.alloc(0)),
 	]);
+}
+
+/**
+ * A PNG that encodePNG wrote (8-bit RGBA, filter type 0 on every row): anything else is refused.
+ * @param {Uint8Array} file
+ * @returns {{ width: number, height: number, data: Uint8Array }} RGBA, top row first
+ */
+export function decodePNG(file) {
+	const bytes = Buffer.from(file.buffer, file.byteOffset, file.byteLength);
+	if (!bytes.subarray(0, 8).equals(SIGNATURE)) throw new Error('decodePNG: not a PNG file');
+	let width = 0;
+	let height = 0;
+	const idat = [];
+	for (let at = 8; at < bytes.length;) {
+		const length = bytes.readUInt32BE(at);
+		const type = bytes.toString('latin1', at + 4, at + 8);
+		const data = bytes.subarray(at + 8, at + 8 + length);
+		if (type === 'IHDR') {
+			width = data.readUInt32BE(0);
+			height = data.readUInt32BE(4);
+			if (data[8] !== 8 || data[9] !== 6 || data[12] !== 0)
+				throw new Error('decodePNG: only 8-bit RGBA without interlacing (what encodePNG writes)');
+		} else if (type === 'IDAT') idat.push(data);
+		at += 12 + length;
+	}
+	const raw = inflateSync(Buffer.concat(idat));
+	const row = width * 4;
+	if (raw.length !== (row + 1) * height) throw new Error('decodePNG: image data of the wrong size');
+	const out = new Uint8Array(row * height);
+	for (let y = 0; y < height; y++) {
+		if (raw[y * (row + 1)] !== 0)
+			throw new Error(`decodePNG: row ${y} is filtered (not encodePNG's)`);
+		out.set(raw.subarray(y * (row + 1) + 1, (y + 1) * (row + 1)), y * row);
+	}
+	return { width, height, data: out };
 }
 
 /**
