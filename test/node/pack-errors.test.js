@@ -176,7 +176,7 @@ describe('x3d-pack: bad input', { timeout: 60_000 }, () => {
 		let filled = false;
 		const bucket = {
 			count: 30_000_000,
-			stride: 36,
+			codec: { stride: 36, fields: [], rowPositions: {} },
 			box: { min: [0, 0, 0], size: 1 },
 			depth: 17,
 			maxDepth: 17,

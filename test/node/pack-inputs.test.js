@@ -254,7 +254,7 @@ describe('x3d-pack inputs', { timeout: 60_000 }, () => {
 		const points = { positions: c.positions, colors: c.colors, attributes: { id: c.id } };
 		const report = await pack(points, { output: join(out, 'o'), workers: 2, stageTimes: true });
 		const steps = Object.keys(report.stageTimes);
-		for (const step of ['decode', 'build: sampling and level orders', 'node: colours and files'])
+		for (const step of ['decode', 'build: sampling and level orders', 'node: files'])
 			expect(steps).toContain(step);
 		const values = Object.values(report.stageTimes);
 		expect(values.every((s) => s >= 0)).toBe(true);

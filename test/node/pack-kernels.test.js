@@ -104,13 +104,16 @@ function referenceBuild(positions, bucket, limits) {
 	return { emits, order: Array.from(order) };
 }
 
+/** Rows of one 32-bit word and no value columns (rows.js, RowCodec). */
+const rowsOnly = { stride: 4, fields: [], rowPositions: {} };
+
 /** The kernels' build of the same bucket (src/kernels.js, buildBucket). */
 function kernelBuild(positions, bucket, limits) {
 	const n = positions.length / 3;
 	const emits = [];
 	let rowOrder;
 	buildBucket(
-		{ count: n, stride: 4, box: nodeBox(cube, bucket), depth: bucket.length - 1, ...limits },
+		{ count: n, codec: rowsOnly, box: nodeBox(cube, bucket), depth: bucket.length - 1, ...limits },
 		(rows, p) => {
 			// Each row holds its point's index, to see the order the kernels sorted the rows into.
 			new Uint32Array(rows.buffer, rows.byteOffset, n).forEach((_, i, a) => (a[i] = i));
@@ -168,7 +171,7 @@ describe('x3d-pack kernels against the JavaScript implementation', () => {
 				box,
 				levels,
 			);
-			const kernels = levelOrderOf(n, (p) => p.set(positions), box, levels);
+			const kernels = levelOrderOf(n, rowsOnly, (rows, p) => p.set(positions), box, levels);
 			expect(Array.from(kernels.source), `levels ${levels}`).toEqual(Array.from(reference.source));
 			expect(Array.from(kernels.target), `levels ${levels}`).toEqual(Array.from(reference.target));
 			expect(kernels.levelCounts).toEqual(reference.levelCounts);

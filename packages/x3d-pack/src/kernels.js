@@ -40,12 +40,14 @@ function arena({ what, advice }, regions, shared = []) {
 
 /**
  * A node's points and their order, for writeNode: point source[j] goes to place target[j] of its
- * level order. `geometry(fill, origin)`: fill(positions) writes the node's x y z in its level
- * order, and gets back the positions quantised to Int16 over the node's box, less origin
- * (docs/point-octree.md), the box and the largest error. Views valid until the next task.
+ * level order. `columns(origin)` makes what its files hold (nodeColumns). Views valid until the
+ * next task.
  * @typedef {{ source: Uint32Array, target: Uint32Array, levelCounts: number[],
- *   geometry: (fill: (positions: Float64Array) => void, origin: number[]) => { coords: Int16Array,
- *   min: number[], max: number[], error: number } }} NodeOrder
+ *   columns: (origin: number[]) => NodeColumns }} NodeOrder
+ * @typedef {{ coords: Int16Array, min: number[], max: number[], error: number,
+ *   arrays: Record<string, any>, rgb?: Uint8Array }} NodeColumns  the positions quantised to
+ *   Int16 over the node's box, less origin (docs/point-octree.md), the box and the largest
+ *   error; the value columns (rows.js, RowField) and the colours as sRGB bytes
  */
 
 /** The regions of a sort and of the level orders of up to n points (both tasks have them). */
@@ -59,18 +61,33 @@ const orderRegions = (n) => [
 	['levelCounts', 32 * 4],
 ];
 
-/** The regions `geometry` needs, for nodes of up to n points. */
-const geometryRegions = (n) => [
+/** The regions nodeColumns needs, for nodes of up to n rows of the codec (rows.js). */
+const nodeRegions = (n, { stride, fields }) => [
+	['nodeRows', stride * n],
 	['nodePositions', 24 * n],
 	['coords', 6 * n],
+	['rgb', 3 * n],
+	...fields.map((f) => [`value ${f.key}`, n * f.ArrayType.BYTES_PER_ELEMENT * f.components]),
 	['box', 6 * 8],
 	['frame', 9 * 8],
 ];
 
-/** NodeOrder's geometry, for a node of m points. */
-function geometryOf({ ptr, view }, m) {
-	return (fill, origin) => {
-		fill(view(Float64Array, 'nodePositions', 3 * m));
+/**
+ * A node's columns, all but its files in the module: its rows (from `rows`) into its own level
+ * order, then from them, in order, its positions (quantised), the value columns and the colours.
+ */
+function nodeColumns({ ptr, view }, codec, rows, source, target) {
+	const m = source.length;
+	const { stride } = codec;
+	return (origin) => {
+		const nodeRows = ptr('nodeRows');
+		kernels.scatter(rows, nodeRows, source.byteOffset, target.byteOffset, m, stride >>> 2);
+		lap('node: rows into level order');
+		const { las } = codec.rowPositions;
+		if (las) {
+			view(Float64Array, 'frame', 6).set(las);
+			kernels.las_positions(nodeRows, stride >>> 2, m, ptr('frame'), ptr('nodePositions'));
+		} else kernels.extract(nodeRows, stride, m, 0, 24, 255, 0, ptr('nodePositions'));
 		kernels.box_of(ptr('nodePositions'), m, ptr('box'));
 		const box = view(Float64Array, 'box', 6);
 		// p − origin rounds monotonically, so the box of the relative positions is the box less origin.
@@ -80,17 +97,36 @@ function geometryOf({ ptr, view }, m) {
 		const size = [0, 1, 2].map((k) => max[k] - min[k]);
 		view(Float64Array, 'frame', 9).set([...origin, ...center, ...size]);
 		const error = kernels.quantize(ptr('nodePositions'), m, ptr('frame'), ptr('coords'));
-		return { coords: view(Int16Array, 'coords', 3 * m), min, max, error };
+		lap('node: positions, box, quantisation');
+		const arrays = {};
+		for (const f of codec.fields) {
+			const out = view(f.ArrayType, `value ${f.key}`, m * f.components);
+			if (f.convert) f.convert(view(Uint8Array, 'nodeRows', m * stride), m, out);
+			else kernels.extract(nodeRows, stride, m, f.at, f.size, f.mask, f.shift, out.byteOffset);
+			arrays[f.key] = out;
+		}
+		let rgb;
+		if (arrays.color) {
+			kernels.map_colors(arrays.color.byteOffset, 3 * m, ptr('rgb'));
+			rgb = view(Uint8Array, 'rgb', 3 * m);
+		}
+		lap('node: value columns and colours');
+		return { coords: view(Int16Array, 'coords', 3 * m), min, max, error, arrays, rgb };
 	};
+}
+
+/** Sets the colour rule's table (node-files.js) that nodeColumns maps colours by. */
+export function setColorTable(table) {
+	new Uint8Array(kernels.memory.buffer, kernels.color_table(), 65536).set(table);
 }
 
 /**
  * The build of one bucket (worker.js, build): `fill(rows, positions)` writes the bucket's rows
- * and their x y z; then the rows are sorted into Morton order over `box`, sampled into the nodes
+ * (of the codec, rows.js) and their x y z; then the rows are sorted into Morton order over `box`, sampled into the nodes
  * of every depth, and each node of the bucket's subtree given its level order (kernels.c,
  * sample_bucket). `emit` is called once per node and depth, with views valid until it returns.
- * @param {{ count: number, stride: number, box: { min: number[], size: number }, depth: number,
- *   maxDepth: number, leafPoints: number }} bucket  depth: the bucket's
+ * @param {{ count: number, codec: import('./rows.js').RowCodec, box: { min: number[], size: number },
+ *   depth: number, maxDepth: number, leafPoints: number }} bucket  depth: the bucket's
  * @param {(rows: Uint8Array, positions: Float64Array) => void} fill
  * @param {(e: { depth: number, prefix: number, indices: Uint32Array, rows: Uint8Array,
  *   node: NodeOrder | null }) => void} emit
@@ -98,7 +134,8 @@ function geometryOf({ ptr, view }, m) {
  *   digits under the bucket (depth − bucket depth of them); node: its level order, for nodes at
  *   or below the bucket's depth
  */
-export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints }, fill, emit) {
+export function buildBucket({ count: n, codec, box, depth, maxDepth, leafPoints }, fill, emit) {
+	const { stride } = codec;
 	const rowBytes = n * stride;
 	// Regions used one after the other share memory: the positions, once hashed, hold the
 	// sampling's four index arrays; the sort's second buffers and the order hold a node's
@@ -115,7 +152,7 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 			['positions', 24 * n],
 			['taken', n],
 			...orderRegions(n),
-			...geometryRegions(n),
+			...nodeRegions(n, codec),
 		],
 		[
 			['alive', 'positions', 0],
@@ -143,12 +180,15 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 	const levelCounts = view(Uint32Array, 'levelCounts', 32);
 	onEmit = (d, prefix, from, to, used) => {
 		const indices = out.subarray(from, to);
-		const node = () => ({
-			source: indices,
-			target: target.subarray(from, to),
-			levelCounts: Array.from(levelCounts.subarray(0, used)),
-			geometry: geometryOf(memory, to - from),
-		});
+		const node = () => {
+			const targets = target.subarray(from, to);
+			return {
+				source: indices,
+				target: targets,
+				levelCounts: Array.from(levelCounts.subarray(0, used)),
+				columns: nodeColumns(memory, codec, ptr('sortedRows'), indices, targets),
+			};
+		};
 		emit({ depth: d, prefix, indices, rows: sortedRows, node: d >= depth ? node() : null });
 	};
 	try {
@@ -164,23 +204,26 @@ export function buildBucket({ count: n, stride, box, depth, maxDepth, leafPoints
 
 /**
  * The level order of `count` points in any order (kernels.c, level_order_of): the single
- * layout's node, and the ancestors of the buckets. `fill(positions)` writes their x y z.
+ * layout's node, and the ancestors of the buckets. `fill(rows, positions)` writes their rows (of
+ * the codec, rows.js) and x y z.
  * @param {number} count
- * @param {(positions: Float64Array) => void} fill
+ * @param {import('./rows.js').RowCodec} codec
+ * @param {(rows: Uint8Array, positions: Float64Array) => void} fill
  * @param {{ min: number[], size: number }} box  the node's
  * @param {number} levels  sub-levels, ≤ KEY_BITS
  * @returns {NodeOrder}
  */
-export function levelOrderOf(count, fill, { min, size }, levels) {
+export function levelOrderOf(count, codec, fill, { min, size }, levels) {
 	const n = count;
 	const memory = arena({ what: `a node of ${n} points`, advice: 'use the octree layout' }, [
+		['rows', codec.stride * n],
 		['positions', 24 * n],
 		['target', 4 * n],
 		...orderRegions(n),
-		...geometryRegions(n),
+		...nodeRegions(n, codec),
 	]);
 	const { ptr, view } = memory;
-	fill(view(Float64Array, 'positions', n * 3));
+	fill(view(Uint8Array, 'rows', codec.stride * n), view(Float64Array, 'positions', n * 3));
 	const used = kernels.level_order_of(
 		...[ptr('positions'), n, min[0], min[1], min[2], size, levels],
 		...['keys', 'keys2', 'order', 'order2', 'ranks', 'level', 'target', 'levelCounts'].map(ptr),
@@ -191,7 +234,7 @@ export function levelOrderOf(count, fill, { min, size }, levels) {
 		source,
 		target,
 		levelCounts: Array.from(view(Uint32Array, 'levelCounts', used)),
-		geometry: geometryOf(memory, n),
+		columns: nodeColumns(memory, codec, ptr('rows'), source, target),
 	};
 }
 

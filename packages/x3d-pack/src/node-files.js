@@ -3,7 +3,6 @@
 // and one file per extra attribute.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { rowWords, scatterRows } from './rows.js';
 import { scratch } from './scratch.js';
 import { lap } from './stages.js';
 
@@ -19,7 +18,7 @@ export const COLOR_RULES = {
 
 const tables = new Map();
 /** The rule as a lookup table of every 16-bit value. */
-function colorTable(rule) {
+export function colorTable(rule) {
 	if (!tables.has(rule))
 		tables.set(
 			rule,
@@ -42,35 +41,18 @@ export function fileNameOf(name) {
 
 /**
  * Writes the node's files under `dir/n/` and returns its summary.
- * @param {object} job  { outDir, origin, colorRule, codec, specs, attributeFiles }
+ * @param {object} job  { outDir, origin, specs, attributeFiles }
  * @param {string} name
- * @param {Uint8Array} rows  the bucket's rows (rows.js)
- * @param {import('./kernels.js').NodeOrder} node  its points: row `source[j]` goes to place
- *   `target[j]` of its level order; `geometry` quantises their positions (kernels.js)
+ * @param {import('./kernels.js').NodeOrder} node  its points in their level order; `columns`
+ *   makes the files' contents (kernels.js)
  */
-export function writeNode(job, name, rows, { source, target, levelCounts, geometry }) {
-	const n = source.length;
-	const { codec } = job;
-	// The node's rows in its own order (one random access per point), then its columns: each
-	// of them is then a file as it is, and every loop below reads memory in order.
-	// Node-sized arrays are reused from node to node: fresh ones would be zeroed and
-	// page-faulted in by the kernel.
-	const nodeRows = scratch('node rows', Uint8Array, n * codec.stride);
-	scatterRows(rowWords(rows), rowWords(nodeRows), source, target, codec.stride >>> 2);
-	lap('node: rows into level order');
-	const { arrays } = codec.values(nodeRows, n, 'node');
-	lap('node: value columns');
-	// Positions from the node's rows, in cache (not gathered again from the bucket's).
-	const { coords, min, max, error } = geometry(
-		(positions) => codec.positions(nodeRows, n, positions),
-		job.origin,
-	);
-	lap('node: positions, box, quantisation');
+export function writeNode(job, name, { source, levelCounts, columns }) {
+	const { coords, min, max, error, arrays, rgb } = columns(job.origin);
 	const base = join(job.outDir, 'n', name);
 	writeFileSync(`${base}.pos.bin`, coords);
 	const files = { pos: `n/${name}.pos.bin` };
-	if (arrays.color) {
-		writeFileSync(`${base}.rgb.bin`, mapColors(arrays.color, colorTable(job.colorRule)));
+	if (rgb) {
+		writeFileSync(`${base}.rgb.bin`, rgb);
 		files.rgb = `n/${name}.rgb.bin`;
 	}
 	if (arrays.normal) {
@@ -80,15 +62,8 @@ export function writeNode(job, name, rows, { source, target, levelCounts, geomet
 	for (const spec of job.specs)
 		if (spec.key.startsWith('a:'))
 			writeFileSync(`${base}.${job.attributeFiles[spec.key.slice(2)]}.bin`, arrays[spec.key]);
-	lap('node: colours and files');
-	return { name, count: n, levelCounts, min, max, error, files };
-}
-
-/** sRGB bytes of the 16-bit colour values, by the colour rule's table. */
-function mapColors(color, table) {
-	const rgb = scratch('node rgb', Uint8Array, color.length);
-	for (let i = 0; i < color.length; i++) rgb[i] = table[color[i]];
-	return rgb;
+	lap('node: files');
+	return { name, count: source.length, levelCounts, min, max, error, files };
 }
 
 /** Normals as BinaryGeometry's Int8 (n / |n| · 127). */

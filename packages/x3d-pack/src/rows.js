@@ -4,14 +4,14 @@
 // is what a permutation costs most (see ../README.md, "Numbers"). A bucket is
 // read by the build as positions (in Morton order, for every pass); when a
 // node is written, its rows are gathered into its own level order (one random
-// access per point) and made the columns its files hold.
+// access per point) and made the columns its files hold, by `fields` (in
+// WebAssembly: kernels.js).
 //
 // LAS and LAZ rows are the point records themselves, as the file stores them
 // (padded to 4 bytes; laz-perf decodes into them directly): the decode pass
 // then never builds columns at all. Other inputs (PLY, text, points in memory)
 // decode to columns, interleaved into rows of their own.
-import { allocateColumns } from './columns.js';
-import { COLOR_AT, recordsToColumns } from './inputs/records.js';
+import { COLOR_AT, convertField, lasFields } from './inputs/records.js';
 
 /**
  * @typedef {object} RowCodec
@@ -21,9 +21,22 @@ import { COLOR_AT, recordsToColumns } from './inputs/records.js';
  * @property {(columns: import('./columns.js').Columns) => Uint8Array} [fromColumns]  rows of
  *   columns (for inputs that decode to columns)
  * @property {number} [colorAt]  byte offset of the Uint16 r g b in a row, when there are colours
- * @property {(rows: Uint8Array, count: number, reuse?: string) => import('./columns.js').Columns} values
- *   the columns of the rows but positions (which `positions` gives): colours, normals, attributes
- *   (reuse: see allocateColumns)
+ * @property {RowField[]} fields  where the value columns (every column but positions) lie in a row: a node's columns are made
+ *   from them in WebAssembly (kernels.js, nodeColumns)
+ * @property {{ las?: number[] }} rowPositions  how a row holds its x y z: `las` (scale x y z,
+ *   offset x y z) for LAS records (Int32 X Y Z first), else three Float64 first
+ *
+ * @typedef {object} RowField  one value column in the rows
+ * @property {string} key
+ * @property {any} ArrayType  of the column
+ * @property {number} components
+ * @property {number} at  byte offset in the row
+ * @property {number} [size]  bytes per point when the column is the row's bytes (one byte:
+ *   (byte >> shift) & mask)
+ * @property {number} [mask]
+ * @property {number} [shift]
+ * @property {(rows: Uint8Array, count: number, out: any) => void} [convert]  else: the column
+ *   computed from the rows
  */
 
 /** Every column but positions. */
@@ -47,15 +60,23 @@ function lasCodec(source, specs) {
 	const [sx, sy, sz] = source.scale;
 	const [ox, oy, oz] = source.offset;
 	const valueColumns = valueSpecs(specs);
+	const byKey = new Map(valueColumns.map((s) => [s.key, s]));
+	const fields = lasFields(source, valueColumns).map((f) => {
+		const { ArrayType, components } = byKey.get(f.key);
+		const convert = f.field
+			? (rows, count, out) => convertField(rows, out, count, stride, f.at, f.field)
+			: undefined;
+		return { ...f, ArrayType, components, convert };
+	});
 	return {
 		stride,
+		fields,
+		rowPositions: { las: [sx, sy, sz, ox, oy, oz] },
 		colorAt: specs.some((s) => s.key === 'color') ? COLOR_AT[source.format] : undefined,
 		positions(rows, count, out = new Float64Array(count * 3)) {
 			const xyz = new Int32Array(rows.buffer, rows.byteOffset, count * words);
 			return lasPositions(xyz, count, words, sx, sy, sz, ox, oy, oz, out);
 		},
-		values: (rows, count, reuse) =>
-			recordsToColumns(rows, count, source, valueColumns, stride, reuse),
 	};
 }
 
@@ -81,30 +102,24 @@ function columnsCodec(specs) {
 	});
 	const stride = Math.ceil(at / 8) * 8;
 	const color = fields.find((f) => f.key === 'color');
-	const valueColumns = valueSpecs(specs);
 	const valueFields = fields.filter((f) => f.key !== 'position');
 	return {
 		stride,
+		fields: valueFields.map(({ key, ArrayType, components, at, bpe }) => ({
+			key,
+			ArrayType,
+			components,
+			at,
+			size: bpe * components,
+			mask: 255,
+			shift: 0,
+		})),
+		rowPositions: {},
 		colorAt: color?.at,
 		positions(rows, count, p = new Float64Array(count * 3)) {
 			const view = new Float64Array(rows.buffer, rows.byteOffset, (count * stride) / 8);
 			deinterleave(view, p, count, stride / 8, 0, 3);
 			return p;
-		},
-		values(rows, count, reuse) {
-			const columns = allocateColumns(valueColumns, count, reuse);
-			for (const f of valueFields) {
-				const view = new f.ArrayType(rows.buffer, rows.byteOffset, (count * stride) / f.bpe);
-				deinterleave(
-					view,
-					columns.arrays[f.key],
-					count,
-					stride / f.bpe,
-					f.at / f.bpe,
-					f.components,
-				);
-			}
-			return columns;
 		},
 		fromColumns(columns) {
 			const rows = new Uint8Array(columns.count * stride);
@@ -146,22 +161,6 @@ export function gatherRows(from, to, order, words, at = 0) {
 	for (let j = 0; j < order.length; j++) {
 		const i = order[j] * words;
 		const o = (at + j) * words;
-		for (let k = 0; k < words; k++) to[o + k] = from[i + k];
-	}
-}
-
-/**
- * to's rows target[j] = from's rows source[j] (rows of `words` 32-bit words).
- * @param {Uint32Array} from
- * @param {Uint32Array} to
- * @param {Uint32Array} source
- * @param {Uint32Array} target
- * @param {number} words
- */
-export function scatterRows(from, to, source, target, words) {
-	for (let j = 0; j < source.length; j++) {
-		const i = source[j] * words;
-		const o = target[j] * words;
 		for (let k = 0; k < words; k++) to[o + k] = from[i + k];
 	}
 }

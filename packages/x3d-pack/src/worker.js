@@ -6,8 +6,8 @@ import { columnSpecs } from './columns.js';
 import { decodeChunk, decodeRecords } from './inputs/decode.js';
 import { cellKeys, digits, nodeBox, sortByCell, GRID_BITS } from './octree.js';
 import { forEachBlock, readSpill, SpillWriter } from './spill.js';
-import { writeNode } from './node-files.js';
-import { buildBucket, levelOrderOf, pointRanks } from './kernels.js';
+import { colorTable, writeNode } from './node-files.js';
+import { buildBucket, levelOrderOf, pointRanks, setColorTable } from './kernels.js';
 import { rowCodec, rowColorStats, rowWords } from './rows.js';
 import { lap, stageTimes, startTask, timeStages } from './stages.js';
 
@@ -21,6 +21,7 @@ const handlers = {
 		decodeWriter?.end();
 		const specs = columnSpecs(message.schema);
 		job = { ...message, specs, codec: rowCodec(message.source, specs) };
+		if (job.colorRule) setColorTable(colorTable(job.colorRule));
 		decodeWriter = new SpillWriter(job.spillDir, `w${index}`, job.codec.stride, job.spillBudget);
 		return {};
 	},
@@ -103,7 +104,7 @@ const handlers = {
 		buildBucket(
 			{
 				count,
-				stride: codec.stride,
+				codec,
 				box: nodeBox(cube, bucket),
 				depth: bucketDepth,
 				maxDepth,
@@ -115,8 +116,7 @@ const handlers = {
 			},
 			({ depth, prefix, indices, rows, node }) => {
 				lap('build: sampling and level orders');
-				if (node)
-					nodes.push(writeNode(job, bucket + digits(prefix, depth - bucketDepth), rows, node));
+				if (node) nodes.push(writeNode(job, bucket + digits(prefix, depth - bucketDepth), node));
 				else {
 					writer.append(bucket.slice(0, depth + 1), rowWords(rows), indices);
 					lap('build: ancestors spill');
@@ -132,15 +132,19 @@ const handlers = {
 	},
 
 	finish({ name, files, count, cube, levels }) {
-		const rows = readSpill(files, job.codec.stride, count);
+		const { codec } = job;
 		const order = levelOrderOf(
 			count,
-			(positions) => job.codec.positions(rows, count, positions),
+			codec,
+			(rows, positions) => {
+				readSpill(files, codec.stride, count, rows);
+				codec.positions(rows, count, positions);
+			},
 			nodeBox(cube, name),
 			levels,
 		);
 		lap('finish: level order');
-		return { nodes: [writeNode(job, name, rows, order)] };
+		return { nodes: [writeNode(job, name, order)] };
 	},
 };
 

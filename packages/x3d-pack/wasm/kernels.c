@@ -405,6 +405,64 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 	}
 }
 
+/**
+ * A node's rows in its own order: to's row target[j] = from's row source[j] (rows of `words`
+ * 32-bit words). The node's columns are then made from its rows in order, in cache.
+ */
+EXPORT(scatter)
+void scatter(const u32 *from, u32 *to, const u32 *source, const u32 *target, u32 n, u32 words) {
+	for (u32 j = 0; j < n; j++) {
+		const u32 *row = from + (u64)source[j] * words;
+		u32 *place = to + (u64)target[j] * words;
+		for (u32 k = 0; k < words; k++) place[k] = row[k];
+	}
+}
+
+/**
+ * x y z of n LAS records (`words` 32-bit words apart, X Y Z their first three Int32s):
+ * X · scale + offset, as JavaScript computes it (src/rows.js); frame: sx sy sz ox oy oz.
+ */
+EXPORT(las_positions)
+void las_positions(const i32 *rows, u32 words, u32 n, const double *frame, double *p) {
+	const double sx = frame[0], sy = frame[1], sz = frame[2];
+	const double ox = frame[3], oy = frame[4], oz = frame[5];
+	for (u32 i = 0; i < n; i++, rows += words, p += 3) {
+		p[0] = (double)rows[0] * sx + ox;
+		p[1] = (double)rows[1] * sy + oy;
+		p[2] = (double)rows[2] * sz + oz;
+	}
+}
+
+/**
+ * One column of n rows (`stride` bytes apart): the `size` bytes at byte `at` of each row, in
+ * order; a one-byte field is (byte >> shift) & mask (a LAS bit field; 0, 255: the byte).
+ */
+EXPORT(extract)
+void extract(const u8 *rows, u32 stride, u32 n, u32 at, u32 size, u32 mask, u32 shift, u8 *out) {
+	rows += at;
+	if (size == 1)
+		for (u32 i = 0; i < n; i++, rows += stride) out[i] = (u8)((rows[0] >> shift) & mask);
+	else if (size == 2)
+		for (u32 i = 0; i < n; i++, rows += stride, out += 2) __builtin_memcpy(out, rows, 2);
+	else if (size == 6)
+		for (u32 i = 0; i < n; i++, rows += stride, out += 6) __builtin_memcpy(out, rows, 6);
+	else if (size == 8)
+		for (u32 i = 0; i < n; i++, rows += stride, out += 8) __builtin_memcpy(out, rows, 8);
+	else
+		for (u32 i = 0; i < n; i++, rows += stride, out += size)
+			for (u32 k = 0; k < size; k++) out[k] = rows[k];
+}
+
+/** The colour rule's sRGB byte of every 16-bit value (src/node-files.js), set once per run. */
+static u8 color_rule[65536];
+
+EXPORT(color_table) u8 *color_table(void) { return color_rule; }
+
+/** sRGB bytes of n 16-bit colour values, by the colour rule. */
+EXPORT(map_colors) void map_colors(const uint16_t *color, u32 n, u8 *rgb) {
+	for (u32 i = 0; i < n; i++) rgb[i] = color_rule[color[i]];
+}
+
 /** JavaScript's Math.round (halves up, as V8 computes it), for the same coordinates. */
 static inline double round_half_up(double v) {
 	double r = __builtin_ceil(v);

@@ -7,6 +7,52 @@ import { STANDARD_LENGTH } from './las.js';
 export const COLOR_AT = { 2: 20, 3: 28, 5: 28, 7: 30, 8: 30, 10: 30 };
 
 /**
+ * Where each value column (every spec but position) lies in a LAS record. A column the bytes
+ * are: `{ key, at, size, mask, shift }`, the `size` bytes (all its components) at byte `at` of
+ * the record, or for one byte (byte >> shift) & mask. A column converted from its bytes (scaled
+ * Extra Bytes, and 64-bit integers, which become Float64): `{ key, at, field }`, the Extra Bytes
+ * field. Columns of the specs that the format does not have are left out. The one description of
+ * the records' layout: recordsToColumns reads it in JavaScript, a node's columns are made by it
+ * in WebAssembly (kernels.js).
+ * @param {object} source  from openLAS: format, extraBytes
+ * @param {import('../columns.js').ColumnSpec[]} specs
+ */
+export function lasFields(source, specs) {
+	const { format } = source;
+	const legacy = format < 6;
+	const place = {
+		'a:intensity': [12, 2],
+		'a:returnNumber': legacy ? [14, 1, 7] : [14, 1, 15],
+		'a:numberOfReturns': legacy ? [14, 1, 7, 3] : [14, 1, 15, 4],
+		'a:classification': legacy ? [15, 1, 31] : [16, 1],
+		'a:scanAngleRank': [16, 1], // Int8: the byte as it is
+		'a:scanAngle': [18, 2], // Int16: the bits as they are
+		'a:userData': [17, 1],
+		'a:pointSourceId': legacy ? [18, 2] : [20, 2],
+		'a:gpsTime': [legacy ? 20 : 22, 8],
+		'a:nir': [36, 2],
+	};
+	if (COLOR_AT[format] !== undefined) place.color = [COLOR_AT[format], 6];
+	const extraAt = STANDARD_LENGTH[format];
+	const extra = new Map(source.extraBytes.map((f) => [`a:${f.attribute}`, f]));
+	const fields = [];
+	for (const { key } of specs) {
+		const field = extra.get(key);
+		if (field) {
+			const at = extraAt + field.at;
+			const converted = field.scaled || field.type === 'Uint64' || field.type === 'Int64';
+			fields.push(
+				converted ? { key, at, field } : { key, at, size: field.bytes, mask: 255, shift: 0 },
+			);
+		} else if (place[key]) {
+			const [at, size, mask = 255, shift = 0] = place[key];
+			fields.push({ key, at, size, mask, shift });
+		}
+	}
+	return fields;
+}
+
+/**
  * @param {Uint8Array} bytes  `count` records, one every `stride` bytes (byte offset and stride
  *   multiples of 4: the fields are read through typed arrays, one loop per field)
  * @param {number} count
@@ -18,58 +64,23 @@ export const COLOR_AT = { 2: 20, 3: 28, 5: 28, 7: 30, 8: 30, 10: 30 };
 export function recordsToColumns(bytes, count, source, specs, stride, reuse) {
 	if (stride % 4 || bytes.byteOffset % 4)
 		throw new Error('x3d-pack: internal error: LAS records must be 4-byte aligned');
-	const { format, scale, offset } = source;
+	const { scale, offset } = source;
 	const columns = allocateColumns(specs, count, reuse);
 	const a = columns.arrays;
 	const n = count * stride;
 	const u8 = new Uint8Array(bytes.buffer, bytes.byteOffset, n);
 	const u16 = new Uint16Array(bytes.buffer, bytes.byteOffset, n >>> 1);
 	const i32 = new Int32Array(bytes.buffer, bytes.byteOffset, n >>> 2);
-	const w2 = stride >>> 1;
-	const w4 = stride >>> 2;
 	if (a.position)
-		for (let k = 0; k < 3; k++) scaleAxis(i32, a.position, count, w4, k, scale[k], offset[k]);
-	const legacy = format < 6;
-	const copy8 = (column, at, mask = 255, shift = 0) => {
-		if (column) bytesOf(u8, column, count, stride, at, mask, shift);
-	};
-	const copy16 = (column, at) => {
-		if (column) wordsOf(u16, viewAs(column, Uint16Array), count, w2, at >>> 1, 1);
-	};
-	copy16(a['a:intensity'], 12);
-	if (legacy) {
-		copy8(a['a:returnNumber'], 14, 7);
-		copy8(a['a:numberOfReturns'], 14, 7, 3);
-		copy8(a['a:classification'], 15, 31);
-		copy8(a['a:scanAngleRank'], 16); // Int8: the byte as it is
-		copy8(a['a:userData'], 17);
-		copy16(a['a:pointSourceId'], 18);
-	} else {
-		copy8(a['a:returnNumber'], 14, 15);
-		copy8(a['a:numberOfReturns'], 14, 15, 4);
-		copy8(a['a:classification'], 16);
-		copy8(a['a:userData'], 17);
-		copy16(a['a:scanAngle'], 18); // Int16: the bits as they are
-		copy16(a['a:pointSourceId'], 20);
-	}
-	const gpsTime = a['a:gpsTime'];
-	if (gpsTime) wordsOf(u16, viewAs(gpsTime, Uint16Array), count, w2, (legacy ? 20 : 22) >>> 1, 4);
-	const colorAt = COLOR_AT[format];
-	if (a.color && colorAt !== undefined) wordsOf(u16, a.color, count, w2, colorAt >>> 1, 3);
-	copy16(a['a:nir'], 36);
-	const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-	const extraAt = STANDARD_LENGTH[format];
-	for (const field of source.extraBytes) {
-		const out = a[`a:${field.attribute}`];
-		if (!out) continue;
-		const c = field.components;
-		const size = field.bytes / c;
-		const read = READERS[field.type];
-		for (let i = 0, at = extraAt + field.at; i < count; i++, at += stride)
-			for (let k = 0; k < c; k++) {
-				const raw = read(view, at + k * size);
-				out[i * c + k] = field.scaled ? raw * field.scale[k] + field.offset[k] : raw;
-			}
+		for (let k = 0; k < 3; k++)
+			scaleAxis(i32, a.position, count, stride >>> 2, k, scale[k], offset[k]);
+	for (const f of lasFields(source, specs)) {
+		const out = a[f.key];
+		if (f.field) convertField(bytes, out, count, stride, f.at, f.field);
+		else if (f.size === 1) bytesOf(u8, out, count, stride, f.at, f.mask, f.shift);
+		else if (f.at % 2 === 0 && f.size % 2 === 0)
+			wordsOf(u16, viewAs(out, Uint16Array), count, stride >>> 1, f.at >>> 1, f.size >>> 1);
+		else copyBytes(u8, viewAs(out, Uint8Array), count, stride, f.at, f.size);
 	}
 	return columns;
 }
@@ -96,6 +107,25 @@ function wordsOf(u16, out, count, step, at, c) {
 	else
 		for (let i = 0, w = at; i < count; i++, w += step)
 			for (let k = 0; k < c; k++) out[i * c + k] = u16[w + k];
+}
+
+/** size bytes at byte `at` of each record to out[i·size …] (fields at odd offsets). */
+function copyBytes(u8, out, count, stride, at, size) {
+	for (let i = 0, b = at; i < count; i++, b += stride)
+		for (let k = 0; k < size; k++) out[i * size + k] = u8[b + k];
+}
+
+/** An Extra Bytes field as numbers: its values, scaled when the field says so. */
+export function convertField(bytes, out, count, stride, at, field) {
+	const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+	const c = field.components;
+	const size = field.bytes / c;
+	const read = READERS[field.type];
+	for (let i = 0, b = at; i < count; i++, b += stride)
+		for (let k = 0; k < c; k++) {
+			const raw = read(view, b + k * size);
+			out[i * c + k] = field.scaled ? raw * field.scale[k] + field.offset[k] : raw;
+		}
 }
 
 const READERS = {
