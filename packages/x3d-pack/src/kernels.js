@@ -239,6 +239,67 @@ export function levelOrderOf(count, codec, fill, { min, size }, levels) {
 }
 
 /**
+ * Rows sent to the buckets of a partition (kernels.c, bucket_rows): the decode pass's and the
+ * splits'. The rows are copied into the module, their x y z made there (rows.js, rowPositions),
+ * checked and bounded; then, unless one of them is not finite, sorted bucket by bucket.
+ * @param {Uint8Array} rows  `count` rows of the codec
+ * @param {number} count
+ * @param {import('./rows.js').RowCodec} codec
+ * @param {{ min: number[], size: number, bits: number } | null} cells  the partition's cells: `bits`
+ *   levels below the box (null or 0 bits: every row in one bucket)
+ * @param {number} exclude  a row left out (−1: none; the last row then takes its place)
+ * @returns {{ nonFinite: number, value?: number, min?: number[], max?: number[],
+ *   sorted?: Uint8Array, runs?: { key: number, end: number }[] }}  nonFinite: the first row whose
+ *   x, y or z is not finite (−1: none), value: that coordinate
+ */
+export function bucketRows(rows, count, codec, cells, exclude) {
+	const n = count;
+	const { stride } = codec;
+	const { ptr, view } = arena({ what: `sending ${n} points to buckets` }, [
+		['rows', n * stride],
+		['sorted', n * stride],
+		['positions', 24 * n],
+		['keys', 8 * n],
+		['keys2', 4 * n],
+		['order', 4 * n],
+		['order2', 4 * n],
+		['runs', 8 * n],
+		['frame', 6 * 8],
+		['box', 6 * 8],
+	]);
+	view(Uint8Array, 'rows', n * stride).set(rows.subarray(0, n * stride));
+	const { las } = codec.rowPositions;
+	if (las) {
+		view(Float64Array, 'frame', 6).set(las);
+		kernels.las_positions(ptr('rows'), stride >>> 2, n, ptr('frame'), ptr('positions'));
+	} else kernels.extract(ptr('rows'), stride, n, 0, 24, 255, 0, ptr('positions'));
+	const nonFinite = kernels.first_nonfinite(ptr('positions'), 3 * n);
+	if (nonFinite >= 0)
+		return {
+			nonFinite: Math.floor(nonFinite / 3),
+			value: view(Float64Array, 'positions', 3 * n)[nonFinite],
+		};
+	kernels.box_of(ptr('positions'), n, ptr('box'));
+	const box = Array.from(view(Float64Array, 'box', 6));
+	const { min, size, bits } = cells ?? { min: [0, 0, 0], size: 1, bits: 0 };
+	const m = kernels.bucket_rows(
+		...[ptr('positions'), n, min[0], min[1], min[2], size, bits, exclude],
+		...[ptr('rows'), stride >>> 2, ptr('keys'), ptr('keys2'), ptr('order'), ptr('order2')],
+		...[ptr('sorted'), ptr('runs')],
+	);
+	const pairs = view(Uint32Array, 'runs', 2 * m);
+	const runs = [];
+	for (let r = 0; r < m; r++) runs.push({ key: pairs[2 * r], end: pairs[2 * r + 1] });
+	return {
+		nonFinite: -1,
+		min: box.slice(0, 3),
+		max: box.slice(3),
+		sorted: view(Uint8Array, 'sorted', n * stride),
+		runs,
+	};
+}
+
+/**
  * The rank of each of `count` points (kernels.c, point_rank): a cell keeps its point of lowest
  * rank. `fill(positions)` writes their x y z.
  * @param {number} count

@@ -2,7 +2,7 @@
 // a block: count (u32), 4 zero bytes, then count rows). Writers buffer up to a
 // byte budget and append; readers read a bucket's blocks straight into one
 // buffer of rows.
-import { closeSync, openSync, readSync, fstatSync, writeSync } from 'node:fs';
+import { closeSync, openSync, readSync, fstatSync, writeSync, writevSync } from 'node:fs';
 import { join } from 'node:path';
 import { gatherRows } from './rows.js';
 import { scratch } from './scratch.js';
@@ -36,16 +36,34 @@ export class SpillWriter {
 	append(bucket, rows, indices) {
 		const count = indices.length;
 		if (count === 0) return;
-		const size = 8 + count * this.stride;
-		const block = Buffer.allocUnsafeSlow(size); // not pooled: its byte offset is 0, for the Uint32 view
-		block.writeUInt32LE(count, 0);
-		block.writeUInt32LE(0, 4);
+		const block = this.block(count);
 		gatherRows(
 			rows,
 			new Uint32Array(block.buffer, 8, count * (this.stride >>> 2)),
 			indices,
 			this.stride >>> 2,
 		);
+		this.add(bucket, block, count);
+	}
+
+	/** Appends `count` rows, the bytes `rows`, to `bucket`. */
+	appendRows(bucket, rows, count) {
+		if (count === 0) return;
+		const block = this.block(count);
+		block.set(rows, 8);
+		this.add(bucket, block, count);
+	}
+
+	/** A block of `count` rows, its header written. */
+	block(count) {
+		const block = Buffer.allocUnsafeSlow(8 + count * this.stride); // not pooled: its byte offset is 0, for the Uint32 view
+		block.writeUInt32LE(count, 0);
+		block.writeUInt32LE(0, 4);
+		return block;
+	}
+
+	add(bucket, block, count) {
+		const size = block.length;
 		if (!this.pending.has(bucket)) this.pending.set(bucket, []);
 		this.pending.get(bucket).push(block);
 		this.pendingBytes += size;
@@ -57,8 +75,16 @@ export class SpillWriter {
 		for (const [bucket, blocks] of this.pending) {
 			let fd = this.fds.get(bucket);
 			if (fd === undefined) this.fds.set(bucket, (fd = openSync(this.fileOf(bucket), 'a')));
-			for (const block of blocks)
-				for (let at = 0; at < block.length;) at += writeSync(fd, block, at, block.length - at);
+			// One system call for the bucket's blocks; what it did not write, block by block.
+			let done = writevSync(fd, blocks);
+			for (const block of blocks) {
+				if (done >= block.length) {
+					done -= block.length;
+					continue;
+				}
+				for (let at = done; at < block.length;) at += writeSync(fd, block, at, block.length - at);
+				done = 0;
+			}
 		}
 		this.pending.clear();
 		this.pendingBytes = 0;

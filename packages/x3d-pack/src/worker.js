@@ -4,10 +4,10 @@
 import { parentPort, workerData } from 'node:worker_threads';
 import { columnSpecs } from './columns.js';
 import { decodeChunk, decodeRecords } from './inputs/decode.js';
-import { cellKeys, digits, nodeBox, sortByCell, GRID_BITS } from './octree.js';
+import { digits, nodeBox, GRID_BITS } from './octree.js';
 import { forEachBlock, readSpill, SpillWriter } from './spill.js';
 import { colorTable, writeNode } from './node-files.js';
-import { buildBucket, levelOrderOf, pointRanks, setColorTable } from './kernels.js';
+import { bucketRows, buildBucket, levelOrderOf, pointRanks, setColorTable } from './kernels.js';
 import { rowCodec, rowColorStats, rowWords } from './rows.js';
 import { lap, stageTimes, startTask, timeStages } from './stages.js';
 
@@ -29,13 +29,12 @@ const handlers = {
 	async decode({ chunk, partition }) {
 		const { codec, source } = job;
 		let rows;
-		let positions;
+		let count = chunk.count;
 		let color;
 		if (source.kind === 'las') {
 			// The records are the rows: no columns are made before a node is written.
 			rows = await decodeRecords(source, chunk);
 			lap('decode');
-			positions = codec.positions(rows, chunk.count);
 			color =
 				codec.colorAt === undefined
 					? { max: 0, lowBits: false }
@@ -44,15 +43,23 @@ const handlers = {
 			const columns = await decodeChunk(source, chunk, job.specs);
 			lap('decode');
 			rows = codec.fromColumns(columns);
-			positions = columns.arrays.position;
+			count = columns.count; // a text chunk's count is known once it is read
 			color = colorStats(columns.arrays.color);
 		}
-		const stats = { ...positionStats(positions, source.file, chunk), color };
+		const sent = bucketRows(rows, count, codec, cellsOf(partition), -1);
+		if (sent.nonFinite >= 0) {
+			const error = new Error(
+				`x3d-pack: ${source.file}: point ${chunk.first + sent.nonFinite} has a non-finite coordinate (${sent.value})`,
+			);
+			error.name = 'InputError';
+			throw error;
+		}
+		const stats = { min: sent.min, max: sent.max, color };
 		if (source.compressed && source.bounds) checkLazBounds(stats, source, chunk);
 		lap('decode: positions and checks');
-		bucketize(positions, rowWords(rows), partition, decodeWriter);
+		appendRuns(sent, partition, decodeWriter);
 		lap('decode: bucketing and spill');
-		return { count: positions.length / 3, ...stats, buckets: decodeWriter.take() };
+		return { count, ...stats, buckets: decodeWriter.take() };
 	},
 
 	async decodeOnly({ chunk }) {
@@ -81,11 +88,14 @@ const handlers = {
 			const cut = depth >= GRID_BITS ? lowestRankOf(files) : null;
 			const ancestor = bucket.slice(0, depth - GRID_BITS + 1);
 			forEachBlock(files, stride, (rows, count, block) => {
-				const words = rowWords(rows);
 				const exclude = cut?.block === block ? cut.index : -1;
-				if (exclude >= 0) ancestorWriter.append(ancestor, words, Uint32Array.of(exclude));
+				if (exclude >= 0) ancestorWriter.append(ancestor, rowWords(rows), Uint32Array.of(exclude));
 				const partition = { cube, depth: depth + levels, within: bucket };
-				bucketize(job.codec.positions(rows, count), words, partition, writer, exclude);
+				appendRuns(
+					bucketRows(rows, count, job.codec, cellsOf(partition), exclude),
+					partition,
+					writer,
+				);
 			});
 		} finally {
 			writer.end();
@@ -148,27 +158,6 @@ const handlers = {
 	},
 };
 
-/** Bounds, and a check that every position is a finite number. */
-function positionStats(p, file, chunk) {
-	const min = [Infinity, Infinity, Infinity];
-	const max = [-Infinity, -Infinity, -Infinity];
-	const count = p.length / 3;
-	for (let i = 0; i < count; i++)
-		for (let k = 0; k < 3; k++) {
-			const v = p[i * 3 + k];
-			if (!Number.isFinite(v)) {
-				const error = new Error(
-					`x3d-pack: ${file}: point ${chunk.first + i} has a non-finite coordinate (${v})`,
-				);
-				error.name = 'InputError';
-				throw error;
-			}
-			if (v < min[k]) min[k] = v;
-			if (v > max[k]) max[k] = v;
-		}
-	return { min, max };
-}
-
 /** The largest colour value, and whether any low byte is set. */
 function colorStats(c) {
 	let max = 0;
@@ -219,39 +208,27 @@ function lowestRankOf(files) {
 }
 
 /**
- * Sends each point (but `exclude`, when ≥ 0) to the bucket (node of depth `partition.depth`)
- * it lies in; without a partition (the root cube not known yet) everything goes to 'r'.
- * @param {Float64Array} positions  of the rows
- * @param {Uint32Array} rows  rowWords of the points' rows
+ * The cells that send points to buckets (kernels.js, bucketRows): the nodes of depth
+ * `partition.depth` within node `partition.within` ('r' when not given); none without a
+ * partition (the root cube not known yet: everything goes to one bucket).
  */
-function bucketize(positions, rows, partition, writer, exclude = -1) {
-	const n = positions.length / 3;
-	const order = new Uint32Array(n);
-	for (let i = 0; i < n; i++) order[i] = i;
-	// The excluded point swapped to the end, and left out.
-	const kept = exclude >= 0 ? n - 1 : n;
-	if (exclude >= 0) {
-		order[exclude] = n - 1;
-		order[n - 1] = exclude;
-	}
-	const sequence = order.subarray(0, kept);
-	if (!partition || partition.depth === 0) {
-		writer.append(partition?.within ?? 'r', rows, sequence);
-		return;
-	}
-	const { cube, depth } = partition;
+function cellsOf(partition) {
+	if (!partition || partition.depth === 0) return null;
 	const within = partition.within ?? 'r';
-	const box = nodeBox(cube, within);
-	const levels = depth - (within.length - 1);
-	const keys = cellKeys(positions, sequence, box.min, box.size, levels);
-	sortByCell(keys, sequence, 3 * levels);
-	for (let start = 0; start < kept;) {
-		const key = keys[start];
-		let end = start + 1;
-		while (end < kept && keys[end] === key) end++;
+	const { min, size } = nodeBox(partition.cube, within);
+	return { min, size, bits: partition.depth - (within.length - 1) };
+}
+
+/** Appends the buckets' rows that bucketRows sorted (`sent`) to their spill files. */
+function appendRuns({ sorted, runs }, partition, writer) {
+	const { stride } = job.codec;
+	const within = partition?.within ?? 'r';
+	const levels = cellsOf(partition)?.bits ?? 0;
+	let start = 0;
+	for (const { key, end } of runs) {
 		let name = within;
 		for (let i = levels - 1; i >= 0; i--) name += (key >>> (3 * i)) & 7;
-		writer.append(name, rows, sequence.subarray(start, end));
+		writer.appendRows(name, sorted.subarray(start * stride, end * stride), end - start);
 		start = end;
 	}
 }

@@ -405,6 +405,85 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 	}
 }
 
+static u32 bucket_counts[1 << 12];
+
+/**
+ * Sends the n rows (`words` 32-bit words each, x y z at p) to the buckets of a partition, `bits`
+ * levels below the box [x0, x0 + size)³ (0: one bucket), but row `exclude` (when ≥ 0; row n − 1
+ * takes its place): sorted[] receives the rows bucket by bucket, in their order within each
+ * (a stable sort by the bucket's Morton key), and runs[] a pair per bucket, its key and where its
+ * rows end. Returns the number of buckets. keys, keys2, order and order2 hold n each.
+ */
+EXPORT(bucket_rows)
+u32 bucket_rows(const double *p, u32 n, double x0, double y0, double z0, double size, u32 bits,
+				i32 exclude, const u32 *rows, u32 words, u64 *keys, u32 *keys2, u32 *order, u32 *order2,
+				u32 *sorted, u32 *runs) {
+	for (u32 i = 0; i < n; i++) order[i] = i;
+	u32 kept = n;
+	if (exclude >= 0) {
+		order[exclude] = n - 1;
+		order[n - 1] = (u32)exclude;
+		kept = n - 1;
+	}
+	if (kept == 0) return 0;
+	u32 *key = keys2;
+	if (bits > 0) {
+		// keys of every row, in the rows' order, then a key per place of the sequence.
+		morton_keys(p, n, x0, y0, z0, size, bits, keys);
+		for (u32 j = 0; j < kept; j++) key[j] = (u32)keys[order[j]];
+		// A stable counting sort, in digits of at most 12 bits (the bits of a partition: 3 · bits ≤ 21).
+		u32 total = 3 * bits;
+		u32 passes = (total + 11) / 12;
+		u32 digit = (total + passes - 1) / passes;
+		u32 mask = (1u << digit) - 1;
+		u32 *k = key, *v = order, *k2 = (u32 *)keys, *v2 = order2;
+		for (u32 pass = 0, shift = 0; pass < passes; pass++, shift += digit) {
+			for (u32 d = 0; d <= mask; d++) bucket_counts[d] = 0;
+			for (u32 j = 0; j < kept; j++) bucket_counts[(k[j] >> shift) & mask]++;
+			if (bucket_counts[(k[0] >> shift) & mask] == kept) continue;
+			for (u32 d = 0, sum = 0; d <= mask; d++) {
+				u32 c = bucket_counts[d];
+				bucket_counts[d] = sum;
+				sum += c;
+			}
+			for (u32 j = 0; j < kept; j++) {
+				u32 at = bucket_counts[(k[j] >> shift) & mask]++;
+				k2[at] = k[j];
+				v2[at] = v[j];
+			}
+			u32 *t = k;
+			k = k2;
+			k2 = t;
+			t = v;
+			v = v2;
+			v2 = t;
+		}
+		key = k;
+		order = v;
+	}
+	gather(rows, sorted, order, kept, words);
+	u32 m = 0;
+	for (u32 start = 0; start < kept;) {
+		u32 end = start + 1;
+		if (bits > 0)
+			while (end < kept && key[end] == key[start]) end++;
+		else
+			end = kept;
+		runs[2 * m] = bits > 0 ? key[start] : 0;
+		runs[2 * m + 1] = end;
+		m++;
+		start = end;
+	}
+	return m;
+}
+
+/** The index of the first of n values at p that is not a finite number, or −1. */
+EXPORT(first_nonfinite) i32 first_nonfinite(const double *p, u32 n) {
+	for (u32 i = 0; i < n; i++)
+		if (!__builtin_isfinite(p[i])) return (i32)i;
+	return -1;
+}
+
 /**
  * A node's rows in its own order: to's row target[j] = from's row source[j] (rows of `words`
  * 32-bit words). The node's columns are then made from its rows in order, in cache.
