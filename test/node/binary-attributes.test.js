@@ -21,7 +21,25 @@ const FILES = {
 	'time.bin': bytes(new Float64Array([1e8 + 0.5, 1e8 + 1, 1e8 + 1.5, 1e8 + 2])),
 	'pair.bin': bytes(new Int8Array([-1, 1, -2, 2, -3, 3, -4, 4])),
 	'short.bin': bytes(new Uint16Array([1, 2, 3])),
+	// Format version 2: a node's attributes in one file, each block at a multiple of 8 bytes; the
+	// bytes after the Uint16 block read as Float64 would be NaN.
+	'att.bin': concat(
+		new Float64Array([1e8 + 0.5, 1e8 + 1, 1e8 + 1.5, 1e8 + 2]),
+		new Uint16Array([1, 200, 65535, 4]),
+		new Uint32Array([0xffffffff, 0]),
+		new Uint8Array([2, 6, 9, 2, 0xff, 0xff, 0xff, 0xff]),
+	),
 };
+
+function concat(...arrays) {
+	const out = new Uint8Array(arrays.reduce((n, a) => n + a.byteLength, 0));
+	let at = 0;
+	for (const a of arrays) {
+		out.set(bytes(a), at);
+		at += a.byteLength;
+	}
+	return out;
+}
 
 function shape(attributes) {
 	const entries = attributes
@@ -98,6 +116,32 @@ describe('BinaryGeometry: x3d-pack:attributes', () => {
 			expect.stringMatching(/'classification': 7 components is not 1 to 4/),
 			expect.stringMatching(/'position': the name is the geometry's own/),
 			expect.stringMatching(/could not load missing\.bin/),
+		]);
+	});
+
+	it("blocks of one file (file#offset+stride): each attribute reads its vertices' values alone", async () => {
+		const { objects, messages } = await load([
+			['gpsTime', '"att.bin#0+8" "Float64" "1"'],
+			['intensity', '"att.bin#32+2" "Uint16" "1"'],
+			['classification', '"att.bin#48+1" "Uint8" "1"'],
+		]);
+		expect(messages).toEqual([]);
+		const { attributes } = objects[0].geometry;
+		expect(Array.from(attributes.intensity.array)).toEqual([1, 200, 65535, 4]);
+		expect(Array.from(attributes.classification.array)).toEqual([2, 6, 9, 2]);
+		expect(Array.from(attributes.gpsTime.array)).toEqual(
+			[1e8 + 0.5, 1e8 + 1, 1e8 + 1.5, 1e8 + 2].map(Math.fround),
+		);
+		expect(attributes.intensity.isInterleavedBufferAttribute).toBeFalsy();
+	});
+
+	it('a block that runs past the end of its file leaves the shape out', async () => {
+		const { objects, messages } = await load([['intensity', '"att.bin#56+2" "Uint16" "1"']]);
+		expect(objects).toHaveLength(0);
+		expect(messages).toEqual([
+			expect.stringMatching(
+				/attribute 'intensity' 'att\.bin#56\+2' has 56 bytes, fewer than the 64 its 4 Uint16 values from value 28 need; the shape is left out/,
+			),
 		]);
 	});
 

@@ -3,7 +3,7 @@
 // 16-bit colours, three Extra Bytes VLRs), read by laspy (the oracle), packed,
 // loaded with X3DLoader and matched point by point: within half a
 // quantisation step, colours and every attribute exact, none lost.
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, readdirSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -85,7 +85,7 @@ async function roundTrip(file, options) {
 	}
 	expect(report.quantizationError).toBeLessThanOrEqual(halfStep * (1 + 1e-9));
 	expect(Math.abs(report.quantizationError - largest)).toBeLessThan(1e-6 + largest * 1e-3);
-	return { oracle, report, points, match, positions, loaded };
+	return { oracle, report, points, match, positions, loaded, out };
 }
 
 /**
@@ -212,6 +212,32 @@ describe('x3d-pack: LAS and LAZ round trips against laspy', { timeout: 60_000 },
 		// The big offset is in the float64 Transform, never in the float32 data.
 		expect(seen.report.origin[1]).toBeGreaterThan(6_259_000);
 		checkLevelOrder(seen);
+		// Three files a node (docs/point-octree.md, version 2): positions, colours, and every extra
+		// attribute one after the other, each block a whole number of 8-byte words.
+		const files = readdirSync(join(seen.out, 'n'));
+		const nodes = files.filter((f) => f.endsWith('.pos.bin')).map((f) => f.slice(0, -8));
+		expect(nodes.length).toBe(seen.report.nodes);
+		expect(files.sort()).toEqual(
+			nodes.flatMap((n) => ['att', 'pos', 'rgb'].map((e) => `${n}.${e}.bin`)).sort(),
+		);
+		const size = {
+			Uint8: 1,
+			Int8: 1,
+			Uint16: 2,
+			Int16: 2,
+			Uint32: 4,
+			Int32: 4,
+			Float32: 4,
+			Float64: 8,
+		};
+		for (const n of nodes) {
+			const count = statSync(join(seen.out, 'n', `${n}.pos.bin`)).size / 6;
+			const bytes = seen.report.attributes.reduce(
+				(sum, a) => sum + Math.ceil((count * size[a.type] * a.components) / 8) * 8,
+				0,
+			);
+			expect(statSync(join(seen.out, 'n', `${n}.att.bin`)).size, n).toBe(bytes);
+		}
 	});
 
 	it('files laspy writes: formats 0, 1, 2, 3, 6, 7, 8, LAS 1.2/1.3/1.4, LAS and LAZ, three Extra Bytes VLRs', async () => {

@@ -1,10 +1,12 @@
 // One octree node's files: Int16 positions quantised over the node's own
 // box as X3DOM decodes them (docs/point-octree.md), sRGB bytes, Int8 normals
-// and one file per extra attribute.
-import { writeFileSync } from 'node:fs';
+// and one file of every extra attribute, one after the other.
+import { closeSync, openSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { ARRAY_TYPES } from './columns.js';
 import { scratch } from './scratch.js';
 import { lap } from './stages.js';
+import { writeParts } from './write-parts.js';
 
 /** How 16-bit colour fields map to sRGB bytes, decided once over the whole input (see README). */
 export const COLOR_RULES = {
@@ -34,14 +36,30 @@ export function colorRuleOf({ max, lowBits }) {
 	return 'scale';
 }
 
-/** A file-name-safe form of an attribute name. */
-export function fileNameOf(name) {
-	return name.replace(/[^A-Za-z0-9_-]/g, '_');
+/**
+ * Where each extra attribute lies in a node's attribute file of `count` points: the attributes
+ * one after the other, in the schema's order, each tightly packed and starting at a multiple of
+ * 8 bytes, and the file a whole number of 8-byte words (a typed array of any type can view it
+ * in place, and the whole file). The one place this is decided: the
+ * node files are written by it and the scene's URLs (`file#offset+stride`) name it.
+ * @param {{ name: string, type: string, components: number }[]} attributes
+ * @param {number} count
+ * @returns {{ blocks: { name: string, offset: number, stride: number }[], bytes: number }}
+ */
+export function attributeLayout(attributes, count) {
+	let at = 0;
+	const blocks = attributes.map(({ name, type, components }) => {
+		const stride = ARRAY_TYPES[type].BYTES_PER_ELEMENT * components;
+		const block = { name, offset: at, stride };
+		at += Math.ceil((stride * count) / 8) * 8;
+		return block;
+	});
+	return { blocks, bytes: at };
 }
 
 /**
  * Writes the node's files under `dir/n/` and returns its summary.
- * @param {object} job  { outDir, origin, specs, attributeFiles }
+ * @param {object} job  { outDir, origin, schema }
  * @param {string} name
  * @param {import('./kernels.js').NodeOrder} node  its points in their level order; `columns`
  *   makes the files' contents (kernels.js)
@@ -59,11 +77,34 @@ export function writeNode(job, name, { source, levelCounts, columns }) {
 		writeFileSync(`${base}.nrm.bin`, unitBytes(arrays.normal));
 		files.nrm = `n/${name}.nrm.bin`;
 	}
-	for (const spec of job.specs)
-		if (spec.key.startsWith('a:'))
-			writeFileSync(`${base}.${job.attributeFiles[spec.key.slice(2)]}.bin`, arrays[spec.key]);
+	if (job.schema.attributes.length) {
+		writeAttributes(`${base}.att.bin`, job.schema.attributes, arrays, source.length);
+		files.att = `n/${name}.att.bin`;
+	}
 	lap('node: files');
 	return { name, count: source.length, levelCounts, min, max, error, files };
+}
+
+const PADDING = new Uint8Array(8);
+
+/** The node's attribute file (attributeLayout). */
+function writeAttributes(path, attributes, arrays, count) {
+	const parts = [];
+	let at = 0;
+	const { blocks, bytes } = attributeLayout(attributes, count);
+	for (const { name, offset } of blocks) {
+		if (offset > at) parts.push(PADDING.subarray(0, offset - at));
+		const a = arrays[`a:${name}`];
+		parts.push(new Uint8Array(a.buffer, a.byteOffset, a.byteLength));
+		at = offset + a.byteLength;
+	}
+	if (bytes > at) parts.push(PADDING.subarray(0, bytes - at)); // a whole number of 8-byte words
+	const fd = openSync(path, 'w');
+	try {
+		writeParts(fd, parts);
+	} finally {
+		closeSync(fd);
+	}
 }
 
 /** Normals as BinaryGeometry's Int8 (n / |n| · 127). */

@@ -27,7 +27,7 @@ import { openMemory } from './inputs/memory.js';
 import { InputError } from './inputs/errors.js';
 import { WorkerPool } from './pool.js';
 import { ProgressBar } from './progress.js';
-import { colorRuleOf, fileNameOf } from './node-files.js';
+import { colorRuleOf } from './node-files.js';
 import { GRID, GRID_BITS, KEY_BITS } from './octree.js';
 import { htmlPage, sceneFiles } from './x3d.js';
 
@@ -73,7 +73,6 @@ export async function pack(input, options = {}) {
 			`x3d-pack: ${info.pointCount} points are too many for one buffer per attribute (single layout holds up to ${SINGLE_LIMIT}); use the octree layout`,
 		);
 	const schema = selectAttributes(info.schema, o.attributes);
-	const attributeFiles = attributeFileNames(schema);
 	const out = resolve(o.output);
 	checkOutput(out, name);
 	const staging = mkdtempSync(join(out, '.x3d-pack-partial-'));
@@ -95,7 +94,6 @@ export async function pack(input, options = {}) {
 			pool.broadcast('init', {
 				source: info.source,
 				schema,
-				attributeFiles,
 				spillDir,
 				ancestorDir,
 				outDir: staging,
@@ -265,7 +263,7 @@ export async function pack(input, options = {}) {
 			cube: { min: cube.min.map((m, k) => m - origin[k]), size: cube.size },
 			origin,
 			points: total,
-			attributes: schema.attributes.map((a) => ({ ...a, file: attributeFiles[a.name] })),
+			attributes: schema.attributes,
 			quantizationError,
 			crs: info.crs ?? {},
 			source: info.file,
@@ -360,19 +358,6 @@ function selectAttributes(schema, wanted) {
 			`x3d-pack: the input has no attribute ${missing.map((n) => `'${n}'`).join(', ')} (it has ${[...known].join(', ') || 'none'})`,
 		);
 	return { ...schema, attributes: schema.attributes.filter((a) => list.includes(a.name)) };
-}
-
-/** File names of the attributes: safe, unique, and not pos/rgb/nrm. */
-function attributeFileNames(schema) {
-	const used = new Set(['pos', 'rgb', 'nrm']);
-	const out = {};
-	for (const a of schema.attributes) {
-		let file = fileNameOf(a.name);
-		for (let n = 2; used.has(file); n++) file = `${fileNameOf(a.name)}_${n}`;
-		used.add(file);
-		out[a.name] = file;
-	}
-	return out;
 }
 
 function checkOutput(out, name) {

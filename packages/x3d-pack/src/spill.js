@@ -2,10 +2,11 @@
 // a block: count (u32), 4 zero bytes, then count rows). Writers buffer up to a
 // byte budget and append; readers read a bucket's blocks straight into one
 // buffer of rows.
-import { closeSync, openSync, readSync, fstatSync, writeSync, writevSync } from 'node:fs';
+import { closeSync, openSync, readSync, fstatSync } from 'node:fs';
 import { join } from 'node:path';
 import { gatherRows } from './rows.js';
 import { scratch } from './scratch.js';
+import { writeParts } from './write-parts.js';
 
 export class SpillWriter {
 	/**
@@ -75,16 +76,7 @@ export class SpillWriter {
 		for (const [bucket, blocks] of this.pending) {
 			let fd = this.fds.get(bucket);
 			if (fd === undefined) this.fds.set(bucket, (fd = openSync(this.fileOf(bucket), 'a')));
-			// One system call for the bucket's blocks; what it did not write, block by block.
-			let done = writevSync(fd, blocks);
-			for (const block of blocks) {
-				if (done >= block.length) {
-					done -= block.length;
-					continue;
-				}
-				for (let at = done; at < block.length;) at += writeSync(fd, block, at, block.length - at);
-				done = 0;
-			}
+			writeParts(fd, blocks); // one system call for the bucket's blocks
 		}
 		this.pending.clear();
 		this.pendingBytes = 0;

@@ -1,8 +1,10 @@
 // The X3D text of a point octree (docs/point-octree.md in the repository):
 // the root scene with the first levels, hierarchy chunks as Inlines, and an
 // X3DOM page.
+import { attributeLayout } from './node-files.js';
+
 export const VERSION = '0.1.0';
-export const FORMAT_VERSION = 1;
+export const FORMAT_VERSION = 2;
 
 const xml = (s) =>
 	String(s)
@@ -83,13 +85,12 @@ function shape(node, tree, state, indent, single = false) {
 	if (node.files.nrm) s += `\n${indent}   normal='${n}.nrm.bin' normalType='Int8'`;
 	if (tree.attributes.length) {
 		s += `>\n${indent}  <MetadataSet containerField='metadata' name='x3d-pack:attributes'>\n`;
-		for (const a of tree.attributes)
-			s += meta(
-				'MetadataString',
-				a.name,
-				[`${n}.${a.file}.bin`, a.type, String(a.components)],
-				indent + '   ',
-			);
+		const { blocks } = attributeLayout(tree.attributes, node.count);
+		tree.attributes.forEach((a, i) => {
+			const { offset, stride } = blocks[i];
+			const url = `${n}.att.bin#${offset}+${stride}`;
+			s += meta('MetadataString', a.name, [url, a.type, String(a.components)], indent + '   ');
+		});
 		s += `${indent}  </MetadataSet>\n${indent} </BinaryGeometry>\n`;
 	} else s += `/>\n`;
 	return s + `${indent}</Shape>\n`;

@@ -396,11 +396,14 @@ export class StreamingPointCloud extends Group {
 		if (g.vertexCount !== node.count)
 			throw new Error(`vertexCount ${g.vertexCount} but levelCounts ends at ${node.count}`);
 		const extra = this.attributes.filter((name) => g.attributes[name]);
-		const [coord, color, ...values] = await Promise.all([
+		// A file of several attributes (format version 2: one per node) is fetched once.
+		const files = [...new Set(extra.map((name) => g.attributes[name].url))];
+		const [coord, color, ...fetched] = await Promise.all([
 			this.fetcher.fetch(g.coord.url),
 			g.color ? this.fetcher.fetch(g.color.url) : null,
-			...extra.map((name) => this.fetcher.fetch(g.attributes[name].url)),
+			...files.map((url) => this.fetcher.fetch(url)),
 		]);
+		const buffers = new Map(files.map((url, i) => [url, fetched[i]]));
 		const geometry = new BufferGeometry();
 		geometry.setAttribute(
 			'position',
@@ -411,15 +414,21 @@ export class StreamingPointCloud extends Group {
 				'color',
 				new BufferAttribute(typed(color, Uint8Array, node.count * 3, g.color.url), 3, true),
 			);
-		extra.forEach((name, i) => {
-			const { type, components, url } = g.attributes[name];
+		for (const name of extra) {
+			const { type, components, url, offset, stride, written } = g.attributes[name];
 			const ArrayType = TYPED_ARRAYS[String(type).toLowerCase()];
 			if (!ArrayType) throw new Error(`attribute ${name}: unknown type ${type}`);
-			geometry.setAttribute(
-				name,
-				new BufferAttribute(typed(values[i], ArrayType, node.count * components, url), components),
-			);
-		});
+			const length = node.count * components;
+			const tight = components * ArrayType.BYTES_PER_ELEMENT;
+			let values;
+			if (offset === 0 && stride === 0) values = typed(buffers.get(url), ArrayType, length, url);
+			else if (stride !== tight || offset % ArrayType.BYTES_PER_ELEMENT)
+				throw new Error(
+					`attribute ${name} '${written}': x3d-pack blocks are tight (stride ${tight}) and aligned`,
+				);
+			else values = block(buffers.get(url), ArrayType, offset, length, url);
+			geometry.setAttribute(name, new BufferAttribute(values, components));
+		}
 		// In the attribute's space the points fill [−½, ½]³ (quantised over their own box).
 		geometry.boundingBox = new Box3(
 			new Vector3(-0.5001, -0.5001, -0.5001),
@@ -487,6 +496,17 @@ function typed(buffer, ArrayType, length, url) {
 			`${url} has ${buffer?.byteLength ?? 0} bytes, not ${length * ArrayType.BYTES_PER_ELEMENT} (${length} ${ArrayType.name.replace('Array', '')} values)`,
 		);
 	return new ArrayType(buffer);
+}
+
+/** `length` values from byte `offset` of a file that holds other blocks too. */
+function block(buffer, ArrayType, offset, length, url) {
+	const bytes = length * ArrayType.BYTES_PER_ELEMENT;
+	if (!(buffer instanceof ArrayBuffer) || buffer.byteLength < offset + bytes)
+		throw new Error(
+			`${url} has ${buffer?.byteLength ?? 0} bytes, not the ${offset + bytes} its block of ${length} ${ArrayType.name.replace('Array', '')} values from byte ${offset} needs`,
+		);
+	// A copy: a view would keep the whole file (every attribute) alive for the one asked for.
+	return new ArrayType(buffer.slice(offset, offset + bytes));
 }
 
 /** pos = position + size · v / 32767 (X3DOM's Int16 decoding; the attribute is v / 32767). */

@@ -5,6 +5,7 @@ import { BuildContext } from '../BuildContext.js';
 import { createFetcher } from '../fetch.js';
 import { shapeMaterial } from '../materials.js';
 import {
+	FORMAT_VERSIONS,
 	LAYOUTS,
 	NODE_SET,
 	metadataSet,
@@ -28,7 +29,10 @@ export async function buildStreamingCloud(node, context) {
 		);
 		return null;
 	};
-	if (info.version !== 1) return fail(`version ${info.version}, this loader reads version 1`);
+	if (!FORMAT_VERSIONS.includes(info.version))
+		return fail(
+			`version ${info.version}, this loader reads versions ${FORMAT_VERSIONS.join(' and ')}`,
+		);
 	if (!LAYOUTS.includes(info.layout))
 		return fail(`layout '${info.layout}' is not ${LAYOUTS.join(' or ')}`);
 	if (!info.cube || !(info.cube.size > 0)) return fail('no cube');

@@ -7,6 +7,8 @@ export const PACK_SET = 'x3d-pack';
 export const NODE_SET = 'x3d-pack:node';
 const ATTRIBUTES_SET = 'x3d-pack:attributes';
 export const LAYOUTS = ['octree', 'single'];
+/** 1: a file per extra attribute; 2: one file of a node's extra attributes (docs/point-octree.md). */
+export const FORMAT_VERSIONS = [1, 2];
 
 /** The values of a MetadataSet's members by name (typed arrays, string arrays). */
 function metadataValues(set) {
@@ -160,10 +162,16 @@ export function readGeometry(shape, resolve) {
 	const set = metadataSet(geometry, ATTRIBUTES_SET);
 	if (set) {
 		for (const member of set.nodes('value')) {
-			const [url, type, components] = member.fields.value ?? [];
+			const [written, type, components] = member.fields.value ?? [];
+			const url = parseBinaryURL(written);
+			// Version 2: every attribute in one file, `file#offset+stride` (a tight block); version 1:
+			// a file per attribute.
 			if (url)
 				attributes[member.fields.name] = {
-					url: resolve(url),
+					url: resolve(url.file),
+					offset: url.offset,
+					stride: url.stride,
+					written: url.written,
 					type,
 					components: Number(components) || 1,
 				};

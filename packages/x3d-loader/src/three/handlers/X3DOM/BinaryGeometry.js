@@ -288,6 +288,23 @@ function buildParts(layout, buffers, node, context) {
 function viewStreams({ streams, index }, buffers) {
 	const views = new Map();
 	for (const stream of [...Object.values(streams), index].filter(Boolean)) {
+		if (stream.block) {
+			// A view of the block alone (its values checked, not its neighbours').
+			const values = stream.block;
+			stream.array = typedView(
+				buffers.get(stream.url.file),
+				stream.type,
+				stream.what,
+				stream.field,
+				{
+					offset: stream.layout.offset,
+					length: values,
+				},
+			);
+			stream.layout = { offset: 0, stride: stream.used };
+			stream.count = values / stream.used;
+			continue;
+		}
 		const key = `${stream.url.file}\n${stream.type.name}`;
 		if (!views.has(key)) {
 			const type = stream === index ? unsignedIndexType(stream.type) : stream.type;

@@ -19,6 +19,7 @@ export function extraAttributeStreams(node, context) {
 	const wanted = context.options.binaryAttributes ?? 'all';
 	if (wanted === 'none') return [];
 	const streams = [];
+	const vertices = Array.from(node.fields.vertexCount ?? []).reduce((sum, n) => sum + n, 0);
 	for (const item of set.nodes('value')) {
 		const name = item.fields.name;
 		if (Array.isArray(wanted) && !wanted.includes(name)) continue;
@@ -55,6 +56,10 @@ export function extraAttributeStreams(node, context) {
 					type,
 					used: components,
 					layout: { offset, stride },
+					// `file#offset+stride` of tight values: a block of a file of several (x3d-pack's attribute
+					// files), one value per vertex: only those are read.
+					block:
+						url.interleaved && stride === components && vertices > 0 ? vertices * components : 0,
 					what: `attribute '${name}' '${url.written}'`,
 				});
 		}

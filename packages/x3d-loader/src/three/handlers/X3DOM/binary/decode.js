@@ -8,18 +8,27 @@ import { formatCount } from './types.js';
 import { finiteBox } from '../../../geometry/bounds.js';
 
 /**
- * A typed array over a whole fetched buffer.
+ * A typed array over a whole fetched buffer, or over `block` of it.
  * @param {ArrayBuffer} buffer
  * @param {import('./types.js').BinaryType} type
  * @param {string} what  e.g. "coord 'a.bin'", for messages
+ * @param {string} field
+ * @param {{ offset: number, length: number }} [block]  in values
  */
-export function typedView(buffer, type, what, field) {
-	if (buffer.byteLength % type.bytes !== 0)
+export function typedView(buffer, type, what, field, block) {
+	if (block && buffer.byteLength < (block.offset + block.length) * type.bytes)
+		throw new BinaryDataError(
+			`${what} has ${formatCount(buffer.byteLength)} bytes, fewer than the ${formatCount((block.offset + block.length) * type.bytes)} its ${formatCount(block.length)} ${type.name} values from value ${formatCount(block.offset)} need`,
+			field,
+		);
+	if (!block && buffer.byteLength % type.bytes !== 0)
 		throw new BinaryDataError(
 			`${what} has ${formatCount(buffer.byteLength)} bytes, not a whole number of ${type.name} values (${type.bytes} bytes each)`,
 			field,
 		);
-	const view = new type.ArrayType(buffer);
+	const view = block
+		? new type.ArrayType(buffer, block.offset * type.bytes, block.length)
+		: new type.ArrayType(buffer);
 	// Float buffers are drawn as they are: one NaN or infinity would reach the GPU and the bounds.
 	if (type.float) {
 		for (let i = 0; i < view.length; i++)
