@@ -8,7 +8,7 @@
 // The big inputs are the Autzen sample tiled and jittered (make-tiled.py,
 // laspy + lazrs), written once into <tmp>/x3d-pack-bench.
 //
-//   node packages/x3d-pack/bench/bench.js [--sizes 10,50] [--only quality|throughput|rss]
+//   node packages/x3d-pack/bench/bench.js [--sizes 10,50] [--only quality|throughput|rss] [--repeats 3]
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { availableParallelism, tmpdir } from 'node:os';
@@ -24,7 +24,11 @@ import { WorkerPool } from '../src/pool.js';
 const here = fileURLToPath(new URL('.', import.meta.url));
 const autzen = join(here, '../../../test/fixtures/las/autzen_trim.laz');
 const { values } = parseArgs({
-	options: { sizes: { type: 'string', default: '10,50' }, only: { type: 'string' } },
+	options: {
+		sizes: { type: 'string', default: '10,50' },
+		only: { type: 'string' },
+		repeats: { type: 'string', default: '3' },
+	},
 });
 const sizes = values.sizes.split(',').map((s) => Number(s) * 1e6);
 const run = (part) => !values.only || values.only === part;
@@ -209,37 +213,57 @@ async function decodeOnly(file) {
 	}
 }
 
-async function throughput(points) {
-	console.log(`2. Throughput, ${m(points)} point LAZ, ${workers} workers (decode is the floor)`);
+/**
+ * Decode alone and LAZ → X3D, `repeats` pairs, alternating (a change in the load of shared cores
+ * then falls on both sides of a pair): each pair's ratios, and their medians.
+ */
+async function throughput(points, repeats) {
+	console.log(
+		`2. Throughput, ${m(points)} point LAZ, ${workers} workers (decode is the floor), ${repeats} pair${repeats > 1 ? 's' : ''} of runs, alternating`,
+	);
 	const file = bigInput(points);
-	const decode = await decodeOnly(file);
-	const out = mkdtempSync(join(tmpdir(), 'x3d-pack-throughput-'));
-	try {
-		const started = performance.now();
-		const cpu = process.cpuUsage();
-		const report = await pack(file, { output: join(out, 'o'), workers, stageTimes: true });
-		const endToEnd = points / ((performance.now() - started) / 1000);
-		const endToEndCpu = cpuSeconds(cpu) / points;
-		const us = (s) => `${(s * 1e6).toFixed(2)} µs`;
-		console.log(
-			`   decode only (laz-perf, the records): ${m(decode.rate)} points/s, CPU ${us(decode.cpu)} per point`,
-		);
-		console.log(
-			`   LAZ → X3D, end to end:                ${m(endToEnd)} points/s, CPU ${us(endToEndCpu)} per point  (decode + spill ${report.seconds.decode.toFixed(1)} s, build ${report.seconds.build.toFixed(1)} s, ${report.nodes} nodes)`,
-		);
-		console.log(
-			`   ratio: ${(endToEnd / decode.rate).toFixed(2)} × by wall time, ${(decode.cpu / endToEndCpu).toFixed(2)} × by CPU time (target ≥ 0.7;`,
-		);
-		console.log(
-			'   on shared cores the CPU ratio is the steadier one: it is what the wall ratio would be on idle cores if every core is busy)',
-		);
-		console.log("   where the workers' time goes (stageTimes), µs of a worker thread per point:");
-		for (const [step, seconds] of Object.entries(report.stageTimes))
-			console.log(`     ${step.padEnd(52)} ${us(seconds / points).padStart(9)}`);
-		console.log('');
-	} finally {
-		rmSync(out, { recursive: true, force: true });
+	const us = (s) => `${(s * 1e6).toFixed(2)} µs`;
+	const pairs = [];
+	let report;
+	for (let r = 0; r < repeats; r++) {
+		const decode = await decodeOnly(file);
+		const out = mkdtempSync(join(tmpdir(), 'x3d-pack-throughput-'));
+		try {
+			const started = performance.now();
+			const cpu = process.cpuUsage();
+			report = await pack(file, { output: join(out, 'o'), workers, stageTimes: true });
+			const rate = points / ((performance.now() - started) / 1000);
+			const perPoint = cpuSeconds(cpu) / points;
+			pairs.push({ wall: rate / decode.rate, cpu: decode.cpu / perPoint });
+			console.log(
+				`   pair ${r + 1}: decode only (laz-perf, the records) ${m(decode.rate)} points/s, CPU ${us(decode.cpu)} per point;`,
+			);
+			console.log(
+				`           LAZ → X3D, end to end ${m(rate)} points/s, CPU ${us(perPoint)} per point (decode + spill ${report.seconds.decode.toFixed(1)} s, build ${report.seconds.build.toFixed(1)} s, ${report.nodes} nodes)`,
+			);
+			console.log(
+				`           ratio ${pairs[r].wall.toFixed(2)} × by wall time, ${pairs[r].cpu.toFixed(2)} × by CPU time`,
+			);
+		} finally {
+			rmSync(out, { recursive: true, force: true });
+		}
 	}
+	const median = (values) => {
+		const v = [...values].sort((a, b) => a - b);
+		return v.length % 2 ? v[(v.length - 1) / 2] : (v[v.length / 2 - 1] + v[v.length / 2]) / 2;
+	};
+	console.log(
+		`   ratio, median of ${repeats}: ${median(pairs.map((p) => p.wall)).toFixed(2)} × by wall time, ${median(pairs.map((p) => p.cpu)).toFixed(2)} × by CPU time (target ≥ 0.7;`,
+	);
+	console.log(
+		'   on shared cores the CPU ratio is the steadier one: it is what the wall ratio would be on idle cores if every core is busy)',
+	);
+	console.log(
+		"   where the workers' time goes (stageTimes, the last run), µs of a worker thread per point:",
+	);
+	for (const [step, seconds] of Object.entries(report.stageTimes))
+		console.log(`     ${step.padEnd(52)} ${us(seconds / points).padStart(9)}`);
+	console.log('');
 }
 
 function rss(points) {
@@ -258,7 +282,7 @@ function rss(points) {
 }
 
 if (run('quality')) await quality();
-if (run('throughput')) await throughput(sizes[0]);
+if (run('throughput')) await throughput(sizes[0], Math.max(1, Number(values.repeats)));
 if (run('rss')) {
 	console.log('3. Peak RSS (main thread and workers: one process), a child process per size');
 	for (const points of sizes) {

@@ -69,26 +69,41 @@ const nodeRegions = (n, { stride, fields }) => [
 	['rgb', 3 * n],
 	...fields.map((f) => [`value ${f.key}`, n * f.ArrayType.BYTES_PER_ELEMENT * f.components]),
 	['box', 6 * 8],
+	['las', 6 * 8],
 	['frame', 9 * 8],
 ];
+
+/**
+ * x y z of the `n` rows at `rows` (of the codec) into the region `positions`, their box into
+ * 'box', in one pass (kernels.c, positions_of): the index of the first value that is not a finite
+ * number, or −1.
+ */
+function positionsOf({ ptr, view }, codec, rows, n, positions) {
+	const { las } = codec.rowPositions;
+	if (las) view(Float64Array, 'las', 6).set(las);
+	return kernels.positions_of(
+		rows,
+		codec.stride,
+		n,
+		las ? ptr('las') : 0,
+		ptr(positions),
+		ptr('box'),
+	);
+}
 
 /**
  * A node's columns, all but its files in the module: its rows (from `rows`) into its own level
  * order, then from them, in order, its positions (quantised), the value columns and the colours.
  */
-function nodeColumns({ ptr, view }, codec, rows, source, target) {
+function nodeColumns(memory, codec, rows, source, target) {
+	const { ptr, view } = memory;
 	const m = source.length;
 	const { stride } = codec;
 	return (origin) => {
 		const nodeRows = ptr('nodeRows');
 		kernels.scatter(rows, nodeRows, source.byteOffset, target.byteOffset, m, stride >>> 2);
 		lap('node: rows into level order');
-		const { las } = codec.rowPositions;
-		if (las) {
-			view(Float64Array, 'frame', 6).set(las);
-			kernels.las_positions(nodeRows, stride >>> 2, m, ptr('frame'), ptr('nodePositions'));
-		} else kernels.extract(nodeRows, stride, m, 0, 24, 255, 0, ptr('nodePositions'));
-		kernels.box_of(ptr('nodePositions'), m, ptr('box'));
+		positionsOf(memory, codec, nodeRows, m, 'nodePositions'); // the bucket's, checked
 		const box = view(Float64Array, 'box', 6);
 		// p − origin rounds monotonically, so the box of the relative positions is the box less origin.
 		const min = [0, 1, 2].map((k) => box[k] - origin[k]);
@@ -255,7 +270,7 @@ export function levelOrderOf(count, codec, fill, { min, size }, levels) {
 export function bucketRows(rows, count, codec, cells, exclude) {
 	const n = count;
 	const { stride } = codec;
-	const { ptr, view } = arena({ what: `sending ${n} points to buckets` }, [
+	const memory = arena({ what: `sending ${n} points to buckets` }, [
 		['rows', n * stride],
 		['sorted', n * stride],
 		['positions', 24 * n],
@@ -264,22 +279,17 @@ export function bucketRows(rows, count, codec, cells, exclude) {
 		['order', 4 * n],
 		['order2', 4 * n],
 		['runs', 8 * n],
-		['frame', 6 * 8],
+		['las', 6 * 8],
 		['box', 6 * 8],
 	]);
+	const { ptr, view } = memory;
 	view(Uint8Array, 'rows', n * stride).set(rows.subarray(0, n * stride));
-	const { las } = codec.rowPositions;
-	if (las) {
-		view(Float64Array, 'frame', 6).set(las);
-		kernels.las_positions(ptr('rows'), stride >>> 2, n, ptr('frame'), ptr('positions'));
-	} else kernels.extract(ptr('rows'), stride, n, 0, 24, 255, 0, ptr('positions'));
-	const nonFinite = kernels.first_nonfinite(ptr('positions'), 3 * n);
+	const nonFinite = positionsOf(memory, codec, ptr('rows'), n, 'positions');
 	if (nonFinite >= 0)
 		return {
 			nonFinite: Math.floor(nonFinite / 3),
 			value: view(Float64Array, 'positions', 3 * n)[nonFinite],
 		};
-	kernels.box_of(ptr('positions'), n, ptr('box'));
 	const box = Array.from(view(Float64Array, 'box', 6));
 	const { min, size, bits } = cells ?? { min: [0, 0, 0], size: 1, bits: 0 };
 	const m = kernels.bucket_rows(

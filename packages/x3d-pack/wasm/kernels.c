@@ -477,13 +477,6 @@ u32 bucket_rows(const double *p, u32 n, double x0, double y0, double z0, double 
 	return m;
 }
 
-/** The index of the first of n values at p that is not a finite number, or −1. */
-EXPORT(first_nonfinite) i32 first_nonfinite(const double *p, u32 n) {
-	for (u32 i = 0; i < n; i++)
-		if (!__builtin_isfinite(p[i])) return (i32)i;
-	return -1;
-}
-
 /**
  * A node's rows in its own order: to's row target[j] = from's row source[j] (rows of `words`
  * 32-bit words). The node's columns are then made from its rows in order, in cache.
@@ -498,18 +491,48 @@ void scatter(const u32 *from, u32 *to, const u32 *source, const u32 *target, u32
 }
 
 /**
- * x y z of n LAS records (`words` 32-bit words apart, X Y Z their first three Int32s):
- * X · scale + offset, as JavaScript computes it (src/rows.js); frame: sx sy sz ox oy oz.
+ * x y z of n rows (`stride` bytes apart) into p, their box into box (least x y z, greatest
+ * x y z), in one pass: for LAS records (`las`: sx sy sz ox oy oz; X Y Z the rows' first three
+ * Int32s) X · scale + offset, as JavaScript computes it (src/rows.js); else (las 0) the rows'
+ * first three Float64s. Returns the index in p of the first value that is not a finite number,
+ * or −1 (the box is only meaningful then).
  */
-EXPORT(las_positions)
-void las_positions(const i32 *rows, u32 words, u32 n, const double *frame, double *p) {
-	const double sx = frame[0], sy = frame[1], sz = frame[2];
-	const double ox = frame[3], oy = frame[4], oz = frame[5];
-	for (u32 i = 0; i < n; i++, rows += words, p += 3) {
-		p[0] = (double)rows[0] * sx + ox;
-		p[1] = (double)rows[1] * sy + oy;
-		p[2] = (double)rows[2] * sz + oz;
+EXPORT(positions_of)
+i32 positions_of(const u8 *rows, u32 stride, u32 n, const double *las, double *p, double *box) {
+	double x0 = __builtin_inf(), y0 = x0, z0 = x0, x1 = -x0, y1 = x1, z1 = x1;
+	if (las) {
+		const double sx = las[0], sy = las[1], sz = las[2];
+		const double ox = las[3], oy = las[4], oz = las[5];
+		for (u32 i = 0; i < n; i++, rows += stride) {
+			const i32 *xyz = (const i32 *)rows;
+			p[3 * i] = (double)xyz[0] * sx + ox;
+			p[3 * i + 1] = (double)xyz[1] * sy + oy;
+			p[3 * i + 2] = (double)xyz[2] * sz + oz;
+		}
+	} else
+		for (u32 i = 0; i < n; i++, rows += stride) __builtin_memcpy(p + 3 * i, rows, 24);
+	int finite = 1;
+	for (u32 i = 0; i < n; i++) {
+		const double x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+		// x − x is 0 for a finite x, NaN for an infinite or NaN one.
+		finite &= (x - x == 0) & (y - y == 0) & (z - z == 0);
+		x0 = x < x0 ? x : x0;
+		x1 = x > x1 ? x : x1;
+		y0 = y < y0 ? y : y0;
+		y1 = y > y1 ? y : y1;
+		z0 = z < z0 ? z : z0;
+		z1 = z > z1 ? z : z1;
 	}
+	box[0] = x0;
+	box[1] = y0;
+	box[2] = z0;
+	box[3] = x1;
+	box[4] = y1;
+	box[5] = z1;
+	if (finite) return -1;
+	for (u32 i = 0; i < 3 * n; i++)
+		if (!__builtin_isfinite(p[i])) return (i32)i;
+	return -1;
 }
 
 /**
@@ -542,37 +565,21 @@ EXPORT(map_colors) void map_colors(const uint16_t *color, u32 n, u8 *rgb) {
 	for (u32 i = 0; i < n; i++) rgb[i] = color_rule[color[i]];
 }
 
-/** JavaScript's Math.round (halves up, as V8 computes it), for the same coordinates. */
+/**
+ * JavaScript's Math.round (halves up, as V8 computes it: the ceiling, less 1 when that is more
+ * than a half above), for the same coordinates. The 1 is the sign bit of v − (r − ½), which is
+ * negative exactly when r − ½ > v: a comparison would be compiled to a select of doubles, which
+ * V8 makes a branch, and these fractions mispredict half the time (the quantisation took four
+ * times as long).
+ */
 static inline double round_half_up(double v) {
 	double r = __builtin_ceil(v);
-	return r - 0.5 > v ? r - 1.0 : r;
+	double d = v - (r - 0.5);
+	u64 bits;
+	__builtin_memcpy(&bits, &d, 8);
+	return r - (double)(u32)(bits >> 63);
 }
 
-/** The box of the n triples at p: box[0…2] the least x y z, box[3…5] the greatest. */
-EXPORT(box_of) void box_of(const double *p, u32 n, double *box) {
-	double x0 = __builtin_inf(), y0 = x0, z0 = x0, x1 = -x0, y1 = x1, z1 = x1;
-	for (u32 i = 0; i < n; i++, p += 3) {
-		const double x = p[0], y = p[1], z = p[2];
-		x0 = x < x0 ? x : x0;
-		x1 = x > x1 ? x : x1;
-		y0 = y < y0 ? y : y0;
-		y1 = y > y1 ? y : y1;
-		z0 = z < z0 ? z : z0;
-		z1 = z > z1 ? z : z1;
-	}
-	box[0] = x0;
-	box[1] = y0;
-	box[2] = z0;
-	box[3] = x1;
-	box[4] = y1;
-	box[5] = z1;
-}
-
-/**
- * A node's positions as BinaryGeometry's Int16 (docs/point-octree.md): axis k of the triples at
- * p, less origin[k], quantised over [center[k] − size[k]/2, center[k] + size[k]/2] (an axis of
- * size 0 is all zeros); `frame` holds origin, center and size. Returns the largest error.
- */
 EXPORT(quantize) double quantize(const double *p, u32 n, const double *frame, int16_t *coords) {
 	// An axis of size 0 gets factors 0: every value is then 0 and its error |x − center|.
 	const double ox = frame[0], oy = frame[1], oz = frame[2];
