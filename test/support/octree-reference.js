@@ -2,7 +2,8 @@
 // JavaScript implementation x3d-pack built its octrees with before them (src/octree.js at
 // 243bf56, which wrote, byte for byte, the same output), kept here unchanged but for this
 // header, and but for the parts x3d-pack still has in JavaScript (constants, node boxes and
-// names, the decode pass's cell keys), which it imports or leaves out. It holds keys in float64 and takes their digits by
+// names), which it imports; at the end, the decode pass's bucketing (worker.js and octree.js at
+// 8b7f8ac, bucketize and cellKeys), for bucket_rows. It holds keys in float64 and takes their digits by
 // multiplying, where the kernels hold integers: two implementations of one algorithm, for
 // test/node/pack-kernels.test.js to hold to the same result, point for point.
 //
@@ -462,4 +463,37 @@ export function levelOrder(position, indices, box, levels, sortedKeys, ranks) {
 	const target = new Uint32Array(m);
 	for (let p = 0; p < m; p++) target[slot[p]] = p;
 	return { source: sorted, target, levelCounts };
+}
+
+/**
+ * The decode pass's bucketing (worker.js, bucketize, at 8b7f8ac): the order in which the rows
+ * go to the buckets of `bits` levels below the box (0: one bucket), each run of one key, and
+ * `exclude` (≥ 0) left out, the last row taking its place.
+ * @returns {{ order: number[], runs: { key: number, end: number }[] }}
+ */
+export function bucketOrder(positions, box, bits, exclude = -1) {
+	const n = positions.length / 3;
+	const order = Array.from({ length: n }, (_, i) => i);
+	if (exclude >= 0) {
+		order[exclude] = n - 1;
+		order.pop();
+	}
+	if (bits === 0) return { order, runs: order.length ? [{ key: 0, end: order.length }] : [] };
+	const cells = 2 ** bits;
+	const f = cells / box.size;
+	const cell = (p, min) => Math.min(cells - 1, Math.max(0, Math.floor((p - min) * f)));
+	const keyOf = (i) => {
+		let key = 0;
+		const [x, y, z] = [0, 1, 2].map((k) => cell(positions[i * 3 + k], box.min[k]));
+		for (let b = bits - 1; b >= 0; b--)
+			key = key * 8 + (((x >> b) & 1) << 2) + (((y >> b) & 1) << 1) + ((z >> b) & 1);
+		return key;
+	};
+	const keyed = order.map((i) => ({ i, key: keyOf(i) }));
+	keyed.sort((a, b) => a.key - b.key); // stable
+	const runs = [];
+	keyed.forEach(({ key }, j) => {
+		if (j + 1 === keyed.length || keyed[j + 1].key !== key) runs.push({ key, end: j + 1 });
+	});
+	return { order: keyed.map((k) => k.i), runs };
 }
