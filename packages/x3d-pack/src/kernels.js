@@ -136,13 +136,14 @@ export function setColorTable(table) {
 }
 
 /**
- * The build of one bucket (worker.js, build): `fill(rows, positions)` writes the bucket's rows
- * (of the codec, rows.js) and their x y z; then the rows are sorted into Morton order over `box`, sampled into the nodes
+ * The build of one bucket (worker.js, build): `fill(rows, positions, fromRows)` writes the
+ * bucket's rows (of the codec, rows.js) and their x y z, or calls fromRows() to have them made
+ * of the rows written (kernels.c, positions_of); then the rows are sorted into Morton order over `box`, sampled into the nodes
  * of every depth, and each node of the bucket's subtree given its level order (kernels.c,
  * sample_bucket). `emit` is called once per node and depth, with views valid until it returns.
  * @param {{ count: number, codec: import('./rows.js').RowCodec, box: { min: number[], size: number },
  *   depth: number, maxDepth: number, leafPoints: number }} bucket  depth: the bucket's
- * @param {(rows: Uint8Array, positions: Float64Array) => void} fill
+ * @param {(rows: Uint8Array, positions: Float64Array, fromRows: () => void) => void} fill
  * @param {(e: { depth: number, prefix: number, indices: Uint32Array, rows: Uint8Array,
  *   node: NodeOrder | null }) => void} emit
  *   indices: the points (rows of `rows`, which are in Morton order); prefix: the node's Morton
@@ -178,7 +179,9 @@ export function buildBucket({ count: n, codec, box, depth, maxDepth, leafPoints 
 	);
 	const { ptr, view } = memory;
 	const sortedRows = view(Uint8Array, 'sortedRows', rowBytes);
-	fill(view(Uint8Array, 'rows', rowBytes), view(Float64Array, 'positions', n * 3));
+	fill(view(Uint8Array, 'rows', rowBytes), view(Float64Array, 'positions', n * 3), () =>
+		positionsOf(memory, codec, ptr('rows'), n, 'positions'),
+	);
 	lap('build: reading the spill');
 	const { min, size } = box;
 	kernels.morton_keys(ptr('positions'), n, min[0], min[1], min[2], size, KEY_BITS, ptr('keys'));
@@ -219,11 +222,11 @@ export function buildBucket({ count: n, codec, box, depth, maxDepth, leafPoints 
 
 /**
  * The level order of `count` points in any order (kernels.c, level_order_of): the single
- * layout's node, and the ancestors of the buckets. `fill(rows, positions)` writes their rows (of
- * the codec, rows.js) and x y z.
+ * layout's node, and the ancestors of the buckets. `fill(rows, positions, fromRows)` writes
+ * their rows (of the codec, rows.js) and x y z, as buildBucket's.
  * @param {number} count
  * @param {import('./rows.js').RowCodec} codec
- * @param {(rows: Uint8Array, positions: Float64Array) => void} fill
+ * @param {(rows: Uint8Array, positions: Float64Array, fromRows: () => void) => void} fill
  * @param {{ min: number[], size: number }} box  the node's
  * @param {number} levels  sub-levels, ≤ KEY_BITS
  * @returns {NodeOrder}
@@ -238,7 +241,9 @@ export function levelOrderOf(count, codec, fill, { min, size }, levels) {
 		...nodeRegions(n, codec),
 	]);
 	const { ptr, view } = memory;
-	fill(view(Uint8Array, 'rows', codec.stride * n), view(Float64Array, 'positions', n * 3));
+	fill(view(Uint8Array, 'rows', codec.stride * n), view(Float64Array, 'positions', n * 3), () =>
+		positionsOf(memory, codec, ptr('rows'), n, 'positions'),
+	);
 	const used = kernels.level_order_of(
 		...[ptr('positions'), n, min[0], min[1], min[2], size, levels],
 		...['keys', 'keys2', 'order', 'order2', 'ranks', 'level', 'target', 'levelCounts'].map(ptr),

@@ -120,9 +120,9 @@ const handlers = {
 				maxDepth,
 				leafPoints,
 			},
-			(rows, positions) => {
+			(rows, positions, fromRows) => {
 				readSpill(files, codec.stride, count, rows);
-				codec.positions(rows, count, positions);
+				fromRows();
 			},
 			({ depth, prefix, indices, rows, node }) => {
 				lap('build: sampling and level orders');
@@ -146,9 +146,9 @@ const handlers = {
 		const order = levelOrderOf(
 			count,
 			codec,
-			(rows, positions) => {
+			(rows, positions, fromRows) => {
 				readSpill(files, codec.stride, count, rows);
-				codec.positions(rows, count, positions);
+				fromRows();
 			},
 			nodeBox(cube, name),
 			levels,
