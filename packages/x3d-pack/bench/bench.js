@@ -10,7 +10,15 @@
 //
 //   node packages/x3d-pack/bench/bench.js [--sizes 10,50] [--only quality|throughput|rss] [--repeats 3]
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import {
+	existsSync,
+	mkdirSync,
+	mkdtempSync,
+	readdirSync,
+	readFileSync,
+	rmSync,
+	statSync,
+} from 'node:fs';
 import { availableParallelism, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -84,12 +92,14 @@ function coverage(positions, order, min, cell, columns = false) {
 }
 
 /**
- * A file of Uint32 values. (Not `readFileSync(f).buffer`: a file under 4 KiB is read into Node's
- * shared pool, whose ArrayBuffer holds other bytes too.)
+ * A node's `index` attribute: the first block of its attribute file (the only attribute here),
+ * one Uint32 per point of its positions file. (Not `readFileSync(f).buffer`: a file under 4 KiB
+ * is read into Node's shared pool, whose ArrayBuffer holds other bytes too.)
  */
-function readUint32(file) {
-	const bytes = readFileSync(file);
-	return new Uint32Array(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.length));
+function readIndex(dir, name) {
+	const count = statSync(join(dir, `${name}.pos.bin`)).size / 6;
+	const bytes = readFileSync(join(dir, `${name}.att.bin`));
+	return new Uint32Array(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + count * 4));
 }
 
 const pct = (v) => `${(v * 100).toFixed(1)} %`;
@@ -106,7 +116,7 @@ async function quality() {
 			{ positions: cloud.positions, colors: cloud.colors, attributes: { index: cloud.index } },
 			{ output: join(out, 'single'), layout: 'single' },
 		);
-		const levelOrder = readUint32(join(out, 'single/n/r.index.bin'));
+		const levelOrder = readIndex(join(out, 'single/n'), 'r');
 		const min = [0, 1, 2].map((k) => single.cube.min[k] + single.origin[k]);
 		const scan = Uint32Array.from({ length: cloud.count }, (_, i) => i);
 		const rows = [
@@ -131,11 +141,9 @@ async function quality() {
 			const sums = [0, 0, 0];
 			let weight = 0;
 			let nodes = 0;
-			for (const file of readdirSync(join(out, 'octree/n')).filter((f) =>
-				f.endsWith('.index.bin'),
-			)) {
+			for (const file of readdirSync(join(out, 'octree/n')).filter((f) => f.endsWith('.att.bin'))) {
 				const name = file.split('.')[0];
-				const order = readUint32(join(out, 'octree/n', file));
+				const order = readIndex(join(out, 'octree/n'), name);
 				if (order.length < 1000) continue;
 				const depth = name.length - 1;
 				const cell = (tree.spacing / 2 ** depth) * factor;
