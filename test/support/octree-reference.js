@@ -382,15 +382,16 @@ function lowestRank(ranks, start, end) {
 }
 
 /**
- * Fisher–Yates shuffle of slot[from…to) by an LCG from `seed`; returns the seed after it.
- * seed % n for a 32-bit seed is a float modulo (a call) in V8; below n = 2¹⁵ it is taken in two
- * int32 steps instead, with the same result.
+ * Fisher–Yates shuffle of slot[from…to) by an LCG from `seed`; returns the seed after it. The
+ * place is ⌊seed · n / 2³²⌋ (kernels.c's, since 8b7f8ac's seed % n): exact in float64 for the
+ * sub-levels of under 2²¹ points the tests use.
  */
 function shuffleRange(slot, from, to, seed) {
 	for (let j = to - 1; j > from; j--) {
 		seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0;
 		const n = j - from + 1;
-		const r = from + (n <= 32767 ? ((((seed >>> 16) % n) << 16) | (seed & 65535)) % n : seed % n);
+		if (n >= 2 ** 21) throw new Error('octree-reference: a sub-level too large to shuffle exactly');
+		const r = from + Math.floor((seed * n) / 2 ** 32);
 		const t = slot[j];
 		slot[j] = slot[r];
 		slot[r] = t;

@@ -264,12 +264,16 @@ static void assign_levels(const u64 *keys, const u32 *ranks, u32 levels, u8 *lev
 	}
 }
 
-/** Fisher–Yates shuffle of slot[from…to) by an LCG from `seed`; returns the seed after it. */
+/**
+ * Fisher–Yates shuffle of slot[from…to) by an LCG from `seed`; returns the seed after it. The
+ * place is seed · n / 2³² (the LCG's high bits, its good ones), not seed % n: a division per
+ * point was a seventh of a level order's time.
+ */
 static u32 shuffle_range(u32 *slot, u32 from, u32 to, u32 seed) {
 	if (to <= from + 1) return seed;
 	for (u32 j = to - 1; j > from; j--) {
 		seed = seed * 1664525u + 1013904223u;
-		u32 r = from + seed % (j - from + 1);
+		u32 r = from + (u32)(((u64)seed * (j - from + 1)) >> 32);
 		u32 t = slot[j];
 		slot[j] = slot[r];
 		slot[r] = t;
