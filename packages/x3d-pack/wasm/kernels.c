@@ -194,6 +194,32 @@ static u32 sample_cells(const u32 *alive, const u64 *keys, const u32 *ranks, u32
 	return m;
 }
 
+/**
+ * sample_cells over alive points of which some are only marked taken (taken[j]: the ancestors'
+ * depths, which take few points, mark them instead of removing them each time): a cell whose
+ * points are all taken holds none.
+ */
+static u32 sample_untaken_cells(const u32 *alive, const u64 *keys, const u32 *ranks, const u8 *taken,
+								u32 *selected, u32 shift, u32 start, u32 end, u32 m) {
+	while (start < end) {
+		u64 c = keys[start] >> shift;
+		u32 best = start;
+		u64 bestRank = UINT64_MAX;
+		u32 j = start;
+		for (; j < end && keys[j] >> shift == c; j++) {
+			if (taken[j]) continue;
+			u32 rank = ranks[alive[j]];
+			if (rank < bestRank) {
+				bestRank = rank;
+				best = j;
+			}
+		}
+		if (bestRank != UINT64_MAX) selected[m++] = best;
+		start = j;
+	}
+	return m;
+}
+
 /** Removes the points selected[0…m) from the alive ones (kept in order); returns how many are left. */
 static u32 remove_selected(u32 *alive, u64 *keys, u32 n, const u32 *selected, u32 m, u8 *taken) {
 	for (u32 j = 0; j < m; j++) taken[selected[j]] = 1;
@@ -366,16 +392,24 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 		taken[i] = 0;
 	}
 	u32 written = 0;
-	for (u32 d = P > GRID_BITS ? P - GRID_BITS : 0; n > 0; d++) {
+	u32 remaining = n; // alive and not taken (n less the ancestors' marked points)
+	for (u32 d = P > GRID_BITS ? P - GRID_BITS : 0; remaining > 0; d++) {
 		i32 bits = (i32)(GRID_BITS + d) - (i32)P; // per axis, of this depth's cells in the bucket
 		int last = d >= maxDepth || bits >= KEY_BITS;
 		u32 shift = 3 * (u32)(KEY_BITS - bits);
 		u32 m = 0;
 		if (d < P) {
-			m = sample_cells(alive, keys, ranks, selected, shift, 0, n, 0);
-			for (u32 j = 0; j < m; j++) out[written + j] = alive[selected[j]];
+			// An ancestor's share: a few points, marked taken; removed once, after the last ancestor.
+			m = sample_untaken_cells(alive, keys, ranks, taken, selected, shift, 0, n, 0);
+			for (u32 j = 0; j < m; j++) {
+				out[written + j] = alive[selected[j]];
+				taken[selected[j]] = 1;
+			}
 			emit(d, 0, written, written + m, 0);
 			written += m;
+			remaining -= m;
+			if (d + 1 == P) n = remaining = remove_selected(alive, keys, n, selected, 0, taken);
+			continue;
 		} else {
 			u32 nodeShift = 3 * (KEY_BITS - (d - P));
 			u32 below = KEY_BITS - (d - P);
@@ -405,7 +439,7 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 				start = end;
 			}
 		}
-		n = remove_selected(alive, keys, n, selected, m, taken);
+		n = remaining = remove_selected(alive, keys, n, selected, m, taken);
 	}
 }
 
