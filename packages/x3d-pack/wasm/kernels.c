@@ -236,58 +236,44 @@ static u32 remove_selected(u32 *alive, u64 *keys, u32 n, const u32 *selected, u3
 	return kept;
 }
 
-static u32 lowest_rank(const u32 *ranks, u32 start, u32 end) {
-	u32 best = start;
-	for (u32 j = start + 1; j < end; j++)
-		if (ranks[j] < ranks[best]) best = j;
-	return best;
-}
-
 /**
- * A node's sub-levels, cell by cell (depth first: a cell's points are then in cache for its
- * sub-cells, and a cell of one point ends there): a cell of sub-level k that holds no point of a
- * coarser sub-level gets its point of lowest rank (the first of equals); it holds at most one
- * such point (the finer cell of a point already placed is covered), which is all a sub-cell
- * needs to know. Fills `level` (255: no sub-level up to `levels` − 1).
+ * A node's sub-levels: a cell of sub-level k that holds no point of a coarser sub-level gets its
+ * point of lowest rank (the first of equals). A cell's coarser point, when it has one, is its
+ * point of lowest rank (it was the lowest of a larger cell), so a point's sub-level is the first
+ * k at which it is the lowest of its cell: one pass over the points in Morton order finds it,
+ * keeping each sub-level's open cell's lowest point and closing the cells a key leaves. Fills
+ * `level` (255: no sub-level up to `levels` − 1).
  */
 static void assign_levels(const u64 *keys, const u32 *ranks, u32 levels, u8 *level, u32 m) {
-	i32 stack[4 * 8 * (KEY_BITS + 2)];
-	u32 shifts[KEY_BITS + 1];
-	for (u32 k = 0; k < levels; k++) shifts[k] = 3 * (levels - (k + 1));
-	u32 top = 0;
-	for (u32 from = 0; from < m;) {
-		u32 to = range_end(keys, shifts[0], from, m);
-		stack[top++] = (i32)from;
-		stack[top++] = (i32)to;
-		stack[top++] = 0;
-		stack[top++] = -1;
-		from = to;
+	if (m == 0 || levels == 0) return;
+	u32 best[KEY_BITS + 1];
+	u32 bestRank[KEY_BITS + 1];
+	for (u32 k = 0; k < levels; k++) {
+		best[k] = 0;
+		bestRank[k] = ranks[0];
 	}
-	while (top > 0) {
-		i32 q = stack[--top];
-		u32 k = (u32)stack[--top];
-		u32 end = (u32)stack[--top];
-		u32 start = (u32)stack[--top];
-		if (end - start == 1) {
-			if (q < 0) level[start] = (u8)k;
-			continue;
+	for (u32 j = 1; j < m; j++) {
+		const u64 diff = keys[j] ^ keys[j - 1];
+		// The cell of sub-level k (key >> 3 · (levels − 1 − k)) changes where diff has a bit there.
+		u32 open = levels;
+		if (diff) {
+			const i32 k0 = (i32)levels - 1 - (i32)((63 - (u32)__builtin_clzll(diff)) / 3);
+			open = k0 < 0 ? 0 : (u32)k0;
 		}
-		i32 p = q;
-		if (p < 0) {
-			p = (i32)lowest_rank(ranks, start, end);
-			level[p] = (u8)k;
-		}
-		if (k + 1 >= levels) continue;
-		u32 shift = shifts[k + 1];
-		for (u32 from = start; from < end;) {
-			u32 to = range_end(keys, shift, from, end);
-			stack[top++] = (i32)from;
-			stack[top++] = (i32)to;
-			stack[top++] = (i32)(k + 1);
-			stack[top++] = p >= (i32)from && p < (i32)to ? p : -1;
-			from = to;
+		const u32 rank = ranks[j];
+		for (u32 k = 0; k < open; k++)
+			if (rank < bestRank[k]) {
+				bestRank[k] = rank;
+				best[k] = j;
+			}
+		for (u32 k = open; k < levels; k++) {
+			if (level[best[k]] > k) level[best[k]] = (u8)k;
+			best[k] = j;
+			bestRank[k] = rank;
 		}
 	}
+	for (u32 k = 0; k < levels; k++)
+		if (level[best[k]] > k) level[best[k]] = (u8)k;
 }
 
 /**
