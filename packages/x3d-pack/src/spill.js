@@ -20,7 +20,14 @@ export class SpillWriter {
 		this.tag = tag;
 		this.stride = stride;
 		this.budget = budget;
-		/** @type {Map<string, Buffer[]>} */
+		/**
+		 * The pending blocks lie in one buffer, reused after each flush (not one allocation each:
+		 * their hundreds of megabytes were the workers' garbage), grown by doubling up to the budget.
+		 * @type {Buffer | null}
+		 */
+		this.staging = null;
+		this.used = 0;
+		/** @type {Map<string, Buffer[]>} per bucket, the pending blocks (views of staging) */
 		this.pending = new Map();
 		this.pendingBytes = 0;
 		/** @type {Map<string, number>} points written per bucket since the last take() */
@@ -37,49 +44,53 @@ export class SpillWriter {
 	append(bucket, rows, indices) {
 		const count = indices.length;
 		if (count === 0) return;
-		const block = this.block(count);
+		const block = this.block(bucket, count);
 		gatherRows(
 			rows,
-			new Uint32Array(block.buffer, 8, count * (this.stride >>> 2)),
+			new Uint32Array(block.buffer, block.byteOffset + 8, count * (this.stride >>> 2)),
 			indices,
 			this.stride >>> 2,
 		);
-		this.add(bucket, block, count);
 	}
 
 	/** Appends `count` rows, the bytes `rows`, to `bucket`. */
 	appendRows(bucket, rows, count) {
 		if (count === 0) return;
-		const block = this.block(count);
-		block.set(rows, 8);
-		this.add(bucket, block, count);
+		this.block(bucket, count).set(rows, 8);
 	}
 
-	/** A block of `count` rows, its header written. */
-	block(count) {
-		const block = Buffer.allocUnsafeSlow(8 + count * this.stride); // not pooled: its byte offset is 0, for the Uint32 view
+	/** Room for a block of `count` rows of `bucket`, its header written, for the caller to fill. */
+	block(bucket, count) {
+		const size = 8 + count * this.stride;
+		if (this.pendingBytes + size > this.budget) this.flush();
+		if (this.used + size > (this.staging?.length ?? 0)) {
+			// Pending blocks keep their views of the buffer they were made in until they are written.
+			const capacity = Math.max(size, Math.min(this.budget, 2 * (this.staging?.length ?? 1 << 19)));
+			this.staging = Buffer.allocUnsafeSlow(capacity); // not pooled: byte offset 0, for Uint32 views
+			this.used = 0;
+		}
+		const block = this.staging.subarray(this.used, this.used + size);
 		block.writeUInt32LE(count, 0);
 		block.writeUInt32LE(0, 4);
+		this.used += size;
+		this.pendingBytes += size;
+		if (!this.pending.has(bucket)) this.pending.set(bucket, []);
+		this.pending.get(bucket).push(block);
+		this.counts.set(bucket, (this.counts.get(bucket) ?? 0) + count);
 		return block;
 	}
 
-	add(bucket, block, count) {
-		const size = block.length;
-		if (!this.pending.has(bucket)) this.pending.set(bucket, []);
-		this.pending.get(bucket).push(block);
-		this.pendingBytes += size;
-		this.counts.set(bucket, (this.counts.get(bucket) ?? 0) + count);
-		if (this.pendingBytes > this.budget) this.flush();
-	}
-
 	flush() {
-		for (const [bucket, blocks] of this.pending) {
-			let fd = this.fds.get(bucket);
-			if (fd === undefined) this.fds.set(bucket, (fd = openSync(this.fileOf(bucket), 'a')));
-			writeParts(fd, blocks); // one system call for the bucket's blocks
-		}
+		for (const [bucket, blocks] of this.pending) writeParts(this.fdOf(bucket), blocks); // one system call a bucket
 		this.pending.clear();
 		this.pendingBytes = 0;
+		this.used = 0; // every view of the buffer is written: it is free again
+	}
+
+	fdOf(bucket) {
+		let fd = this.fds.get(bucket);
+		if (fd === undefined) this.fds.set(bucket, (fd = openSync(this.fileOf(bucket), 'a')));
+		return fd;
 	}
 
 	/** Writes what is pending and closes the files. */
