@@ -6,16 +6,12 @@ import { attributeLayout } from './node-files.js';
 export const VERSION = '0.1.0';
 export const FORMAT_VERSION = 2;
 
-const xml = (s) =>
-	String(s)
-		.replace(/&/g, '&amp;')
-		.replace(/</g, '&lt;')
-		.replace(/>/g, '&gt;')
-		.replace(/'/g, '&apos;')
-		.replace(/"/g, '&quot;');
+const ENTITIES = { '&': '&amp;', '<': '&lt;', '>': '&gt;', "'": '&apos;', '"': '&quot;' };
+// One pass each (the scene of a large survey has tens of thousands of these values).
+const xml = (s) => String(s).replace(/[&<>'"]/g, (c) => ENTITIES[c]);
 /** An MFString value: each string quoted, its quotes and backslashes escaped (X3D XML encoding). */
 const mfString = (values) =>
-	values.map((v) => `"${String(v).replace(/\\/g, '\\\\').replace(/"/g, '\\"')}"`).join(' ');
+	values.map((v) => `"${String(v).replace(/[\\"]/g, (c) => `\\${c}`)}"`).join(' ');
 const numbers = (values) => values.map((v) => String(v)).join(' ');
 
 function meta(type, name, value, indent) {
