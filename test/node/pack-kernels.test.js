@@ -104,6 +104,10 @@ function referenceBuild(positions, bucket, limits) {
 	return { emits, order: Array.from(order) };
 }
 
+/** Emits in one order: by depth, then name (one emit a node and depth). */
+const byDepthAndName = (emits) =>
+	[...emits].sort((a, b) => a.depth - b.depth || (a.name < b.name ? -1 : a.name > b.name ? 1 : 0));
+
 /** Rows of one 32-bit word and no value columns (rows.js, RowCodec). */
 const rowsOnly = { stride: 4, fields: [], rowPositions: {} };
 
@@ -149,15 +153,40 @@ describe('x3d-pack kernels against the JavaScript implementation', () => {
 			expect(reference.emits.length).toBeGreaterThan(3);
 			expect(kernels.order).toEqual(reference.order);
 			expect(kernels.emits.length).toBe(reference.emits.length);
-			kernels.emits.forEach((emit, i) => expect(emit, `emit ${i}`).toEqual(reference.emits[i]));
+			// The kernels visit the bucket's nodes depth first, the reference depth by depth.
+			const emits = byDepthAndName(kernels.emits);
+			byDepthAndName(reference.emits).forEach((emit, i) =>
+				expect(emits[i], `${emit.depth} ${emit.name}`).toEqual(emit),
+			);
 		});
 
 	it('a maxDepth that stops the sampling: its nodes are leaves that keep every point', () => {
 		const positions = pointsIn(nodeBox(cube, 'r'), 5_000, 5);
 		const limits = { maxDepth: 2, leafPoints: 100 };
 		const reference = referenceBuild(positions, 'r', limits);
-		expect(kernelBuild(positions, 'r', limits).emits).toEqual(reference.emits);
+		expect(byDepthAndName(kernelBuild(positions, 'r', limits).emits)).toEqual(
+			byDepthAndName(reference.emits),
+		);
 		expect(Math.max(...reference.emits.map((e) => e.depth))).toBe(2);
+	});
+
+	it('an inner node that takes every point (each alone in its cell): no children, nothing else', () => {
+		const box = nodeBox(cube, 'r');
+		const rand = random(8);
+		const cells = new Set();
+		while (cells.size < 200) cells.add(Math.floor(rand() * 128 ** 3));
+		const positions = Float64Array.from(
+			[...cells].flatMap((c) => {
+				const xyz = [c % 128, Math.floor(c / 128) % 128, Math.floor(c / 128 ** 2)];
+				return xyz.map((v, k) => box.min[k] + ((v + 0.5) / 128) * box.size);
+			}),
+		);
+		const limits = { maxDepth: 30, leafPoints: 50 };
+		const reference = referenceBuild(positions, 'r', limits);
+		const kernels = kernelBuild(positions, 'r', limits);
+		expect(reference.emits).toHaveLength(1);
+		expect(reference.emits[0].indices).toHaveLength(200);
+		expect(kernels.emits).toEqual(reference.emits);
 	});
 
 	it('the level order of points in any order (single layout, ancestors) and the ranks', () => {

@@ -378,54 +378,85 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 		taken[i] = 0;
 	}
 	u32 written = 0;
-	u32 remaining = n; // alive and not taken (n less the ancestors' marked points)
-	for (u32 d = P > GRID_BITS ? P - GRID_BITS : 0; remaining > 0; d++) {
-		i32 bits = (i32)(GRID_BITS + d) - (i32)P; // per axis, of this depth's cells in the bucket
-		int last = d >= maxDepth || bits >= KEY_BITS;
-		u32 shift = 3 * (u32)(KEY_BITS - bits);
-		u32 m = 0;
-		if (d < P) {
-			// An ancestor's share: a few points, marked taken; removed once, after the last ancestor.
-			m = sample_untaken_cells(alive, keys, ranks, taken, selected, shift, 0, n, 0);
-			for (u32 j = 0; j < m; j++) {
-				out[written + j] = alive[selected[j]];
-				taken[selected[j]] = 1;
-			}
-			emit(d, 0, written, written + m, 0);
-			written += m;
-			remaining -= m;
-			if (d + 1 == P) n = remaining = remove_selected(alive, keys, n, selected, 0, taken);
-			continue;
-		} else {
-			u32 nodeShift = 3 * (KEY_BITS - (d - P));
-			u32 below = KEY_BITS - (d - P);
-			for (u32 start = 0; start < n;) {
-				u32 end = range_end(keys, nodeShift, start, n);
-				u32 from = m;
-				int leaf = last || end - start <= leafPoints;
-				if (leaf)
-					for (u32 j = start; j < end; j++) selected[m++] = j;
-				else
-					m = sample_cells(alive, keys, ranks, selected, shift, start, end, m);
-				u32 count = m - from;
-				u32 levels = leaf ? below : GRID_BITS;
-				u32 drop = 3 * (below - levels);
-				u64 mask = ((u64)1 << (3 * levels)) - 1;
-				u32 *indices = out + written;
-				for (u32 j = 0; j < count; j++) {
-					u32 s = selected[from + j];
-					indices[j] = alive[s];
-					nodeKeys[j] = (keys[s] >> drop) & mask;
-					nodeRanks[j] = ranks[alive[s]];
-				}
-				u32 used =
-					level_order(nodeKeys, nodeRanks, count, levels, level, slot, target + written, levelCounts);
-				emit(d, (double)(keys[start] >> nodeShift), written, written + count, used);
-				written += count;
-				start = end;
-			}
+	// The ancestors' shares, depth by depth over the whole bucket: a few points each, marked taken
+	// and removed once, after the last ancestor.
+	u32 remaining = n; // alive and not taken
+	for (u32 d = P > GRID_BITS ? P - GRID_BITS : 0; d < P && remaining > 0; d++) {
+		u32 shift = 3 * (u32)(KEY_BITS - (GRID_BITS + d - P));
+		u32 m = sample_untaken_cells(alive, keys, ranks, taken, selected, shift, 0, n, 0);
+		for (u32 j = 0; j < m; j++) {
+			out[written + j] = alive[selected[j]];
+			taken[selected[j]] = 1;
 		}
-		n = remaining = remove_selected(alive, keys, n, selected, m, taken);
+		emit(d, 0, written, written + m, 0);
+		written += m;
+		remaining -= m;
+	}
+	if (remaining == 0) return;
+	if (remaining < n) n = remove_selected(alive, keys, n, selected, 0, taken);
+	// The bucket's own nodes, depth first: a node's points are one run of the alive points (its
+	// Morton range), which its sampling shortens, then its children's runs; a subtree's arrays are
+	// then in cache while it is sampled (depth by depth, every depth streamed the whole bucket).
+	u32 stack[3 * 8 * (KEY_BITS + 2)];
+	u32 top = 0;
+	stack[top++] = P;
+	stack[top++] = 0;
+	stack[top++] = n;
+	while (top > 0) {
+		const u32 end = stack[--top];
+		const u32 start = stack[--top];
+		const u32 d = stack[--top];
+		const i32 bits = (i32)(GRID_BITS + d) - (i32)P; // per axis, of this depth's cells in the bucket
+		const int last = d >= maxDepth || bits >= KEY_BITS;
+		const u32 shift = 3 * (u32)(KEY_BITS - bits);
+		const u32 nodeShift = 3 * (KEY_BITS - (d - P));
+		const u32 below = KEY_BITS - (d - P);
+		const int leaf = last || end - start <= leafPoints;
+		u32 m = 0;
+		if (leaf)
+			for (u32 j = start; j < end; j++) selected[m++] = j;
+		else
+			m = sample_cells(alive, keys, ranks, selected, shift, start, end, 0);
+		const u32 levels = leaf ? below : GRID_BITS;
+		const u32 drop = 3 * (below - levels);
+		const u64 mask = ((u64)1 << (3 * levels)) - 1;
+		u32 *indices = out + written;
+		for (u32 j = 0; j < m; j++) {
+			u32 s = selected[j];
+			indices[j] = alive[s];
+			nodeKeys[j] = (keys[s] >> drop) & mask;
+			nodeRanks[j] = ranks[alive[s]];
+		}
+		u32 used = level_order(nodeKeys, nodeRanks, m, levels, level, slot, target + written, levelCounts);
+		emit(d, (double)(keys[start] >> nodeShift), written, written + m, used);
+		written += m;
+		if (leaf) continue;
+		// The node's points out of its run, then its children's runs (pushed last first, so that
+		// they are sampled in Morton order).
+		for (u32 j = 0; j < m; j++) taken[selected[j]] = 1;
+		u32 kept = start;
+		for (u32 j = start; j < end; j++) {
+			alive[kept] = alive[j];
+			keys[kept] = keys[j];
+			kept += 1u - taken[j];
+			taken[j] = 0;
+		}
+		const u32 childShift = nodeShift - 3;
+		u32 first = top;
+		for (u32 from = start; from < kept;) {
+			u32 to = range_end(keys, childShift, from, kept);
+			stack[top++] = d + 1;
+			stack[top++] = from;
+			stack[top++] = to;
+			from = to;
+		}
+		// Reverse the children just pushed (triples), so that the first pops first.
+		for (u32 lo = first, hi = top > first ? top - 3 : first; lo < hi; lo += 3, hi -= 3)
+			for (u32 k = 0; k < 3; k++) {
+				u32 t = stack[lo + k];
+				stack[lo + k] = stack[hi + k];
+				stack[hi + k] = t;
+			}
 	}
 }
 
