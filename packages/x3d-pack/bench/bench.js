@@ -196,9 +196,16 @@ const cpuSeconds = (from) => {
 	return (user + system) / 1e6;
 };
 
+/**
+ * Decoding alone, measured two ways: as a whole run (from opening the input to the workers'
+ * end, as pack is measured), and its decode tasks only (the workers already started).
+ */
 async function decodeOnly(file) {
+	const runStarted = performance.now();
+	const runCpu = process.cpuUsage();
 	const info = await openInput(file);
 	const pool = new WorkerPool(workers);
+	let tasks;
 	try {
 		await pool.broadcast('init', {
 			source: info.source,
@@ -212,13 +219,18 @@ async function decodeOnly(file) {
 		const started = performance.now();
 		const cpu = process.cpuUsage();
 		await Promise.all(info.chunks.map((chunk) => pool.run('decodeOnly', { chunk })));
-		return {
+		tasks = {
 			rate: info.pointCount / ((performance.now() - started) / 1000),
 			cpu: cpuSeconds(cpu) / info.pointCount,
 		};
 	} finally {
 		await pool.close();
 	}
+	return {
+		rate: info.pointCount / ((performance.now() - runStarted) / 1000),
+		cpu: cpuSeconds(runCpu) / info.pointCount,
+		tasks,
+	};
 }
 
 /**
@@ -242,15 +254,20 @@ async function throughput(points, repeats) {
 			report = await pack(file, { output: join(out, 'o'), workers, stageTimes: true });
 			const rate = points / ((performance.now() - started) / 1000);
 			const perPoint = cpuSeconds(cpu) / points;
-			pairs.push({ wall: rate / decode.rate, cpu: decode.cpu / perPoint });
+			pairs.push({
+				wall: rate / decode.rate,
+				cpu: decode.cpu / perPoint,
+				tasksWall: rate / decode.tasks.rate,
+				tasksCpu: decode.tasks.cpu / perPoint,
+			});
 			console.log(
-				`   pair ${r + 1}: decode only (laz-perf, the records) ${m(decode.rate)} points/s, CPU ${us(decode.cpu)} per point;`,
+				`   pair ${r + 1}: decode only (laz-perf, the records), a whole run ${m(decode.rate)} points/s, CPU ${us(decode.cpu)} per point; its decode tasks alone ${m(decode.tasks.rate)} points/s, CPU ${us(decode.tasks.cpu)}`,
 			);
 			console.log(
 				`           LAZ → X3D, end to end ${m(rate)} points/s, CPU ${us(perPoint)} per point (decode + spill ${report.seconds.decode.toFixed(1)} s, build ${report.seconds.build.toFixed(1)} s, ${report.nodes} nodes)`,
 			);
 			console.log(
-				`           ratio ${pairs[r].wall.toFixed(2)} × by wall time, ${pairs[r].cpu.toFixed(2)} × by CPU time`,
+				`           ratio ${pairs[r].wall.toFixed(2)} × by wall time, ${pairs[r].cpu.toFixed(2)} × by CPU time (to the decode tasks alone: ${pairs[r].tasksWall.toFixed(2)} ×, ${pairs[r].tasksCpu.toFixed(2)} ×)`,
 			);
 		} finally {
 			rmSync(out, { recursive: true, force: true });
@@ -260,8 +277,12 @@ async function throughput(points, repeats) {
 		const v = [...values].sort((a, b) => a - b);
 		return v.length % 2 ? v[(v.length - 1) / 2] : (v[v.length / 2 - 1] + v[v.length / 2]) / 2;
 	};
+	const med = (key) => median(pairs.map((p) => p[key])).toFixed(2);
 	console.log(
-		`   ratio, median of ${repeats}: ${median(pairs.map((p) => p.wall)).toFixed(2)} × by wall time, ${median(pairs.map((p) => p.cpu)).toFixed(2)} × by CPU time (target ≥ 0.7;`,
+		`   ratio, median of ${repeats}: ${med('wall')} × by wall time, ${med('cpu')} × by CPU time, both runs whole (target ≥ 0.7;`,
+	);
+	console.log(
+		`   to the decode tasks alone, without the decoding run's start and end: ${med('tasksWall')} × by wall, ${med('tasksCpu')} × by CPU;`,
 	);
 	console.log(
 		'   on shared cores the CPU ratio is the steadier one: it is what the wall ratio would be on idle cores if every core is busy)',
