@@ -75,19 +75,16 @@ const nodeRegions = (n, { stride, fields }) => [
 
 /**
  * x y z of the `n` rows at `rows` (of the codec) into the region `positions`, their box into
- * 'box', in one pass (kernels.c, positions_of): the index of the first value that is not a finite
- * number, or −1.
+ * 'box' (kernels.c, positions_of), and with `colors` the colours' statistics into 'color': the
+ * index of the first value that is not a finite number, or −1.
  */
-function positionsOf({ ptr, view }, codec, rows, n, positions) {
+function positionsOf({ ptr, view }, codec, rows, n, positions, colors = false) {
 	const { las } = codec.rowPositions;
 	if (las) view(Float64Array, 'las', 6).set(las);
+	const colorAt = colors && codec.colorAt !== undefined ? codec.colorAt : -1;
 	return kernels.positions_of(
-		rows,
-		codec.stride,
-		n,
-		las ? ptr('las') : 0,
-		ptr(positions),
-		ptr('box'),
+		...[rows, codec.stride, n, las ? ptr('las') : 0, ptr(positions), ptr('box')],
+		...[colorAt, colorAt >= 0 ? ptr('color') : 0],
 	);
 }
 
@@ -269,8 +266,10 @@ export function levelOrderOf(count, codec, fill, { min, size }, levels) {
  *   levels below the box (null or 0 bits: every row in one bucket)
  * @param {number} exclude  a row left out (−1: none; the last row then takes its place)
  * @returns {{ nonFinite: number, value?: number, min?: number[], max?: number[],
- *   sorted?: Uint8Array, runs?: { key: number, end: number }[] }}  nonFinite: the first row whose
- *   x, y or z is not finite (−1: none), value: that coordinate
+ *   color?: { max: number, lowBits: boolean }, sorted?: Uint8Array,
+ *   runs?: { key: number, end: number }[] }}  nonFinite: the first row whose x, y or z is not
+ *   finite (−1: none), value: that coordinate; color: the colours' largest value and whether a
+ *   low byte is set (none: 0, false)
  */
 export function bucketRows(rows, count, codec, cells, exclude) {
 	const n = count;
@@ -286,16 +285,18 @@ export function bucketRows(rows, count, codec, cells, exclude) {
 		['runs', 8 * n],
 		['las', 6 * 8],
 		['box', 6 * 8],
+		['color', 2 * 4],
 	]);
 	const { ptr, view } = memory;
 	view(Uint8Array, 'rows', n * stride).set(rows.subarray(0, n * stride));
-	const nonFinite = positionsOf(memory, codec, ptr('rows'), n, 'positions');
+	const nonFinite = positionsOf(memory, codec, ptr('rows'), n, 'positions', true);
 	if (nonFinite >= 0)
 		return {
 			nonFinite: Math.floor(nonFinite / 3),
 			value: view(Float64Array, 'positions', 3 * n)[nonFinite],
 		};
 	const box = Array.from(view(Float64Array, 'box', 6));
+	const [max, low] = codec.colorAt === undefined ? [0, 0] : view(Uint32Array, 'color', 2);
 	const { min, size, bits } = cells ?? { min: [0, 0, 0], size: 1, bits: 0 };
 	const m = kernels.bucket_rows(
 		...[ptr('positions'), n, min[0], min[1], min[2], size, bits, exclude],
@@ -309,6 +310,7 @@ export function bucketRows(rows, count, codec, cells, exclude) {
 		nonFinite: -1,
 		min: box.slice(0, 3),
 		max: box.slice(3),
+		color: { max, lowBits: low !== 0 },
 		sorted: view(Uint8Array, 'sorted', n * stride),
 		runs,
 	};

@@ -168,23 +168,3 @@ export function gatherRows(from, to, order, words, at = 0) {
 /** A Uint32Array over the rows (their byte offset and stride are multiples of 4). */
 export const rowWords = (rows) =>
 	new Uint32Array(rows.buffer, rows.byteOffset, rows.byteLength >>> 2);
-
-/** Largest colour value and whether any low byte is set, over the Uint16 r g b at `colorAt` of each row. */
-export function rowColorStats(rows, count, stride, colorAt) {
-	const view = new Uint16Array(rows.buffer, rows.byteOffset, (count * stride) >>> 1);
-	return colorStats(view, count, stride >>> 1, colorAt >>> 1);
-}
-
-function colorStats(view, count, step, first) {
-	let max = 0;
-	let low = 0;
-	for (let i = 0, at = first; i < count; i++, at += step) {
-		const r = view[at];
-		const g = view[at + 1];
-		const b = view[at + 2];
-		const m = r > g ? (r > b ? r : b) : g > b ? g : b;
-		if (m > max) max = m;
-		low |= r | g | b;
-	}
-	return { max, lowBits: (low & 255) !== 0 };
-}

@@ -8,7 +8,7 @@ import { digits, nodeBox, GRID_BITS } from './octree.js';
 import { forEachBlock, readSpill, SpillWriter } from './spill.js';
 import { colorTable, writeNode } from './node-files.js';
 import { bucketRows, buildBucket, levelOrderOf, pointRanks, setColorTable } from './kernels.js';
-import { rowCodec, rowColorStats, rowWords } from './rows.js';
+import { rowCodec, rowWords } from './rows.js';
 import { lap, stageTimes, startTask, timeStages } from './stages.js';
 
 const { index } = workerData;
@@ -30,22 +30,15 @@ const handlers = {
 		const { codec, source } = job;
 		let rows;
 		let count = chunk.count;
-		let color;
 		if (source.kind === 'las') {
 			// The records are the rows: no columns are made before a node is written.
 			rows = await decodeRecords(source, chunk);
-			lap('decode');
-			color =
-				codec.colorAt === undefined
-					? { max: 0, lowBits: false }
-					: rowColorStats(rows, chunk.count, codec.stride, codec.colorAt);
 		} else {
 			const columns = await decodeChunk(source, chunk, job.specs);
-			lap('decode');
 			rows = codec.fromColumns(columns);
 			count = columns.count; // a text chunk's count is known once it is read
-			color = colorStats(columns.arrays.color);
 		}
+		lap('decode');
 		const sent = bucketRows(rows, count, codec, cellsOf(partition), -1);
 		if (sent.nonFinite >= 0) {
 			const error = new Error(
@@ -54,7 +47,7 @@ const handlers = {
 			error.name = 'InputError';
 			throw error;
 		}
-		const stats = { min: sent.min, max: sent.max, color };
+		const stats = { min: sent.min, max: sent.max, color: sent.color };
 		if (source.compressed && source.bounds) checkLazBounds(stats, source, chunk);
 		lap('decode: positions and checks');
 		appendRuns(sent, partition, decodeWriter);
@@ -157,19 +150,6 @@ const handlers = {
 		return { nodes: [writeNode(job, name, order)] };
 	},
 };
-
-/** The largest colour value, and whether any low byte is set. */
-function colorStats(c) {
-	let max = 0;
-	let lowBits = false;
-	if (c)
-		for (let i = 0; i < c.length; i++) {
-			const v = c[i];
-			if (v > max) max = v;
-			if (v & 255) lowBits = true;
-		}
-	return { max, lowBits };
-}
 
 /**
  * Points far outside the header's bounds in a LAZ chunk: decoded past the end

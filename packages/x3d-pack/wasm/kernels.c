@@ -32,6 +32,7 @@
 typedef uint64_t u64;
 typedef uint32_t u32;
 typedef int32_t i32;
+typedef uint16_t u16;
 typedef uint8_t u8;
 
 #define EXPORT(name) __attribute__((export_name(#name)))
@@ -58,6 +59,15 @@ static inline u64 spread(u64 v) {
 	v = (v | v << 8) & 0x100f00f00f00f00fULL;
 	v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
 	v = (v | v << 2) & 0x1249249249249249ULL;
+	return v;
+}
+
+/** The low 7 bits of v, each moved to every third bit: spread's for the partitions' keys. */
+static inline u32 spread7(u32 v) {
+	v &= 0x7f;
+	v = (v | v << 8) & 0x0f00f;
+	v = (v | v << 4) & 0xc30c3;
+	v = (v | v << 2) & 0x249249;
 	return v;
 }
 
@@ -483,9 +493,15 @@ u32 bucket_rows(const double *p, u32 n, double x0, double y0, double z0, double 
 	if (kept == 0) return 0;
 	u32 *key = keys2;
 	if (bits > 0) {
-		// keys of every row, in the rows' order, then a key per place of the sequence.
-		morton_keys(p, n, x0, y0, z0, size, bits, keys);
-		for (u32 j = 0; j < kept; j++) key[j] = (u32)keys[order[j]];
+		// A key per place of the sequence: morton_keys' cells, their bits (≤ 7) spread in 32 bits.
+		const double cells = (double)(1 << bits);
+		const double f = cells / size;
+		const double top = cells - 1;
+		for (u32 j = 0; j < kept; j++) {
+			const double *q = p + 3 * (u64)order[j];
+			key[j] = spread7((u32)cell(q[0], x0, f, top)) << 2 | spread7((u32)cell(q[1], y0, f, top)) << 1 |
+					 spread7((u32)cell(q[2], z0, f, top));
+		}
 		// A stable counting sort, in digits of at most 12 bits (the bits of a partition: 3 · bits ≤ 21).
 		u32 total = 3 * bits;
 		u32 passes = (total + 11) / 12;
@@ -550,10 +566,28 @@ void scatter(const u32 *from, u32 *to, const u32 *source, const u32 *target, u32
  * x y z), in one pass: for LAS records (`las`: sx sy sz ox oy oz; X Y Z the rows' first three
  * Int32s) X · scale + offset, as JavaScript computes it (src/rows.js); else (las 0) the rows'
  * first three Float64s. Returns the index in p of the first value that is not a finite number,
- * or −1 (the box is only meaningful then).
+ * or −1 (the box is only meaningful then). With colorAt ≥ 0 (the byte of the rows' Uint16 r g b),
+ * color receives their largest value and the OR of their low bytes.
  */
 EXPORT(positions_of)
-i32 positions_of(const u8 *rows, u32 stride, u32 n, const double *las, double *p, double *box) {
+i32 positions_of(const u8 *rows, u32 stride, u32 n, const double *las, double *p, double *box,
+				 i32 colorAt, u32 *color) {
+	if (colorAt >= 0) {
+		// The colours' largest value and the bits of their low bytes (node-files.js, colorRuleOf).
+		u32 largest = 0, low = 0;
+		const u8 *c = rows + colorAt;
+		for (u32 i = 0; i < n; i++, c += stride) {
+			u16 r, g, b;
+			__builtin_memcpy(&r, c, 2);
+			__builtin_memcpy(&g, c + 2, 2);
+			__builtin_memcpy(&b, c + 4, 2);
+			const u32 m = r > g ? (r > b ? r : b) : (g > b ? g : b);
+			largest = m > largest ? m : largest;
+			low |= (u32)(r | g | b);
+		}
+		color[0] = largest;
+		color[1] = low & 255;
+	}
 	double x0 = __builtin_inf(), y0 = x0, z0 = x0, x1 = -x0, y1 = x1, z1 = x1;
 	if (las) {
 		const double sx = las[0], sy = las[1], sz = las[2];
