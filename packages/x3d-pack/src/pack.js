@@ -51,7 +51,7 @@ export async function pack(input, options = {}) {
 		layout: 'octree',
 		hierarchyStep: 4,
 		workers: Math.max(1, availableParallelism()),
-		maxBucketPoints: 500_000, // a worker needs ≈ 2 × the rows + 81 bytes per point of its bucket (≈ 150 bytes for LAS format 3): the memory bound
+		maxBucketPoints: 500_000, // a worker needs ≈ 3 × the rows + the value columns + 87 bytes per point of its bucket (≈ 220 bytes for LAS format 3: kernels.js, buildBucket): the memory bound
 		bucketPoints: 250_000,
 		leafPoints: 8192,
 		html: false,

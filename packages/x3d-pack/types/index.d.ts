@@ -66,7 +66,7 @@ export interface PackOptions {
 	signal?: AbortSignal;
 	/** Points per first-pass bucket (default 250,000): the unit of parallel work. */
 	bucketPoints?: number;
-	/** Largest bucket a worker loads (default 500,000; larger ones are split first): bounds memory (a worker needs about twice the bucket's rows plus 81 bytes per point, about 150 bytes for LAS format 3). */
+	/** Largest bucket a worker loads (default 500,000; larger ones are split first): bounds memory (a worker needs about three times the bucket's rows plus its value columns plus 87 bytes per point, about 220 bytes for LAS format 3). */
 	maxBucketPoints?: number;
 	/** A subtree of at most this many points is one leaf node (default 8192). */
 	leafPoints?: number;
