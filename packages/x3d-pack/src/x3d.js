@@ -65,6 +65,31 @@ const sizeOf = (min, max) => min.map((m, k) => max[k] - m);
 const bbox = (min, max) =>
 	`bboxCenter='${numbers(centerOf(min, max))}' bboxSize='${numbers(sizeOf(min, max))}'`;
 
+/** What meta() writes of a string, inside an MFString value. */
+const escaped = (value) => xml(mfString([value]).slice(1, -1));
+
+const entries = new WeakMap();
+/**
+ * Each attribute's MetadataString around its URL, as meta() writes it ('"url" "type"
+ * "components"'), escaped once a scene, not once a node.
+ */
+function attributeEntries(attributes) {
+	if (!entries.has(attributes))
+		entries.set(
+			attributes,
+			attributes.map((a) => {
+				const [head, tail] = meta(
+					'MetadataString',
+					a.name,
+					['\0', a.type, String(a.components)],
+					'',
+				).split('\0');
+				return [head, tail];
+			}),
+		);
+	return entries.get(attributes);
+}
+
 /** The Shape of a node's own points (the single layout's: DEF'd, with the node's metadata). */
 function shape(node, tree, state, indent, single = false) {
 	const appearance = state.appearance ? `<Appearance USE='points'/>` : APPEARANCE;
@@ -82,10 +107,10 @@ function shape(node, tree, state, indent, single = false) {
 	if (tree.attributes.length) {
 		s += `>\n${indent}  <MetadataSet containerField='metadata' name='x3d-pack:attributes'>\n`;
 		const { blocks } = attributeLayout(tree.attributes, node.count);
-		tree.attributes.forEach((a, i) => {
+		const file = escaped(`${n}.att.bin`);
+		attributeEntries(tree.attributes).forEach(([head, tail], i) => {
 			const { offset, stride } = blocks[i];
-			const url = `${n}.att.bin#${offset}+${stride}`;
-			s += meta('MetadataString', a.name, [url, a.type, String(a.components)], indent + '   ');
+			s += `${indent}   ${head}${file}#${offset}+${stride}${tail}`;
 		});
 		s += `${indent}  </MetadataSet>\n${indent} </BinaryGeometry>\n`;
 	} else s += `/>\n`;

@@ -182,42 +182,19 @@ static inline u32 range_end(const u64 *keys, u32 shift, u32 start, u32 end) {
 
 /**
  * One point per occupied cell (key >> shift) of the alive points [start, end): the one of lowest
- * rank, into selected[m…]; returns the new m.
+ * rank, into selected[m…]; returns the new m. With `taken`, points marked there are left out
+ * (the ancestors' depths, which take few points, mark them instead of removing them each time),
+ * and a cell whose points are all taken holds none.
  */
-static u32 sample_cells(const u32 *alive, const u64 *keys, const u32 *ranks, u32 *selected, u32 shift,
-						u32 start, u32 end, u32 m) {
+static inline u32 sample_cells(const u32 *alive, const u64 *keys, const u32 *ranks, const u8 *taken,
+							   u32 *selected, u32 shift, u32 start, u32 end, u32 m) {
 	while (start < end) {
 		u64 c = keys[start] >> shift;
 		u32 best = start;
 		u64 bestRank = UINT64_MAX;
 		u32 j = start;
 		for (; j < end && keys[j] >> shift == c; j++) {
-			u32 rank = ranks[alive[j]];
-			if (rank < bestRank) {
-				bestRank = rank;
-				best = j;
-			}
-		}
-		selected[m++] = best;
-		start = j;
-	}
-	return m;
-}
-
-/**
- * sample_cells over alive points of which some are only marked taken (taken[j]: the ancestors'
- * depths, which take few points, mark them instead of removing them each time): a cell whose
- * points are all taken holds none.
- */
-static u32 sample_untaken_cells(const u32 *alive, const u64 *keys, const u32 *ranks, const u8 *taken,
-								u32 *selected, u32 shift, u32 start, u32 end, u32 m) {
-	while (start < end) {
-		u64 c = keys[start] >> shift;
-		u32 best = start;
-		u64 bestRank = UINT64_MAX;
-		u32 j = start;
-		for (; j < end && keys[j] >> shift == c; j++) {
-			if (taken[j]) continue;
+			if (taken && taken[j]) continue;
 			u32 rank = ranks[alive[j]];
 			if (rank < bestRank) {
 				bestRank = rank;
@@ -393,7 +370,7 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 	u32 remaining = n; // alive and not taken
 	for (u32 d = P > GRID_BITS ? P - GRID_BITS : 0; d < P && remaining > 0; d++) {
 		u32 shift = 3 * (u32)(KEY_BITS - (GRID_BITS + d - P));
-		u32 m = sample_untaken_cells(alive, keys, ranks, taken, selected, shift, 0, n, 0);
+		u32 m = sample_cells(alive, keys, ranks, taken, selected, shift, 0, n, 0);
 		for (u32 j = 0; j < m; j++) {
 			out[written + j] = alive[selected[j]];
 			taken[selected[j]] = 1;
@@ -426,7 +403,7 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 		if (leaf)
 			for (u32 j = start; j < end; j++) selected[m++] = j;
 		else
-			m = sample_cells(alive, keys, ranks, selected, shift, start, end, 0);
+			m = sample_cells(alive, keys, ranks, 0, selected, shift, start, end, 0);
 		const u32 levels = leaf ? below : GRID_BITS;
 		const u32 drop = 3 * (below - levels);
 		const u64 mask = ((u64)1 << (3 * levels)) - 1;
