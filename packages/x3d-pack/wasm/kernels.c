@@ -646,6 +646,11 @@ static inline double round_half_up(double v) {
 	return r - (double)(u32)(bits >> 63);
 }
 
+/**
+ * A node's positions as BinaryGeometry's Int16 (docs/point-octree.md): axis k of the triples at
+ * p, less origin[k], quantised over [center[k] − size[k]/2, center[k] + size[k]/2] (an axis of
+ * size 0 is all zeros); `frame` holds origin, center and size. Returns the largest error.
+ */
 EXPORT(quantize) double quantize(const double *p, u32 n, const double *frame, int16_t *coords) {
 	// An axis of size 0 gets factors 0: every value is then 0 and its error |x − center|.
 	const double ox = frame[0], oy = frame[1], oz = frame[2];
