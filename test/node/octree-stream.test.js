@@ -6,7 +6,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PerspectiveCamera } from 'three';
 import { X3DLoader } from '@pointprops/x3d-loader';
 import { openSite } from '../support/binary-serve.js';
-import { packPlane } from '../support/octree-clouds.js';
+import { packCloud, packPlane, planeCloud } from '../support/octree-clouds.js';
 
 let site;
 beforeAll(async () => {
@@ -48,6 +48,60 @@ describe('streaming point octrees', () => {
 		const stats = await settle(cloud, camera);
 		expect(stats.shown).toBe(20000);
 		expect(stats.nodesLoaded).toBeGreaterThan(1);
+		cloud.dispose();
+	});
+});
+
+describe('streaming the extra attributes', () => {
+	it("fetches a node's attribute file once and gives each point its own values", async () => {
+		const count = 30000;
+		const { positions, colors } = planeCloud(count, { center: [1000, 2000, 30] });
+		const index = Uint32Array.from({ length: count }, (_, i) => i);
+		const code = Uint8Array.from(index, (i) => (i * 7) % 251);
+		const time = Float64Array.from(index, (i) => 3e8 + i / 8);
+		await packCloud(
+			{ positions, colors, attributes: { index, code, time } },
+			join(site.root, 'x'),
+			{
+				name: 'plane',
+				leafPoints: 1000,
+			},
+		);
+		const fetched = [];
+		const result = await new X3DLoader()
+			.setOptions({
+				pointBudget: 1e9,
+				streaming: { minNodePixels: 0, attributes: ['index', 'code'] },
+			})
+			.loadAsync(`${site.url}x/plane.x3d`);
+		const cloud = result.pointClouds[0];
+		const fetch = cloud.fetcher.fetch.bind(cloud.fetcher);
+		cloud.fetcher.fetch = (url, ...rest) => (fetched.push(url), fetch(url, ...rest));
+		const camera = new PerspectiveCamera(45, 1, 1, 10000);
+		camera.position.set(1000, 2000, 200);
+		camera.lookAt(1000, 2000, 30);
+		expect((await settle(cloud, camera)).shown).toBe(count);
+		let seen = 0;
+		cloud.traverse((o) => {
+			if (!o.isPoints) return;
+			const { attributes } = o.geometry;
+			expect(Object.keys(attributes).sort()).toEqual(['code', 'color', 'index', 'position']);
+			expect(attributes.time).toBeUndefined();
+			const n = attributes.position.count;
+			expect(attributes.index.array).toHaveLength(n);
+			for (let j = 0; j < n; j++) {
+				const i = attributes.index.array[j];
+				expect(attributes.code.array[j]).toBe(code[i]);
+				// The point's colour is its own (planeCloud's, from its place).
+				expect(attributes.color.array[j * 3]).toBe(colors[i * 3]);
+			}
+			seen += n;
+		});
+		expect(seen).toBe(count);
+		// One attribute file a node, fetched once for both attributes.
+		const attributeFiles = fetched.filter((url) => url.endsWith('.att.bin'));
+		expect(attributeFiles.length).toBeGreaterThan(1);
+		expect(new Set(attributeFiles).size).toBe(attributeFiles.length);
 		cloud.dispose();
 	});
 });

@@ -290,11 +290,11 @@ export class StreamingPointCloud extends Group {
 	#estimatedBytes(node) {
 		const geometry = node.geometry ?? this.root.geometry;
 		let perPoint = 6 + (geometry?.color ? 3 : 0);
-		for (const name of this.attributes) {
-			const attribute = geometry?.attributes[name];
-			if (attribute)
+		// What is fetched: every attribute of a file that holds one asked for (version 2: one file).
+		const files = new Set(this.attributes.map((name) => geometry?.attributes[name]?.url));
+		for (const attribute of Object.values(geometry?.attributes ?? {}))
+			if (files.has(attribute.url))
 				perPoint += (TYPE_BYTES[String(attribute.type).toLowerCase()] ?? 4) * attribute.components;
-		}
 		return node.count * perPoint;
 	}
 
