@@ -1,6 +1,8 @@
-// x3d-pack's octree build: sorting, sampling and level order, compiled to
-// WebAssembly (build.sh; the output, src/kernels.wasm, is committed, and CI
-// checks that it is this file's). src/kernels.js calls it.
+// x3d-pack's octree build, compiled to WebAssembly (build.sh; the output,
+// src/kernels.wasm, is committed, and CI checks that it is this file's):
+// the decode pass's bucketing, the sorting, sampling and level orders of a
+// bucket, and a node's columns (its rows into level order, positions and
+// their quantisation, value columns, colours). src/kernels.js calls it.
 //
 // A node at depth d has the spacing s_d = cube / (GRID · 2^d) and holds one
 // point in each occupied cell of its s_d grid (the cell's point of lowest
@@ -19,9 +21,13 @@
 // digits by multiplying; here they are integers, and the build pass takes a
 // little over half its former time (../README.md, "Numbers").
 //
-// Tests: test/node/pack-kernels.test.js holds these kernels to the JavaScript
-// implementation they replaced (test/support/octree-reference.js), point for
-// point, on buckets of every kind.
+// Tests: test/node/pack-kernels.test.js and pack-rows.test.js hold these
+// kernels to the JavaScript implementation they replaced
+// (test/support/octree-reference.js), point for point, on buckets of every
+// kind; the round trips check a node's columns against laspy's reading.
+//
+// V8 compiles a select of two doubles (c ? a : b) to a branch: where c is
+// random, compute with the comparison's bits instead (round_half_up).
 //
 // Memory: JavaScript lays out every array of a task in one region (arena)
 // before the task, so nothing grows the memory while JavaScript holds views
