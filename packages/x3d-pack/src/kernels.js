@@ -279,7 +279,7 @@ export function bucketRows(rows, count, codec, cells, exclude) {
 		['sorted', n * stride],
 		['positions', 24 * n],
 		['keys', 8 * n],
-		['keys2', 4 * n],
+		['keys2', 8 * n],
 		['order', 4 * n],
 		['order2', 4 * n],
 		['runs', 8 * n],

@@ -213,18 +213,19 @@ static inline u32 sample_cells(const u32 *alive, const u64 *keys, const u32 *ran
 	return m;
 }
 
-/** Removes the points selected[0…m) from the alive ones (kept in order); returns how many are left. */
-static u32 remove_selected(u32 *alive, u64 *keys, u32 n, const u32 *selected, u32 m, u8 *taken) {
+/**
+ * Removes the points selected[0…m) and those already marked in `taken` from the alive ones of
+ * [start, end) (kept in order, the marks cleared); returns where the points left end.
+ */
+static u32 remove_selected(u32 *alive, u64 *keys, u32 start, u32 end, const u32 *selected, u32 m,
+						   u8 *taken) {
 	for (u32 j = 0; j < m; j++) taken[selected[j]] = 1;
-	u32 kept = 0;
-	for (u32 j = 0; j < n; j++) {
-		if (taken[j]) {
-			taken[j] = 0;
-			continue;
-		}
+	u32 kept = start;
+	for (u32 j = start; j < end; j++) {
 		alive[kept] = alive[j];
 		keys[kept] = keys[j];
-		kept++;
+		kept += 1u - taken[j];
+		taken[j] = 0;
 	}
 	return kept;
 }
@@ -386,7 +387,7 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 		remaining -= m;
 	}
 	if (remaining == 0) return;
-	if (remaining < n) n = remove_selected(alive, keys, n, selected, 0, taken);
+	if (remaining < n) n = remove_selected(alive, keys, 0, n, selected, 0, taken);
 	// The bucket's own nodes, depth first: a node's points are one run of the alive points (its
 	// Morton range), which its sampling shortens, then its children's runs; a subtree's arrays are
 	// then in cache while it is sampled (depth by depth, every depth streamed the whole bucket).
@@ -424,18 +425,10 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 		emit(d, (double)(keys[start] >> nodeShift), written, written + m, used);
 		written += m;
 		if (leaf) continue;
-		// The node's points out of its run, then its children's runs (pushed last first, so that
-		// they are sampled in Morton order).
-		for (u32 j = 0; j < m; j++) taken[selected[j]] = 1;
-		u32 kept = start;
-		for (u32 j = start; j < end; j++) {
-			alive[kept] = alive[j];
-			keys[kept] = keys[j];
-			kept += 1u - taken[j];
-			taken[j] = 0;
-		}
+		// The node's points out of its run, then its children's runs (in any order: what a node
+		// holds does not depend on when it is sampled).
+		const u32 kept = remove_selected(alive, keys, start, end, selected, m, taken);
 		const u32 childShift = nodeShift - 3;
-		u32 first = top;
 		for (u32 from = start; from < kept;) {
 			u32 to = range_end(keys, childShift, from, kept);
 			stack[top++] = d + 1;
@@ -443,17 +436,8 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 			stack[top++] = to;
 			from = to;
 		}
-		// Reverse the children just pushed (triples), so that the first pops first.
-		for (u32 lo = first, hi = top > first ? top - 3 : first; lo < hi; lo += 3, hi -= 3)
-			for (u32 k = 0; k < 3; k++) {
-				u32 t = stack[lo + k];
-				stack[lo + k] = stack[hi + k];
-				stack[hi + k] = t;
-			}
 	}
 }
-
-static u32 bucket_counts[1 << 12];
 
 /**
  * Sends the n rows (`words` 32-bit words each, x y z at p) to the buckets of a partition, `bits`
@@ -464,7 +448,7 @@ static u32 bucket_counts[1 << 12];
  */
 EXPORT(bucket_rows)
 u32 bucket_rows(const double *p, u32 n, double x0, double y0, double z0, double size, u32 bits,
-				i32 exclude, const u32 *rows, u32 words, u64 *keys, u32 *keys2, u32 *order, u32 *order2,
+				i32 exclude, const u32 *rows, u32 words, u64 *keys, u64 *keys2, u32 *order, u32 *order2,
 				u32 *sorted, u32 *runs) {
 	for (u32 i = 0; i < n; i++) order[i] = i;
 	u32 kept = n;
@@ -474,7 +458,6 @@ u32 bucket_rows(const double *p, u32 n, double x0, double y0, double z0, double 
 		kept = n - 1;
 	}
 	if (kept == 0) return 0;
-	u32 *key = keys2;
 	if (bits > 0) {
 		// A key per place of the sequence: morton_keys' cells, their bits (≤ 7) spread in 32 bits.
 		const double cells = (double)(1 << bits);
@@ -482,48 +465,20 @@ u32 bucket_rows(const double *p, u32 n, double x0, double y0, double z0, double 
 		const double top = cells - 1;
 		for (u32 j = 0; j < kept; j++) {
 			const double *q = p + 3 * (u64)order[j];
-			key[j] = spread7((u32)cell(q[0], x0, f, top)) << 2 | spread7((u32)cell(q[1], y0, f, top)) << 1 |
-					 spread7((u32)cell(q[2], z0, f, top));
+			keys[j] = spread7((u32)cell(q[0], x0, f, top)) << 2 | spread7((u32)cell(q[1], y0, f, top)) << 1 |
+					  spread7((u32)cell(q[2], z0, f, top));
 		}
-		// A stable counting sort, in digits of at most 12 bits (the bits of a partition: 3 · bits ≤ 21).
-		u32 total = 3 * bits;
-		u32 passes = (total + 11) / 12;
-		u32 digit = (total + passes - 1) / passes;
-		u32 mask = (1u << digit) - 1;
-		u32 *k = key, *v = order, *k2 = (u32 *)keys, *v2 = order2;
-		for (u32 pass = 0, shift = 0; pass < passes; pass++, shift += digit) {
-			for (u32 d = 0; d <= mask; d++) bucket_counts[d] = 0;
-			for (u32 j = 0; j < kept; j++) bucket_counts[(k[j] >> shift) & mask]++;
-			if (bucket_counts[(k[0] >> shift) & mask] == kept) continue;
-			for (u32 d = 0, sum = 0; d <= mask; d++) {
-				u32 c = bucket_counts[d];
-				bucket_counts[d] = sum;
-				sum += c;
-			}
-			for (u32 j = 0; j < kept; j++) {
-				u32 at = bucket_counts[(k[j] >> shift) & mask]++;
-				k2[at] = k[j];
-				v2[at] = v[j];
-			}
-			u32 *t = k;
-			k = k2;
-			k2 = t;
-			t = v;
-			v = v2;
-			v2 = t;
-		}
-		key = k;
-		order = v;
+		radix_sort(keys, order, keys2, order2, kept); // keys of 3 · bits ≤ 21 bits: one or two passes
 	}
 	gather(rows, sorted, order, kept, words);
 	u32 m = 0;
 	for (u32 start = 0; start < kept;) {
 		u32 end = start + 1;
 		if (bits > 0)
-			while (end < kept && key[end] == key[start]) end++;
+			while (end < kept && keys[end] == keys[start]) end++;
 		else
 			end = kept;
-		runs[2 * m] = bits > 0 ? key[start] : 0;
+		runs[2 * m] = bits > 0 ? (u32)keys[start] : 0;
 		runs[2 * m + 1] = end;
 		m++;
 		start = end;
