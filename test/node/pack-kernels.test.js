@@ -205,7 +205,7 @@ describe('x3d-pack kernels against the JavaScript implementation', () => {
 			expect(Array.from(kernels.target), `levels ${levels}`).toEqual(Array.from(reference.target));
 			expect(kernels.levelCounts).toEqual(reference.levelCounts);
 		}
-		expect(Array.from(kernelRanks(n, (p) => p.set(positions)))).toEqual(
+		expect(Array.from(kernelRanks(n, rowsOnly, (rows, p) => p.set(positions)))).toEqual(
 			Array.from(pointRanks(positions, n)),
 		);
 	});

@@ -318,17 +318,26 @@ export function bucketRows(rows, count, codec, cells, exclude) {
 
 /**
  * The rank of each of `count` points (kernels.c, point_rank): a cell keeps its point of lowest
- * rank. `fill(positions)` writes their x y z.
+ * rank. `fill(rows, positions, fromRows)` writes their rows and x y z, as buildBucket's.
  * @param {number} count
- * @param {(positions: Float64Array) => void} fill
+ * @param {import('./rows.js').RowCodec} codec
+ * @param {(rows: Uint8Array, positions: Float64Array, fromRows: () => void) => void} fill
  * @returns {Uint32Array} a view valid until the next task
  */
-export function pointRanks(count, fill) {
-	const { ptr, view } = arena({ what: `ranking ${count} points` }, [
+export function pointRanks(count, codec, fill) {
+	const memory = arena({ what: `ranking ${count} points` }, [
+		['rows', codec.stride * count],
 		['positions', 24 * count],
 		['ranks', 4 * count],
+		['las', 6 * 8],
+		['box', 6 * 8],
 	]);
-	fill(view(Float64Array, 'positions', count * 3));
+	const { ptr, view } = memory;
+	fill(
+		view(Uint8Array, 'rows', codec.stride * count),
+		view(Float64Array, 'positions', count * 3),
+		() => positionsOf(memory, codec, ptr('rows'), count, 'positions'),
+	);
 	kernels.point_ranks(ptr('positions'), count, ptr('ranks'));
 	return view(Uint32Array, 'ranks', count);
 }

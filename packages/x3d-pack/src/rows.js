@@ -16,8 +16,6 @@ import { COLOR_AT, convertField, lasFields } from './inputs/records.js';
 /**
  * @typedef {object} RowCodec
  * @property {number} stride  bytes per row, a multiple of 4
- * @property {(rows: Uint8Array, count: number, out?: Float64Array) => Float64Array} positions
- *   x y z per row (for LAS, exactly as inputs/records.js makes them)
  * @property {(columns: import('./columns.js').Columns) => Uint8Array} [fromColumns]  rows of
  *   columns (for inputs that decode to columns)
  * @property {number} [colorAt]  byte offset of the Uint16 r g b in a row, when there are colours
@@ -56,9 +54,6 @@ export function rowCodec(source, specs) {
 
 function lasCodec(source, specs) {
 	const stride = lasStride(source.recordLength);
-	const words = stride / 4;
-	const [sx, sy, sz] = source.scale;
-	const [ox, oy, oz] = source.offset;
 	const valueColumns = valueSpecs(specs);
 	const byKey = new Map(valueColumns.map((s) => [s.key, s]));
 	const fields = lasFields(source, valueColumns).map((f) => {
@@ -71,23 +66,9 @@ function lasCodec(source, specs) {
 	return {
 		stride,
 		fields,
-		rowPositions: { las: [sx, sy, sz, ox, oy, oz] },
+		rowPositions: { las: [...source.scale, ...source.offset] },
 		colorAt: specs.some((s) => s.key === 'color') ? COLOR_AT[source.format] : undefined,
-		positions(rows, count, out = new Float64Array(count * 3)) {
-			const xyz = new Int32Array(rows.buffer, rows.byteOffset, count * words);
-			return lasPositions(xyz, count, words, sx, sy, sz, ox, oy, oz, out);
-		},
 	};
-}
-
-/** The formula of recordsToColumns (X · scale + offset), from the records' Int32 words. */
-function lasPositions(xyz, count, words, sx, sy, sz, ox, oy, oz, p) {
-	for (let i = 0, w = 0; i < count; i++, w += words) {
-		p[i * 3] = xyz[w] * sx + ox;
-		p[i * 3 + 1] = xyz[w + 1] * sy + oy;
-		p[i * 3 + 2] = xyz[w + 2] * sz + oz;
-	}
-	return p;
 }
 
 /** Columns interleaved: each at an offset aligned to its element size, positions first. */
@@ -116,11 +97,6 @@ function columnsCodec(specs) {
 		})),
 		rowPositions: {},
 		colorAt: color?.at,
-		positions(rows, count, p = new Float64Array(count * 3)) {
-			const view = new Float64Array(rows.buffer, rows.byteOffset, (count * stride) / 8);
-			deinterleave(view, p, count, stride / 8, 0, 3);
-			return p;
-		},
 		fromColumns(columns) {
 			const rows = new Uint8Array(columns.count * stride);
 			for (const f of fields) {
@@ -137,11 +113,6 @@ function columnsCodec(specs) {
 			return rows;
 		},
 	};
-}
-
-function deinterleave(view, out, count, step, first, c) {
-	for (let i = 0; i < count; i++)
-		for (let k = 0; k < c; k++) out[i * c + k] = view[i * step + first + k];
 }
 
 function interleave(from, view, count, step, first, c) {

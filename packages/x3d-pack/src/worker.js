@@ -175,7 +175,10 @@ function lowestRankOf(files) {
 	let best = null;
 	let bestRank = Infinity;
 	forEachBlock(files, job.codec.stride, (rows, count, block) => {
-		const ranks = pointRanks(count, (positions) => job.codec.positions(rows, count, positions));
+		const ranks = pointRanks(count, job.codec, (into, positions, fromRows) => {
+			into.set(rows);
+			fromRows();
+		});
 		for (let i = 0; i < count; i++) {
 			const rank = ranks[i];
 			if (rank < bestRank) {
