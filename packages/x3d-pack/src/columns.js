@@ -6,8 +6,6 @@
 // to sRGB bytes once the whole input has been seen), normals (Float32 × 3)
 // and the extra attributes.
 
-import { scratch } from './scratch.js';
-
 export const ARRAY_TYPES = {
 	Int8: Int8Array,
 	Uint8: Uint8Array,
@@ -39,16 +37,11 @@ export function columnSpecs(schema) {
 /**
  * @param {ColumnSpec[]} specs
  * @param {number} count
- * @param {string} [reuse]  a name: the arrays are then worker memory kept under it for the next
- *   call (scratch.js), not zeroed: for callers that write every element
  * @returns {Columns}
  */
-export function allocateColumns(specs, count, reuse) {
+export function allocateColumns(specs, count) {
 	const arrays = {};
-	for (const s of specs)
-		arrays[s.key] = reuse
-			? scratch(`${reuse} ${s.key}`, s.ArrayType, count * s.components)
-			: new s.ArrayType(count * s.components);
+	for (const s of specs) arrays[s.key] = new s.ArrayType(count * s.components);
 	return { count, arrays };
 }
 

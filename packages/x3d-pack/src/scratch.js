@@ -1,7 +1,8 @@
-// Memory a worker reuses from one task to the next: the large arrays of a
-// bucket (its rows, sorted rows, keys, columns …) are allocated once at the
-// largest size a task needed, instead of once per task (each fresh allocation
-// is zeroed and page-faulted in by the kernel, then collected).
+// Memory a worker reuses from one task to the next, allocated once at the
+// largest size a task needed instead of once per task (each fresh allocation
+// is zeroed and page-faulted in by the kernel, then collected): the normals
+// of a node (everything else of a task lies in the kernels' memory,
+// kernels.js).
 
 const buffers = new Map();
 

@@ -5,7 +5,6 @@
 import { closeSync, openSync, readSync, fstatSync } from 'node:fs';
 import { join } from 'node:path';
 import { gatherRows } from './rows.js';
-import { scratch } from './scratch.js';
 import { writeParts } from './write-parts.js';
 
 export class SpillWriter {
@@ -145,16 +144,8 @@ export function forEachBlock(files, stride, onBlock) {
 	});
 }
 
-/**
- * Reads every block of `files` (`total` rows of `stride` bytes) into one buffer of rows: `rows`
- * when given, else worker memory reused by the next call (scratch.js).
- */
-export function readSpill(
-	files,
-	stride,
-	total,
-	rows = scratch('spill rows', Uint8Array, total * stride),
-) {
+/** Reads every block of `files` (`total` rows of `stride` bytes) into `rows`, one buffer of rows. */
+export function readSpill(files, stride, total, rows) {
 	let start = 0;
 	eachBlock(files, (fd, count, at, file) => {
 		if (start + count > total)

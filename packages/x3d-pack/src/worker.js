@@ -39,7 +39,8 @@ const handlers = {
 			count = columns.count; // a text chunk's count is known once it is read
 		}
 		lap('decode');
-		const sent = bucketRows(rows, count, codec, cellsOf(partition), -1);
+		const cells = cellsOf(partition);
+		const sent = bucketRows(rows, count, codec, cells, -1);
 		if (sent.nonFinite >= 0) {
 			const error = new Error(
 				`x3d-pack: ${source.file}: point ${chunk.first + sent.nonFinite} has a non-finite coordinate (${sent.value})`,
@@ -50,7 +51,7 @@ const handlers = {
 		const stats = { min: sent.min, max: sent.max, color: sent.color };
 		if (source.compressed && source.bounds) checkLazBounds(stats, source, chunk);
 		lap('decode: positions and checks');
-		appendRuns(sent, partition, decodeWriter);
+		appendRuns(sent, partition, cells, decodeWriter);
 		lap('decode: bucketing and spill');
 		return { count, ...stats, buckets: decodeWriter.take() };
 	},
@@ -84,11 +85,8 @@ const handlers = {
 				const exclude = cut?.block === block ? cut.index : -1;
 				if (exclude >= 0) ancestorWriter.append(ancestor, rowWords(rows), Uint32Array.of(exclude));
 				const partition = { cube, depth: depth + levels, within: bucket };
-				appendRuns(
-					bucketRows(rows, count, job.codec, cellsOf(partition), exclude),
-					partition,
-					writer,
-				);
+				const cells = cellsOf(partition);
+				appendRuns(bucketRows(rows, count, job.codec, cells, exclude), partition, cells, writer);
 			});
 		} finally {
 			writer.end();
@@ -202,11 +200,11 @@ function cellsOf(partition) {
 	return { min, size, bits: partition.depth - (within.length - 1) };
 }
 
-/** Appends the buckets' rows that bucketRows sorted (`sent`) to their spill files. */
-function appendRuns({ sorted, runs }, partition, writer) {
+/** Appends the buckets' rows that bucketRows sorted (`sent`, by `cells`) to their spill files. */
+function appendRuns({ sorted, runs }, partition, cells, writer) {
 	const { stride } = job.codec;
 	const within = partition?.within ?? 'r';
-	const levels = cellsOf(partition)?.bits ?? 0;
+	const levels = cells?.bits ?? 0;
 	let start = 0;
 	for (const { key, end } of runs) {
 		let name = within;

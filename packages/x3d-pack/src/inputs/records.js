@@ -59,13 +59,12 @@ export function lasFields(source, specs) {
  * @param {object} source  from openLAS: format, recordLength, scale, offset, extraBytes
  * @param {import('../columns.js').ColumnSpec[]} specs
  * @param {number} stride  bytes from one record to the next (rows.js: lasStride)
- * @param {string} [reuse]  see allocateColumns: every column is written here
  */
-export function recordsToColumns(bytes, count, source, specs, stride, reuse) {
+export function recordsToColumns(bytes, count, source, specs, stride) {
 	if (stride % 4 || bytes.byteOffset % 4)
 		throw new Error('x3d-pack: internal error: LAS records must be 4-byte aligned');
 	const { scale, offset } = source;
-	const columns = allocateColumns(specs, count, reuse);
+	const columns = allocateColumns(specs, count);
 	const a = columns.arrays;
 	const n = count * stride;
 	const u8 = new Uint8Array(bytes.buffer, bytes.byteOffset, n);
