@@ -68,27 +68,14 @@ const bbox = (min, max) =>
 /** What meta() writes of a string, inside an MFString value. */
 const escaped = (value) => xml(mfString([value]).slice(1, -1));
 
-const entries = new WeakMap();
 /**
  * Each attribute's MetadataString around its URL, as meta() writes it ('"url" "type"
- * "components"'), escaped once a scene, not once a node.
+ * "components"'): made once a scene (sceneFiles), not once a node.
  */
-function attributeEntries(attributes) {
-	if (!entries.has(attributes))
-		entries.set(
-			attributes,
-			attributes.map((a) => {
-				const [head, tail] = meta(
-					'MetadataString',
-					a.name,
-					['\0', a.type, String(a.components)],
-					'',
-				).split('\0');
-				return [head, tail];
-			}),
-		);
-	return entries.get(attributes);
-}
+const attributeEntries = (attributes) =>
+	attributes.map((a) =>
+		meta('MetadataString', a.name, ['\0', a.type, String(a.components)], '').split('\0'),
+	);
 
 /** The Shape of a node's own points (the single layout's: DEF'd, with the node's metadata). */
 function shape(node, tree, state, indent, single = false) {
@@ -108,7 +95,7 @@ function shape(node, tree, state, indent, single = false) {
 		s += `>\n${indent}  <MetadataSet containerField='metadata' name='x3d-pack:attributes'>\n`;
 		const { blocks } = attributeLayout(tree.attributes, node.count);
 		const file = escaped(`${n}.att.bin`);
-		attributeEntries(tree.attributes).forEach(([head, tail], i) => {
+		state.attributes.forEach(([head, tail], i) => {
 			const { offset, stride } = blocks[i];
 			s += `${indent}   ${head}${file}#${offset}+${stride}${tail}`;
 		});
@@ -157,7 +144,8 @@ const HEAD = `<?xml version="1.0" encoding="UTF-8"?>
 export function sceneFiles(tree, step, writeChunk) {
 	let chunks = 0;
 	const pending = [];
-	const state = { appearance: false, nodes: 'n/', chunks: 'h/' };
+	const attributes = attributeEntries(tree.attributes);
+	const state = { appearance: false, nodes: 'n/', chunks: 'h/', attributes };
 	const body =
 		tree.layout === 'single'
 			? shape(tree.root, tree, state, '   ', true)
@@ -165,7 +153,7 @@ export function sceneFiles(tree, step, writeChunk) {
 	while (pending.length) {
 		const node = pending.pop();
 		// URLs are relative to the file that holds them: chunks are in h/.
-		const local = { appearance: false, nodes: '../n/', chunks: '' };
+		const local = { appearance: false, nodes: '../n/', chunks: '', attributes };
 		const depth = node.name.length - 1;
 		const children = [];
 		const text = group(node, tree, local, depth + step, children, '  ');
