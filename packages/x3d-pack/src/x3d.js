@@ -12,11 +12,27 @@ const xml = (s) => String(s).replace(/[&<>'"]/g, (c) => ENTITIES[c]);
 /** An MFString value: each string quoted, its quotes and backslashes escaped (X3D XML encoding). */
 const mfString = (values) =>
 	values.map((v) => `"${String(v).replace(/[\\"]/g, (c) => `\\${c}`)}"`).join(' ');
-const numbers = (values) => values.map((v) => String(v)).join(' ');
+function numbers(values) {
+	let s = values.length ? String(values[0]) : '';
+	for (let i = 1; i < values.length; i++) s += ' ' + values[i];
+	return s;
+}
 
 function meta(type, name, value, indent) {
-	const text = type === 'MetadataString' ? mfString(value) : numbers(value);
-	return `${indent}<${type} containerField='value' name='${xml(name)}' value='${xml(text)}'/>\n`;
+	return metaText(type, name, type === 'MetadataString' ? mfString(value) : numbers(value), indent);
+}
+
+/** A metadata node of the value's text (an MFString's quoted, or numbers). */
+const metaText = (type, name, text, indent) =>
+	`${indent}<${type} containerField='value' name='${xml(name)}' value='${xml(text)}'/>\n`;
+
+/**
+ * The spacings' text, cube size / 2^e for each e a scene needs: every sub-level's spacing is one
+ * of them (the same few dozen for all nodes), and a double's shortest text is slow to make.
+ */
+function spacingTexts(size) {
+	const made = [];
+	return (e) => (made[e] ??= String(size / 2 ** e));
 }
 
 const APPEARANCE = `<Appearance DEF='points'><Material emissiveColor='1 1 1'/><PointProperties pointSizeScaleFactor='2' pointSizeMinValue='1' pointSizeMaxValue='2'/></Appearance>`;
@@ -36,26 +52,32 @@ const APPEARANCE = `<Appearance DEF='points'><Material emissiveColor='1 1 1'/><P
  */
 
 /** The x3d-pack:node metadata of a node. */
-function nodeMetadata(node, tree, indent) {
+function nodeMetadata(node, tree, state, indent) {
 	const depth = node.name.length - 1;
-	const nodeSize = tree.cube.size / 2 ** depth;
-	// Sub-level k: one point per cell of nodeSize / 2^(k+1) (wasm/kernels.c, level_order); a sub-level
+	// Sub-level k: one point per cell of the node's size / 2^(k+1) = cube / 2^(depth + k + 1)
+	// (wasm/kernels.c, level_order; the same double: the divisions are by powers of 2). A sub-level
 	// that adds no point is left out, so that the counts strictly increase.
-	const levelSpacing = [];
-	const levelCounts = [];
+	let levelSpacing = '';
+	let levelCounts = '';
+	let last = 0;
+	let finest = 0;
 	node.levelCounts.forEach((count, k) => {
-		if (count === (levelCounts.at(-1) ?? 0)) return;
-		levelSpacing.push(nodeSize / 2 ** (k + 1));
-		levelCounts.push(count);
+		if (count === last) return;
+		const gap = last === 0 ? '' : ' ';
+		finest = depth + k + 1;
+		levelSpacing += gap + state.spacing(finest);
+		levelCounts += gap + count;
+		last = count;
 	});
 	const spacing =
-		tree.layout === 'single' ? levelSpacing[levelSpacing.length - 1] : tree.spacing / 2 ** depth;
+		tree.layout === 'single' ? state.spacing(finest) : numbers([tree.spacing / 2 ** depth]);
+	const i = indent + ' ';
 	return (
 		`${indent}<MetadataSet containerField='metadata' name='x3d-pack:node'>\n` +
-		meta('MetadataDouble', 'spacing', [spacing], indent + ' ') +
-		meta('MetadataDouble', 'subtreePoints', [node.subtreePoints], indent + ' ') +
-		meta('MetadataDouble', 'levelSpacing', levelSpacing, indent + ' ') +
-		meta('MetadataInteger', 'levelCounts', levelCounts, indent + ' ') +
+		metaText('MetadataDouble', 'spacing', spacing, i) +
+		meta('MetadataDouble', 'subtreePoints', [node.subtreePoints], i) +
+		metaText('MetadataDouble', 'levelSpacing', levelSpacing, i) +
+		metaText('MetadataInteger', 'levelCounts', levelCounts, i) +
 		`${indent}</MetadataSet>\n`
 	);
 }
@@ -84,7 +106,7 @@ function shape(node, tree, state, indent, single = false) {
 	const position = centerOf(node.min, node.max);
 	const size = sizeOf(node.min, node.max);
 	let s = single
-		? `${indent}<Shape DEF='${node.name}'>\n${nodeMetadata(node, tree, indent + ' ')}${indent} ${appearance}\n`
+		? `${indent}<Shape DEF='${node.name}'>\n${nodeMetadata(node, tree, state, indent + ' ')}${indent} ${appearance}\n`
 		: `${indent}<Shape>\n${indent} ${appearance}\n`;
 	s += `${indent} <BinaryGeometry primType='"POINTS"' vertexCount='${node.count}' position='${numbers(position)}' size='${numbers(size)}'`;
 	const n = `${state.nodes}${node.name}`;
@@ -110,7 +132,7 @@ function shape(node, tree, state, indent, single = false) {
  */
 function group(node, tree, state, stopDepth, chunks, indent) {
 	let s = `${indent}<Group DEF='${node.name}' ${bbox(node.subtreeMin, node.subtreeMax)}>\n`;
-	s += nodeMetadata(node, tree, indent + ' ');
+	s += nodeMetadata(node, tree, state, indent + ' ');
 	if (node.count > 0) s += shape(node, tree, state, indent + ' ');
 	if (node.children.length) {
 		const center = centerOf(node.subtreeMin, node.subtreeMax);
@@ -120,7 +142,7 @@ function group(node, tree, state, stopDepth, chunks, indent) {
 			if (child.name.length - 1 >= stopDepth) {
 				chunks.push(child);
 				s += `${indent}   <Inline url='"${state.chunks}${child.name}.x3d"' ${bbox(child.subtreeMin, child.subtreeMax)}>\n`;
-				s += nodeMetadata(child, tree, indent + '    ');
+				s += nodeMetadata(child, tree, state, indent + '    ');
 				s += `${indent}   </Inline>\n`;
 			} else s += group(child, tree, state, stopDepth, chunks, indent + '   ');
 		}
@@ -145,7 +167,8 @@ export function sceneFiles(tree, step, writeChunk) {
 	let chunks = 0;
 	const pending = [];
 	const attributes = attributeEntries(tree.attributes);
-	const state = { appearance: false, nodes: 'n/', chunks: 'h/', attributes };
+	const spacing = spacingTexts(tree.cube.size);
+	const state = { appearance: false, nodes: 'n/', chunks: 'h/', attributes, spacing };
 	const body =
 		tree.layout === 'single'
 			? shape(tree.root, tree, state, '   ', true)
@@ -153,7 +176,7 @@ export function sceneFiles(tree, step, writeChunk) {
 	while (pending.length) {
 		const node = pending.pop();
 		// URLs are relative to the file that holds them: chunks are in h/.
-		const local = { appearance: false, nodes: '../n/', chunks: '', attributes };
+		const local = { appearance: false, nodes: '../n/', chunks: '', attributes, spacing };
 		const depth = node.name.length - 1;
 		const children = [];
 		const text = group(node, tree, local, depth + step, children, '  ');
