@@ -167,9 +167,10 @@ describe('density-following sizes: the tree the material gets', () => {
 
 describe('point octrees, static and chunked', () => {
 	it("builds the plain X3D scene graph with pointOctrees: 'static'", async () => {
+		// 30,000 points: nodes down to depth 2, so that chunks of 2 levels hold chunks.
 		const octree = await packPlane(
 			join(site.root, 'b'),
-			20000,
+			30000,
 			{},
 			{ name: 'plane', leafPoints: 1000, hierarchyStep: 2 },
 		);
@@ -178,13 +179,13 @@ describe('point octrees, static and chunked', () => {
 			.setOptions({ pointOctrees: 'static' })
 			.loadAsync(`${site.url}b/plane.x3d`);
 		expect(result.pointClouds).toEqual([]);
-		expect(result.stats.points).toBe(20000);
+		expect(result.stats.points).toBe(30000);
 	});
 
 	it('fetches hierarchy chunks on demand and resolves their URLs against the chunk', async () => {
 		const octree = await packPlane(
 			join(site.root, 'c'),
-			20000,
+			30000,
 			{},
 			{ name: 'plane', leafPoints: 1000, hierarchyStep: 2 },
 		);
@@ -198,7 +199,7 @@ describe('point octrees, static and chunked', () => {
 		camera.lookAt(0, 0, 0);
 		const stats = await settle(cloud, camera);
 		expect(result.warnings.map(String)).toEqual([]);
-		expect(stats.shown).toBe(20000);
+		expect(stats.shown).toBe(30000);
 		expect(stats.nodesLoaded).toBe(octree.nodes.size);
 		cloud.dispose();
 		expect(cloud.stats.nodesLoaded).toBe(0);

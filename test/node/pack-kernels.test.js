@@ -69,13 +69,13 @@ function referenceBuild(positions, bucket, limits) {
 		cube,
 		bucket,
 		limits,
-		(depth, name, indices, leaf, nodeKeys) => {
+		(depth, name, indices, whole, nodeKeys) => {
 			if (depth < bucket.length - 1) {
 				emits.push({ depth, name, indices: Array.from(indices) });
 				return;
 			}
 			const below = KEY_BITS - (depth - (bucket.length - 1));
-			const levels = leaf ? below : GRID_BITS;
+			const levels = whole ? below : GRID_BITS;
 			const drop = 2 ** -(3 * (below - levels));
 			const wrap = 8 ** levels;
 			for (let i = 0; i < nodeKeys.length; i++) {
@@ -144,25 +144,50 @@ describe('x3d-pack kernels against the JavaScript implementation', () => {
 		['a deep bucket (depth 9: the ancestors above depth 2 are out)', 'r4150263', 8_000, 3],
 		['small leaves, every depth', 'r2', 6_000, 4],
 	];
+	/** Points per node and subtree, by name, of a build's emits (the bucket's own nodes). */
+	const subtrees = (emits, bucket) => {
+		const own = emits.filter((e) => e.depth >= bucket.length - 1);
+		return own.map((e) => ({
+			...e,
+			subtree: own
+				.filter((d) => d.name.startsWith(e.name))
+				.reduce((sum, d) => sum + d.indices.length, 0),
+		}));
+	};
 	for (const [what, bucket, n, seed] of cases)
-		it(`${what}: the same nodes, points, orders and level counts`, () => {
-			const positions = pointsIn(nodeBox(cube, bucket), n, seed);
-			const limits = { maxDepth: 30, leafPoints: seed === 4 ? 64 : 1024 };
-			const reference = referenceBuild(positions, bucket, limits);
-			const kernels = kernelBuild(positions, bucket, limits);
-			expect(reference.emits.length).toBeGreaterThan(3);
-			expect(kernels.order).toEqual(reference.order);
-			expect(kernels.emits.length).toBe(reference.emits.length);
-			// The kernels visit the bucket's nodes depth first, the reference depth by depth.
-			const emits = byDepthAndName(kernels.emits);
-			byDepthAndName(reference.emits).forEach((emit, i) =>
-				expect(emits[i], `${emit.depth} ${emit.name}`).toEqual(emit),
-			);
-		});
+		for (const keep of [true, false])
+			it(`${what}${keep ? '' : ', every child kept however small'}: the same nodes, points, orders and level counts`, () => {
+				const positions = pointsIn(nodeBox(cube, bucket), n, seed);
+				const leafPoints = seed === 4 ? 64 : 1024;
+				const limits = { maxDepth: 30, leafPoints, minChildPoints: keep ? leafPoints / 8 : 0 };
+				const reference = referenceBuild(positions, bucket, limits);
+				const kernels = kernelBuild(positions, bucket, limits);
+				expect(reference.emits.length).toBeGreaterThan(3);
+				expect(kernels.order).toEqual(reference.order);
+				expect(kernels.emits.length).toBe(reference.emits.length);
+				// The kernels visit the bucket's nodes depth first, the reference depth by depth.
+				const emits = byDepthAndName(kernels.emits);
+				byDepthAndName(reference.emits).forEach((emit, i) =>
+					expect(emits[i], `${emit.depth} ${emit.name}`).toEqual(emit),
+				);
+				// Below the bucket's node, no subtree is smaller than minChildPoints; with it, some node
+				// kept an octant (its sub-levels go on past GRID_BITS though it has children).
+				const nodes = subtrees(reference.emits, bucket);
+				const children = nodes.filter((e) => e.name !== bucket);
+				const smallest = Math.min(...children.map((e) => e.subtree));
+				if (keep) expect(smallest).toBeGreaterThanOrEqual(limits.minChildPoints);
+				else expect(smallest).toBeLessThan(leafPoints / 8);
+				const kept = nodes.filter(
+					(e) =>
+						e.levelCounts.length > GRID_BITS &&
+						nodes.some((c) => c.name.length === e.name.length + 1 && c.name.startsWith(e.name)),
+				);
+				expect(kept.length > 0).toBe(keep);
+			});
 
 	it('a maxDepth that stops the sampling: its nodes are leaves that keep every point', () => {
 		const positions = pointsIn(nodeBox(cube, 'r'), 5_000, 5);
-		const limits = { maxDepth: 2, leafPoints: 100 };
+		const limits = { maxDepth: 2, leafPoints: 100, minChildPoints: 0 };
 		const reference = referenceBuild(positions, 'r', limits);
 		expect(byDepthAndName(kernelBuild(positions, 'r', limits).emits)).toEqual(
 			byDepthAndName(reference.emits),
@@ -181,7 +206,7 @@ describe('x3d-pack kernels against the JavaScript implementation', () => {
 				return xyz.map((v, k) => box.min[k] + ((v + 0.5) / 128) * box.size);
 			}),
 		);
-		const limits = { maxDepth: 30, leafPoints: 50 };
+		const limits = { maxDepth: 30, leafPoints: 50, minChildPoints: 0 };
 		const reference = referenceBuild(positions, 'r', limits);
 		const kernels = kernelBuild(positions, 'r', limits);
 		expect(reference.emits).toHaveLength(1);

@@ -171,10 +171,12 @@ describe('x3d-pack: LAS and LAZ round trips against laspy', { timeout: 60_000 },
 	});
 
 	it('Autzen split into buckets and their ancestors (small memory budget)', async () => {
+		// Every child kept however small (minChildPoints 0): nodes below the buckets' depth, 3.
 		const seen = await roundTrip(join(fixtures, 'autzen_trim.laz'), {
 			bucketPoints: 6000,
 			maxBucketPoints: 15000,
 			leafPoints: 500,
+			minChildPoints: 0,
 		});
 		expect(seen.report.depth).toBeGreaterThan(3);
 		checkLevelOrder(seen);

@@ -191,13 +191,16 @@ function ranksAt(position, indices, ranks) {
  * above the bucket, `name` is the ancestor's and the points are this
  * bucket's share of it. A node whose box holds at most `leafPoints` points
  * left (or at `maxDepth`, or where the keys run out of bits) takes all of
- * them and is a leaf.
+ * them and is a leaf; an inner node keeps all the points of an octant whose
+ * child would hold fewer than `minChildPoints` (its sample of them and the
+ * rest). `whole`: the node keeps points finer than its grid (a leaf, or an
+ * octant kept).
  * @param {Float64Array} position
  * @param {number} count
  * @param {{ min: number[], size: number }} cube  the root cube
  * @param {string} bucket
- * @param {{ maxDepth: number, leafPoints: number }} limits
- * @param {(depth: number, name: string, indices: Uint32Array, leaf: boolean, keys?: Float64Array) => void} emit
+ * @param {{ maxDepth: number, leafPoints: number, minChildPoints: number }} limits
+ * @param {(depth: number, name: string, indices: Uint32Array, whole: boolean, keys?: Float64Array) => void} emit
  *   keys: the points' Morton keys in the bucket (sorted), for nodes of the bucket's subtree
  * @param {Float64Array} [sortedKeys]  the points' keys (bucketKeys), when the points are sorted by them
  *   already (see sortBucket: then every pass reads memory in order)
@@ -208,7 +211,7 @@ export function sampleBucket(
 	count,
 	cube,
 	bucket,
-	{ maxDepth, leafPoints },
+	{ maxDepth, leafPoints, minChildPoints },
 	emit,
 	sortedKeys,
 	ranks = pointRanks(position, count),
@@ -240,14 +243,25 @@ export function sampleBucket(
 				const end = rangeEnd(aliveKeys, nodeScale, start, n);
 				const from = m;
 				const leaf = last || end - start <= leafPoints;
+				let whole = leaf;
 				if (leaf) for (let j = start; j < end; j++) selected[m++] = j;
-				else m = sampleCells(cells, scale, start, end, m);
+				else
+					for (let octant = start; octant < end;) {
+						const octantEnd = rangeEnd(aliveKeys, nodeScale * 8, octant, end);
+						const sampled = sampleCells(cells, scale, octant, octantEnd, m) - m;
+						const rest = octantEnd - octant - sampled;
+						if (rest > 0 && rest < minChildPoints) {
+							for (let j = octant; j < octantEnd; j++) selected[m++] = j;
+							whole = true;
+						} else m += sampled;
+						octant = octantEnd;
+					}
 				const prefix = Math.floor(aliveKeys[start] * nodeScale);
 				emit(
 					d,
 					bucket + digits(prefix, d - P),
 					indicesOf(alive, selected, from, m),
-					leaf,
+					whole,
 					keysOf(aliveKeys, selected, from, m),
 				);
 				start = end;

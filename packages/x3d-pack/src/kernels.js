@@ -139,7 +139,8 @@ export function setColorTable(table) {
  * of every depth, and each node of the bucket's subtree given its level order (kernels.c,
  * sample_bucket). `emit` is called once per node and depth, with views valid until it returns.
  * @param {{ count: number, codec: import('./rows.js').RowCodec, box: { min: number[], size: number },
- *   depth: number, maxDepth: number, leafPoints: number }} bucket  depth: the bucket's
+ *   depth: number, maxDepth: number, leafPoints: number, minChildPoints: number }} bucket
+ *   depth: the bucket's; leafPoints, minChildPoints: see kernels.c, sample_bucket
  * @param {(rows: Uint8Array, positions: Float64Array, fromRows: () => void) => void} fill
  * @param {(e: { depth: number, prefix: number, indices: Uint32Array, rows: Uint8Array,
  *   node: NodeOrder | null }) => void} emit
@@ -147,7 +148,11 @@ export function setColorTable(table) {
  *   digits under the bucket (depth − bucket depth of them); node: its level order, for nodes at
  *   or below the bucket's depth
  */
-export function buildBucket({ count: n, codec, box, depth, maxDepth, leafPoints }, fill, emit) {
+export function buildBucket(
+	{ count: n, codec, box, depth, maxDepth, leafPoints, minChildPoints },
+	fill,
+	emit,
+) {
 	const { stride } = codec;
 	const rowBytes = n * stride;
 	// Regions used one after the other share memory: the positions, once hashed, hold the
@@ -208,7 +213,7 @@ export function buildBucket({ count: n, codec, box, depth, maxDepth, leafPoints 
 	};
 	try {
 		kernels.sample_bucket(
-			...[ptr('keys'), ptr('ranks'), n, depth, maxDepth, leafPoints],
+			...[ptr('keys'), ptr('ranks'), n, depth, maxDepth, leafPoints, minChildPoints],
 			...['alive', 'selected', 'taken', 'out', 'target'].map(ptr),
 			...['keys2', 'order2', 'level', 'order', 'levelCounts'].map(ptr),
 		);

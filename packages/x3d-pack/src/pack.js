@@ -58,6 +58,7 @@ export async function pack(input, options = {}) {
 		attributes: undefined,
 		...Object.fromEntries(Object.entries(options).filter(([, v]) => v !== undefined)),
 	};
+	o.minChildPoints ??= Math.floor(o.leafPoints / 8); // no child of a few points (kernels.c, sample_bucket)
 	if (!o.output) throw new TypeError('x3d-pack: options.output (a folder) is required');
 	if (o.layout !== 'octree' && o.layout !== 'single')
 		throw new TypeError(`x3d-pack: layout '${o.layout}' is not 'octree' or 'single'`);
@@ -218,6 +219,7 @@ export async function pack(input, options = {}) {
 					cube,
 					maxDepth,
 					leafPoints: o.leafPoints,
+					minChildPoints: o.minChildPoints,
 					tag: `b${tag++}`,
 				});
 				removeFiles(bucket.files);

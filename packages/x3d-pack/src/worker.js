@@ -96,7 +96,7 @@ const handlers = {
 		return { buckets: writer.take(), ancestors: ancestorWriter.take() };
 	},
 
-	build({ bucket, files, count, cube, maxDepth, leafPoints, tag }) {
+	build({ bucket, files, count, cube, maxDepth, leafPoints, minChildPoints, tag }) {
 		const { codec } = job;
 		const nodes = [];
 		const ancestors = {};
@@ -110,6 +110,7 @@ const handlers = {
 				depth: bucketDepth,
 				maxDepth,
 				leafPoints,
+				minChildPoints,
 			},
 			(rows, positions, fromRows) => {
 				readSpill(files, codec.stride, count, rows);

@@ -70,6 +70,8 @@ export interface PackOptions {
 	maxBucketPoints?: number;
 	/** A subtree of at most this many points is one leaf node (default 8192). */
 	leafPoints?: number;
+	/** An inner node keeps, whole, the points of an octant whose child would hold fewer than this many (default leafPoints / 8, 1024): no node of a few points, each a request for a loader. */
+	minChildPoints?: number;
 	/** Points per decoded chunk for LAS and in-memory input. */
 	chunkPoints?: number;
 	/** Time each step of the workers (PackResult.stageTimes): for finding where a run's time goes. */

@@ -354,9 +354,13 @@ __attribute__((import_module("env"), import_name("emit"))) void emit(u32 depth, 
  * order over the bucket's box (keys sorted, KEY_BITS per axis), into the nodes of every depth:
  * emit is called once per node and depth with its points; for depths above the bucket, they are
  * this bucket's share of its ancestor there. A node whose box holds at most `leafPoints` points
- * left (or at maxDepth, or where the keys run out of bits) takes all of them and is a leaf. Each
- * node of the bucket's subtree gets its level order: GRID_BITS sub-levels for an inner node (its
- * children hold the finer points); a leaf's go on as far as the keys resolve.
+ * left (or at maxDepth, or where the keys run out of bits) takes all of them and is a leaf. An
+ * inner node samples each of its octants, but keeps all of an octant's points where its child
+ * would hold fewer than `minChildPoints` (a node of a few hundred points costs a loader a request,
+ * and the packer three files, for almost nothing). Each node of the bucket's subtree gets its
+ * level order: GRID_BITS sub-levels for an inner node that keeps no octant whole (its children
+ * hold the finer points); a leaf's, and a node's that keeps an octant, go on as far as the keys
+ * resolve.
  *
  * A bucket deeper than GRID_BITS lies inside one cell of the ancestors above depth
  * bucketDepth − GRID_BITS: their points were taken out when the bucket was split off (worker.js,
@@ -364,7 +368,7 @@ __attribute__((import_module("env"), import_name("emit"))) void emit(u32 depth, 
  */
 EXPORT(sample_bucket)
 void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxDepth, u32 leafPoints,
-				   u32 *alive, u32 *selected, u8 *taken, u32 *out, u32 *target, u64 *nodeKeys,
+				   u32 minChildPoints, u32 *alive, u32 *selected, u8 *taken, u32 *out, u32 *target, u64 *nodeKeys,
 				   u32 *nodeRanks, u8 *level, u32 *slot, u32 *levelCounts) {
 	const u32 P = bucketDepth;
 	for (u32 i = 0; i < n; i++) {
@@ -406,12 +410,26 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 		const u32 nodeShift = 3 * (KEY_BITS - (d - P));
 		const u32 below = KEY_BITS - (d - P);
 		const int leaf = last || end - start <= leafPoints;
+		const u32 childShift = nodeShift - 3;
 		u32 m = 0;
+		int whole = leaf; // the node keeps points finer than its grid: their sub-levels go on
 		if (leaf)
 			for (u32 j = start; j < end; j++) selected[m++] = j;
 		else
-			m = sample_cells(alive, keys, ranks, 0, selected, shift, start, end, 0);
-		const u32 levels = leaf ? below : GRID_BITS;
+			for (u32 from = start; from < end;) {
+				const u32 to = range_end(keys, childShift, from, end);
+				const u32 before = m;
+				m = sample_cells(alive, keys, ranks, 0, selected, shift, from, to, m);
+				const u32 rest = to - from - (m - before);
+				if (rest > 0 && rest < minChildPoints) {
+					// The octant's sample is dropped: all its points stay here, in order.
+					m = before;
+					for (u32 j = from; j < to; j++) selected[m++] = j;
+					whole = 1;
+				}
+				from = to;
+			}
+		const u32 levels = whole ? below : GRID_BITS;
 		const u32 drop = 3 * (below - levels);
 		const u64 mask = ((u64)1 << (3 * levels)) - 1;
 		u32 *indices = out + written;
@@ -428,7 +446,6 @@ void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxD
 		// The node's points out of its run, then its children's runs (in any order: what a node
 		// holds does not depend on when it is sampled).
 		const u32 kept = remove_selected(alive, keys, start, end, selected, m, taken);
-		const u32 childShift = nodeShift - 3;
 		for (u32 from = start; from < kept;) {
 			u32 to = range_end(keys, childShift, from, kept);
 			stack[top++] = d + 1;
