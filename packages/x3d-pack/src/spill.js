@@ -12,7 +12,7 @@ export class SpillWriter {
 	 * @param {string} dir
 	 * @param {string} tag  appended to bucket names in file names, unique per writer
 	 * @param {number} stride  bytes per row
-	 * @param {number} [budget]  bytes buffered before writing
+	 * @param {number} [budget]  bytes buffered before writing (0: appendRows writes at once)
 	 */
 	constructor(dir, tag, stride, budget = 32 << 20) {
 		this.dir = dir;
@@ -52,10 +52,20 @@ export class SpillWriter {
 		);
 	}
 
-	/** Appends `count` rows, the bytes `rows`, to `bucket`. */
+	/**
+	 * Appends `count` rows, the bytes `rows`, to `bucket`; with a budget of 0, writes them at once
+	 * from `rows` (no copy: for callers whose runs are large, as a decoded chunk's are).
+	 */
 	appendRows(bucket, rows, count) {
 		if (count === 0) return;
-		this.block(bucket, count).set(rows, 8);
+		if (this.budget > 0) {
+			this.block(bucket, count).set(rows, 8);
+			return;
+		}
+		const head = new Uint8Array(8);
+		new DataView(head.buffer).setUint32(0, count, true);
+		writeParts(this.fdOf(bucket), [head, rows]);
+		this.counts.set(bucket, (this.counts.get(bucket) ?? 0) + count);
 	}
 
 	/** Room for a block of `count` rows of `bucket`, its header written, for the caller to fill. */

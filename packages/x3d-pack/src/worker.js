@@ -22,7 +22,8 @@ const handlers = {
 		const specs = columnSpecs(message.schema);
 		job = { ...message, specs, codec: rowCodec(message.source, specs) };
 		if (job.colorRule) setColorTable(colorTable(job.colorRule));
-		decodeWriter = new SpillWriter(job.spillDir, `w${index}`, job.codec.stride, job.spillBudget);
+		// A chunk's runs are large: each written as it comes, from the module's memory (budget 0).
+		decodeWriter = new SpillWriter(job.spillDir, `w${index}`, job.codec.stride, 0);
 		return {};
 	},
 
