@@ -206,6 +206,7 @@ async function decodeOnly(file) {
 	const info = await openInput(file);
 	const pool = new WorkerPool(workers);
 	let tasks;
+	let decodeSeconds = 0; // the decode tasks', summed over the workers
 	try {
 		await pool.broadcast('init', {
 			source: info.source,
@@ -218,7 +219,8 @@ async function decodeOnly(file) {
 		});
 		const started = performance.now();
 		const cpu = process.cpuUsage();
-		await Promise.all(info.chunks.map((chunk) => pool.run('decodeOnly', { chunk })));
+		const done = await Promise.all(info.chunks.map((chunk) => pool.run('decodeOnly', { chunk })));
+		decodeSeconds = done.reduce((sum, r) => sum + r.seconds, 0);
 		tasks = {
 			rate: info.pointCount / ((performance.now() - started) / 1000),
 			cpu: cpuSeconds(cpu) / info.pointCount,
@@ -226,10 +228,12 @@ async function decodeOnly(file) {
 	} finally {
 		await pool.close();
 	}
+	const seconds = (performance.now() - runStarted) / 1000;
 	return {
-		rate: info.pointCount / ((performance.now() - runStarted) / 1000),
+		rate: info.pointCount / seconds,
 		cpu: cpuSeconds(runCpu) / info.pointCount,
 		tasks,
+		share: decodeSeconds / (workers * seconds),
 	};
 }
 
@@ -252,13 +256,18 @@ async function throughput(points, repeats) {
 			const started = performance.now();
 			const cpu = process.cpuUsage();
 			report = await pack(file, { output: join(out, 'o'), workers, stageTimes: true });
-			const rate = points / ((performance.now() - started) / 1000);
+			const seconds = (performance.now() - started) / 1000;
+			const rate = points / seconds;
 			const perPoint = cpuSeconds(cpu) / points;
 			pairs.push({
 				wall: rate / decode.rate,
 				cpu: decode.cpu / perPoint,
 				tasksWall: rate / decode.tasks.rate,
 				tasksCpu: decode.tasks.cpu / perPoint,
+				// Each run's decode tasks' time over all its workers' time, and their quotient.
+				share: report.stageTimes.decode / (workers * seconds),
+				decodeShare: decode.share,
+				shares: report.stageTimes.decode / (workers * seconds) / decode.share,
 			});
 			console.log(
 				`   pair ${r + 1}: decode only (laz-perf, the records), a whole run ${m(decode.rate)} points/s, CPU ${us(decode.cpu)} per point; its decode tasks alone ${m(decode.tasks.rate)} points/s, CPU ${us(decode.tasks.cpu)}`,
@@ -268,6 +277,9 @@ async function throughput(points, repeats) {
 			);
 			console.log(
 				`           ratio ${pairs[r].wall.toFixed(2)} × by wall time, ${pairs[r].cpu.toFixed(2)} × by CPU time (to the decode tasks alone: ${pairs[r].tasksWall.toFixed(2)} ×, ${pairs[r].tasksCpu.toFixed(2)} ×)`,
+			);
+			console.log(
+				`           decoding's share of each run: ${pairs[r].share.toFixed(3)} of LAZ → X3D's, ${pairs[r].decodeShare.toFixed(3)} of decoding alone's; quotient ${pairs[r].shares.toFixed(3)} ×`,
 			);
 		} finally {
 			rmSync(out, { recursive: true, force: true });
@@ -286,6 +298,15 @@ async function throughput(points, repeats) {
 	);
 	console.log(
 		'   on shared cores the CPU ratio is the steadier one: it is what the wall ratio would be on idle cores if every core is busy)',
+	);
+	console.log(
+		`   decoding's share of each run, medians: ${med('share')} of LAZ → X3D's, ${med('decodeShare')} of decoding alone's; their quotient ${median(pairs.map((p) => p.shares)).toFixed(3)} ×`,
+	);
+	console.log(
+		"   (a run's decode tasks' time over its workers × its wall time, each measured within one run: the quotient is the ratio by wall time with the decoding's speed made",
+	);
+	console.log(
+		'   the same in both runs, so that a change in the shared cores\' speed from one run to the next does not move it; the one to read on a busy machine)',
 	);
 	console.log(
 		"   where the workers' time goes (stageTimes, the last run), µs of a worker thread per point:",

@@ -57,10 +57,12 @@ const handlers = {
 		return { count, ...stats, buckets: decodeWriter.take() };
 	},
 
+	/** The bench's floor (bench/bench.js): a chunk decoded and dropped, and the seconds it took. */
 	async decodeOnly({ chunk }) {
+		const started = performance.now();
 		if (job.source.kind === 'las') await decodeRecords(job.source, chunk);
 		else await decodeChunk(job.source, chunk, job.specs);
-		return { count: chunk.count };
+		return { count: chunk.count, seconds: (performance.now() - started) / 1000 };
 	},
 
 	flush() {
