@@ -206,7 +206,7 @@ async function decodeOnly(file) {
 	const info = await openInput(file);
 	const pool = new WorkerPool(workers);
 	let tasks;
-	let decodeSeconds = 0; // the decode tasks', summed over the workers
+	let decodeSeconds; // the decode tasks', summed over the workers
 	try {
 		await pool.broadcast('init', {
 			source: info.source,
@@ -306,7 +306,7 @@ async function throughput(points, repeats) {
 		"   (a run's decode tasks' time over its workers × its wall time, each measured within one run: the quotient is the ratio by wall time with the decoding's speed made",
 	);
 	console.log(
-		'   the same in both runs, so that a change in the shared cores\' speed from one run to the next does not move it; the one to read on a busy machine)',
+		"   the same in both runs, so that a change in the shared cores' speed from one run to the next does not move it; the one to read on a busy machine)",
 	);
 	console.log(
 		"   where the workers' time goes (stageTimes, the last run), µs of a worker thread per point:",
