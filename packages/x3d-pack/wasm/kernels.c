@@ -100,23 +100,32 @@ void morton_keys(const double *p, u32 n, double x0, double y0, double z0, double
 static u32 counts[4 * DIGIT_SIZE];
 
 /**
- * A stable LSD radix sort of `keys` (below 2^52) and `values` in place: four 13-bit digits,
- * counted in one pass; a pass whose digit is the same for every key is skipped. k2 and v2 hold
- * n each.
+ * A stable LSD radix sort of `keys` (below 2^bits, bits ≤ 52) and `values` in place: 13-bit
+ * digits, as many as `bits` needs (a bucketing's keys: one or two), counted in one pass; a pass
+ * whose digit is the same for every key is skipped. k2 and v2 hold n each.
  */
-EXPORT(radix_sort) void radix_sort(u64 *keys, u32 *values, u64 *k2, u32 *v2, u32 n) {
+EXPORT(radix_sort) void radix_sort(u64 *keys, u32 *values, u64 *k2, u32 *v2, u32 n, u32 bits) {
 	if (n == 0) return;
-	for (u32 i = 0; i < 4 * DIGIT_SIZE; i++) counts[i] = 0;
-	for (u32 i = 0; i < n; i++) {
-		u64 key = keys[i];
-		counts[key & (DIGIT_SIZE - 1)]++;
-		counts[DIGIT_SIZE + ((key >> DIGIT_BITS) & (DIGIT_SIZE - 1))]++;
-		counts[2 * DIGIT_SIZE + ((key >> (2 * DIGIT_BITS)) & (DIGIT_SIZE - 1))]++;
-		counts[3 * DIGIT_SIZE + ((key >> (3 * DIGIT_BITS)) & (DIGIT_SIZE - 1))]++;
-	}
+	const u32 passes = (bits + DIGIT_BITS - 1) / DIGIT_BITS;
+	const u32 counted = passes <= 2 ? 2 : 4; // digits counted: two loops, not one per count
+	for (u32 i = 0; i < counted * DIGIT_SIZE; i++) counts[i] = 0;
+	if (counted == 2)
+		for (u32 i = 0; i < n; i++) {
+			u64 key = keys[i];
+			counts[key & (DIGIT_SIZE - 1)]++;
+			counts[DIGIT_SIZE + ((key >> DIGIT_BITS) & (DIGIT_SIZE - 1))]++;
+		}
+	else
+		for (u32 i = 0; i < n; i++) {
+			u64 key = keys[i];
+			counts[key & (DIGIT_SIZE - 1)]++;
+			counts[DIGIT_SIZE + ((key >> DIGIT_BITS) & (DIGIT_SIZE - 1))]++;
+			counts[2 * DIGIT_SIZE + ((key >> (2 * DIGIT_BITS)) & (DIGIT_SIZE - 1))]++;
+			counts[3 * DIGIT_SIZE + ((key >> (3 * DIGIT_BITS)) & (DIGIT_SIZE - 1))]++;
+		}
 	u64 *k = keys;
 	u32 *v = values;
-	for (u32 pass = 0; pass < 4; pass++) {
+	for (u32 pass = 0; pass < passes; pass++) {
 		u32 *c = counts + pass * DIGIT_SIZE;
 		u32 shift = pass * DIGIT_BITS;
 		if (c[(k[0] >> shift) & (DIGIT_SIZE - 1)] == n) continue;
@@ -335,7 +344,7 @@ u32 level_order_of(const double *p, u32 n, double x0, double y0, double z0, doub
 				   u32 *levelCounts) {
 	morton_keys(p, n, x0, y0, z0, size, levels, keys);
 	for (u32 i = 0; i < n; i++) order[i] = i;
-	radix_sort(keys, order, keys2, order2, n);
+	radix_sort(keys, order, keys2, order2, n, 3 * levels);
 	for (u32 j = 0; j < n; j++) ranks[j] = point_rank(p + 3 * (u64)order[j]);
 	return level_order(keys, ranks, n, levels, level, order2, target, levelCounts);
 }
@@ -485,7 +494,7 @@ u32 bucket_rows(const double *p, u32 n, double x0, double y0, double z0, double 
 			keys[j] = spread7((u32)cell(q[0], x0, f, top)) << 2 | spread7((u32)cell(q[1], y0, f, top)) << 1 |
 					  spread7((u32)cell(q[2], z0, f, top));
 		}
-		radix_sort(keys, order, keys2, order2, kept); // keys of 3 · bits ≤ 21 bits: one or two passes
+		radix_sort(keys, order, keys2, order2, kept, 3 * bits); // ≤ 21 bits: one or two passes
 	}
 	gather(rows, sorted, order, kept, words);
 	u32 m = 0;
