@@ -186,10 +186,10 @@ export function buildBucket(
 	);
 	lap('build: reading the spill');
 	const { min, size } = box;
-	kernels.morton_keys(ptr('positions'), n, min[0], min[1], min[2], size, KEY_BITS, ptr('keys'));
-	const order = view(Uint32Array, 'order', n);
-	for (let i = 0; i < n; i++) order[i] = i;
-	kernels.radix_sort(ptr('keys'), ptr('order'), ptr('keys2'), ptr('order2'), n, 3 * KEY_BITS);
+	kernels.morton_order(
+		...[ptr('positions'), n, min[0], min[1], min[2], size, KEY_BITS],
+		...['keys', 'keys2', 'order', 'order2'].map(ptr),
+	);
 	kernels.gather(ptr('rows'), ptr('sortedRows'), ptr('order'), n, stride >>> 2);
 	// The ranks hashed in the points' order, then moved into Morton order with them.
 	kernels.point_ranks(ptr('positions'), n, ptr('order2'));

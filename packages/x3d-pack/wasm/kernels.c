@@ -86,8 +86,7 @@ static inline u64 cell(double p, double min, double f, double top) {
  * Morton keys of the x y z triples p over [min, min + size)³, `bits` ≤ KEY_BITS per axis (x the
  * most significant bit of each triple: a key's leading 3-bit digits are Potree's child indices).
  */
-EXPORT(morton_keys)
-void morton_keys(const double *p, u32 n, double x0, double y0, double z0, double size, u32 bits,
+static void morton_keys(const double *p, u32 n, double x0, double y0, double z0, double size, u32 bits,
 				 u64 *keys) {
 	const double cells = (double)(1 << bits);
 	const double f = cells / size;
@@ -104,7 +103,7 @@ static u32 counts[4 * DIGIT_SIZE];
  * digits, as many as `bits` needs (a bucketing's keys: one or two), counted in one pass; a pass
  * whose digit is the same for every key is skipped. k2 and v2 hold n each.
  */
-EXPORT(radix_sort) void radix_sort(u64 *keys, u32 *values, u64 *k2, u32 *v2, u32 n, u32 bits) {
+static void radix_sort(u64 *keys, u32 *values, u64 *k2, u32 *v2, u32 n, u32 bits) {
 	if (n == 0) return;
 	const u32 passes = (bits + DIGIT_BITS - 1) / DIGIT_BITS;
 	const u32 counted = passes <= 2 ? 2 : 4; // digits counted: two loops, not one per count
@@ -334,6 +333,19 @@ static u32 level_order(const u64 *keys, const u32 *ranks, u32 m, u32 levels, u8 
 }
 
 /**
+ * The Morton keys of the n triples p (`bits` ≤ KEY_BITS per axis over [min, min + size)³, as
+ * morton_keys), sorted, with order[j] the triple of the j-th key (a bucket's build, and
+ * level_order_of). keys2 and order2 hold n each.
+ */
+EXPORT(morton_order)
+void morton_order(const double *p, u32 n, double x0, double y0, double z0, double size, u32 bits,
+				  u64 *keys, u64 *keys2, u32 *order, u32 *order2) {
+	morton_keys(p, n, x0, y0, z0, size, bits, keys);
+	for (u32 i = 0; i < n; i++) order[i] = i;
+	radix_sort(keys, order, keys2, order2, n, 3 * bits);
+}
+
+/**
  * The level order of n points in any order (the single layout, and the ancestors of the
  * buckets): keys of `levels` bits over the box, sorted with the points (order: the points in
  * Morton order), then level_order. order2 holds n and becomes the slots.
@@ -342,9 +354,7 @@ EXPORT(level_order_of)
 u32 level_order_of(const double *p, u32 n, double x0, double y0, double z0, double size, u32 levels,
 				   u64 *keys, u64 *keys2, u32 *order, u32 *order2, u32 *ranks, u8 *level, u32 *target,
 				   u32 *levelCounts) {
-	morton_keys(p, n, x0, y0, z0, size, levels, keys);
-	for (u32 i = 0; i < n; i++) order[i] = i;
-	radix_sort(keys, order, keys2, order2, n, 3 * levels);
+	morton_order(p, n, x0, y0, z0, size, levels, keys, keys2, order, order2);
 	for (u32 j = 0; j < n; j++) ranks[j] = point_rank(p + 3 * (u64)order[j]);
 	return level_order(keys, ranks, n, levels, level, order2, target, levelCounts);
 }
