@@ -563,29 +563,41 @@ i32 positions_of(const u8 *rows, u32 stride, u32 n, const double *las, double *p
 		color[1] = low & 255;
 	}
 	double x0 = __builtin_inf(), y0 = x0, z0 = x0, x1 = -x0, y1 = x1, z1 = x1;
+	int finite = 1;
+	// One pass: each triple made, stored, checked and bounded.
+#define BOUND(x, y, z)                                                                             \
+	/* x − x is 0 for a finite x, NaN for an infinite or NaN one. */                               \
+	finite &= (x - x == 0) & (y - y == 0) & (z - z == 0);                                          \
+	x0 = x < x0 ? x : x0;                                                                          \
+	x1 = x > x1 ? x : x1;                                                                          \
+	y0 = y < y0 ? y : y0;                                                                          \
+	y1 = y > y1 ? y : y1;                                                                          \
+	z0 = z < z0 ? z : z0;                                                                          \
+	z1 = z > z1 ? z : z1;
 	if (las) {
 		const double sx = las[0], sy = las[1], sz = las[2];
 		const double ox = las[3], oy = las[4], oz = las[5];
 		for (u32 i = 0; i < n; i++, rows += stride) {
 			const i32 *xyz = (const i32 *)rows;
-			p[3 * i] = (double)xyz[0] * sx + ox;
-			p[3 * i + 1] = (double)xyz[1] * sy + oy;
-			p[3 * i + 2] = (double)xyz[2] * sz + oz;
+			const double x = (double)xyz[0] * sx + ox, y = (double)xyz[1] * sy + oy,
+						 z = (double)xyz[2] * sz + oz;
+			p[3 * i] = x;
+			p[3 * i + 1] = y;
+			p[3 * i + 2] = z;
+			BOUND(x, y, z)
 		}
 	} else
-		for (u32 i = 0; i < n; i++, rows += stride) __builtin_memcpy(p + 3 * i, rows, 24);
-	int finite = 1;
-	for (u32 i = 0; i < n; i++) {
-		const double x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
-		// x − x is 0 for a finite x, NaN for an infinite or NaN one.
-		finite &= (x - x == 0) & (y - y == 0) & (z - z == 0);
-		x0 = x < x0 ? x : x0;
-		x1 = x > x1 ? x : x1;
-		y0 = y < y0 ? y : y0;
-		y1 = y > y1 ? y : y1;
-		z0 = z < z0 ? z : z0;
-		z1 = z > z1 ? z : z1;
-	}
+		for (u32 i = 0; i < n; i++, rows += stride) {
+			double x, y, z;
+			__builtin_memcpy(&x, rows, 8);
+			__builtin_memcpy(&y, rows + 8, 8);
+			__builtin_memcpy(&z, rows + 16, 8);
+			p[3 * i] = x;
+			p[3 * i + 1] = y;
+			p[3 * i + 2] = z;
+			BOUND(x, y, z)
+		}
+#undef BOUND
 	box[0] = x0;
 	box[1] = y0;
 	box[2] = z0;
