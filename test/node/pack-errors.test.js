@@ -203,6 +203,26 @@ describe('x3d-pack: bad input', { timeout: 60_000 }, () => {
 		expect(nodes).toEqual([[0, [0, 1]]]);
 	});
 
+	it('options that count something must be whole numbers in range: named in the error, nothing written', async () => {
+		for (const [key, value] of [
+			['leafPoints', 0],
+			['minChildPoints', -1],
+			['minChildPoints', 1.5],
+			['maxBucketPoints', Number.NaN],
+			['workers', '2'],
+		]) {
+			const output = join(dir, `counts-${key}`);
+			const error = await pack(join(dir, 'good.las'), { output, workers: 1, [key]: value }).then(
+				() => null,
+				(e) => e,
+			);
+			expect(error?.message, `${key} ${value}`).toMatch(
+				new RegExp(`options\\.${key} must be a whole number from [01], not ${value}`),
+			);
+			expect(existsSync(output), key).toBe(false);
+		}
+	});
+
 	it('an output folder holding other files is refused', async () => {
 		const output = join(dir, 'busy');
 		await pack(join(dir, 'good.las'), { output: join(output, 'sub'), workers: 1 });

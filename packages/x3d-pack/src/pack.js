@@ -33,6 +33,16 @@ import { htmlPage, sceneFiles } from './x3d.js';
 
 const SINGLE_LIMIT = 40_000_000;
 
+/** The options that count something, and their least values. */
+const COUNTS = [
+	['workers', 1],
+	['hierarchyStep', 1],
+	['bucketPoints', 1],
+	['maxBucketPoints', 1],
+	['leafPoints', 1],
+	['minChildPoints', 0],
+];
+
 /** Seconds per step, summed over the workers (stages.js: milliseconds, each worker's). */
 function sumStageTimes(perWorker) {
 	const sum = {};
@@ -60,6 +70,13 @@ export async function pack(input, options = {}) {
 	};
 	o.minChildPoints ??= Math.floor(o.leafPoints / 8); // no child of a few points (kernels.c, sample_bucket)
 	if (!o.output) throw new TypeError('x3d-pack: options.output (a folder) is required');
+	for (const [key, least] of COUNTS) {
+		const value = o[key];
+		if (!Number.isInteger(value) || value < least || value > 2 ** 31)
+			throw new TypeError(
+				`x3d-pack: options.${key} must be a whole number from ${least}, not ${value}`,
+			);
+	}
 	if (o.layout !== 'octree' && o.layout !== 'single')
 		throw new TypeError(`x3d-pack: layout '${o.layout}' is not 'octree' or 'single'`);
 	const info =
@@ -271,7 +288,7 @@ export async function pack(input, options = {}) {
 			source: info.file,
 			title: o.title ?? name,
 		};
-		const { root, chunks } = sceneFiles(treeInfo, Math.max(1, o.hierarchyStep), (chunk, text) =>
+		const { root, chunks } = sceneFiles(treeInfo, o.hierarchyStep, (chunk, text) =>
 			writeFileSync(join(staging, 'h', `${chunk}.x3d`), text),
 		);
 		writeFileSync(join(staging, `${name}.x3d`), root);
