@@ -102,6 +102,7 @@ export async function pack(input, options = {}) {
 	const bar = progressOf(o);
 	const report = (phase, done, total) => o.onProgress?.({ phase, done, total });
 	const pool = new WorkerPool(o.workers);
+	let closing = null;
 	const abort = () => {
 		if (o.signal?.aborted)
 			throw Object.assign(new Error('x3d-pack: stopped'), { name: 'AbortError' });
@@ -266,6 +267,8 @@ export async function pack(input, options = {}) {
 		bar?.end();
 		const buildSeconds = (performance.now() - buildStarted) / 1000;
 		const stageTimes = o.stageTimes ? sumStageTimes(await pool.broadcast('stageTimes')) : undefined;
+		// The workers are done: they stop on their threads while this one writes the X3D files.
+		closing = pool.close();
 
 		// 4. the X3D files, then everything into place.
 		const tree = assembleTree(nodes);
@@ -327,7 +330,7 @@ export async function pack(input, options = {}) {
 		rmSync(staging, { recursive: true, force: true });
 		throw error;
 	} finally {
-		await pool.close();
+		await (closing ?? pool.close());
 		rmSync(temp, { recursive: true, force: true });
 	}
 }
