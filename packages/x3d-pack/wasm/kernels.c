@@ -86,8 +86,8 @@ static inline u64 cell(double p, double min, double f, double top) {
  * Morton keys of the x y z triples p over [min, min + size)³, `bits` ≤ KEY_BITS per axis (x the
  * most significant bit of each triple: a key's leading 3-bit digits are Potree's child indices).
  */
-static void morton_keys(const double *p, u32 n, double x0, double y0, double z0, double size, u32 bits,
-				 u64 *keys) {
+static void morton_keys(const double *p, u32 n, double x0, double y0, double z0, double size,
+						u32 bits, u64 *keys) {
 	const double cells = (double)(1 << bits);
 	const double f = cells / size;
 	const double top = cells - 1;
@@ -387,8 +387,8 @@ __attribute__((import_module("env"), import_name("emit"))) void emit(u32 depth, 
  */
 EXPORT(sample_bucket)
 void sample_bucket(u64 *keys, const u32 *ranks, u32 n, u32 bucketDepth, u32 maxDepth, u32 leafPoints,
-				   u32 minChildPoints, u32 *alive, u32 *selected, u8 *taken, u32 *out, u32 *target, u64 *nodeKeys,
-				   u32 *nodeRanks, u8 *level, u32 *slot, u32 *levelCounts) {
+				   u32 minChildPoints, u32 *alive, u32 *selected, u8 *taken, u32 *out, u32 *target,
+				   u64 *nodeKeys, u32 *nodeRanks, u8 *level, u32 *slot, u32 *levelCounts) {
 	const u32 P = bucketDepth;
 	for (u32 i = 0; i < n; i++) {
 		alive[i] = i;
