@@ -7,6 +7,7 @@ import { PerspectiveCamera } from 'three';
 import { X3DLoader } from '@pointprops/x3d-loader';
 import { openSite } from '../support/binary-serve.js';
 import { packCloud, packPlane, planeCloud } from '../support/octree-clouds.js';
+import { prefixSpacing } from '../../packages/x3d-loader/src/three/octree/format.js';
 
 let site;
 beforeAll(async () => {
@@ -161,6 +162,51 @@ describe('density-following sizes: the tree the material gets', () => {
 			expect(entry.growth).toBeCloseTo(Math.sqrt(whole / drawn), 9);
 			expect(entry.children ?? []).toEqual([]);
 		}
+		cloud.dispose();
+	});
+});
+
+describe('the spacing of a prefix', () => {
+	it('is its finest whole sub-level, but not finer than the node: past its grid a node is not evenly finer', async () => {
+		const node = { spacing: 1, levelSpacing: [8, 4, 2, 1, 0.5], levelCounts: [1, 4, 16, 64, 100] };
+		expect([0, 3, 10, 63, 64, 99, 100].map((count) => prefixSpacing(node, count))).toEqual([
+			Infinity,
+			8,
+			4,
+			2,
+			1,
+			1,
+			1,
+		]);
+		expect(prefixSpacing({ ...node, spacing: NaN }, 100)).toBe(0.5);
+		// 3,000 points on a plane: the root's grid (128² cells) takes most of them and keeps the few
+		// left whole (each octant's fewer than minChildPoints, 125): sub-levels past its grid, a
+		// prefix into them, which the density tree sizes at the root's spacing.
+		const octree = await packPlane(
+			join(site.root, 'p'),
+			3000,
+			{},
+			{ name: 'plane', leafPoints: 1000 },
+		);
+		expect([...octree.nodes.keys()]).toEqual(['r']);
+		const result = await new X3DLoader()
+			.setOptions({ pointBudget: 2999, densitySize: true, streaming: { minNodePixels: 0 } })
+			.loadAsync(`${site.url}p/plane.x3d`);
+		const cloud = result.pointClouds[0];
+		let tree;
+		const setDensityTree = cloud.material.setDensityTree.bind(cloud.material);
+		cloud.material.setDensityTree = (root, matrix) => {
+			tree = root;
+			return setDensityTree(root, matrix);
+		};
+		const camera = new PerspectiveCamera(45, 1, 0.1, 1000);
+		camera.position.set(0, 0, 150);
+		camera.lookAt(0, 0, 0);
+		expect((await settle(cloud, camera)).shown).toBe(2999);
+		const root = cloud.root;
+		expect(root.levelSpacing.length).toBeGreaterThan(7);
+		expect(root.levelCounts[6]).toBeLessThan(2999);
+		expect(tree.spacing).toBeCloseTo(root.spacing * cloud.matrixWorld.getMaxScaleOnAxis(), 12);
 		cloud.dispose();
 	});
 });

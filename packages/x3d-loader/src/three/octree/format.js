@@ -90,13 +90,16 @@ export function readNodeMetadata(node) {
 
 /**
  * The spacing of the first `count` points of a node: that of the finest
- * sub-level the prefix holds whole (docs/point-octree.md, "Level order"), or
- * Infinity for a prefix shorter than the first sub-level.
+ * sub-level the prefix holds whole (docs/point-octree.md, "Level order"), but
+ * not finer than the node's own spacing, at which the whole node is drawn:
+ * past its grid, a node's sub-levels are not a finer grid over all of it (an
+ * inner node's hold the octants it keeps whole, a leaf's its rest). Infinity
+ * for a prefix shorter than the first sub-level.
  */
-export function prefixSpacing({ levelSpacing, levelCounts }, count) {
-	let spacing = Infinity;
-	for (let i = 0; i < levelCounts.length && levelCounts[i] <= count; i++) spacing = levelSpacing[i];
-	return spacing;
+export function prefixSpacing({ spacing, levelSpacing, levelCounts }, count) {
+	let finest = Infinity;
+	for (let i = 0; i < levelCounts.length && levelCounts[i] <= count; i++) finest = levelSpacing[i];
+	return spacing > finest ? spacing : finest;
 }
 
 /**
