@@ -3,11 +3,11 @@
 //     spill files, one per bucket (node of the partition depth) and worker;
 //  2. build: buckets too large for one worker are split into their
 //     children's buckets; every other bucket is loaded by one worker, which
-//     samples its subtree (writing the node files) and its share of its
-//     ancestors (to more spill files);
+//     samples its subtree (writing the node files and the hierarchy chunks
+//     below the bucket) and its share of its ancestors (to more spill files);
 //  3. finish: the ancestors are level-ordered and written;
-//  4. the X3D files are written, and everything is moved into place with
-//     the root scene last.
+//  4. the root scene and the chunks above the buckets are written, and
+//     everything is moved into place with the root scene last.
 // Memory: a worker holds one chunk, or one bucket of at most maxBucketPoints;
 // the main thread holds one summary per node, never per point.
 import {
@@ -29,6 +29,7 @@ import { WorkerPool } from './pool.js';
 import { ProgressBar } from './progress.js';
 import { colorRuleOf } from './node-files.js';
 import { GRID, GRID_BITS, KEY_BITS } from './octree.js';
+import { assembleTree } from './tree.js';
 import { htmlPage, sceneFiles } from './x3d.js';
 
 const SINGLE_LIMIT = 40_000_000;
@@ -174,11 +175,16 @@ export async function pack(input, options = {}) {
 		const colorRule = colorRuleOf(color);
 		const resolution = info.resolution ?? cube.size * 2 ** -40;
 		const maxDepth = Math.max(0, Math.min(30, Math.ceil(Math.log2(cube.size / GRID / resolution))));
-		await initWorkers({ origin, colorRule });
+		// The workers write the hierarchy chunks below each bucket they build (worker.js, bucketChunks).
+		const scene =
+			o.layout === 'octree' ? { step: o.hierarchyStep, spacing: cube.size / GRID } : null;
+		await initWorkers({ origin, colorRule, scene });
 
 		// 2. build
 		const nodes = [];
 		const ancestors = new Map();
+		const builtBuckets = new Set(); // their hierarchy chunks are written already
+		let workerChunks = 0;
 		let built = 0;
 		let tag = 0;
 		let largestBucket = 0; // points, of the largest bucket a worker loaded
@@ -242,6 +248,8 @@ export async function pack(input, options = {}) {
 				});
 				removeFiles(bucket.files);
 				nodes.push(...r.nodes);
+				builtBuckets.add(bucket.name);
+				workerChunks += r.chunks;
 				for (const [ancestor, { count, file }] of Object.entries(r.ancestors))
 					addBucket(ancestors, ancestor, count, file);
 				built += bucket.count;
@@ -291,9 +299,19 @@ export async function pack(input, options = {}) {
 			source: info.file,
 			title: o.title ?? name,
 		};
-		const { root, chunks } = sceneFiles(treeInfo, o.hierarchyStep, (chunk, text) =>
-			writeFileSync(join(staging, 'h', `${chunk}.x3d`), text),
+		// A chunk below a built bucket (its name starts with the bucket's) was written by its worker.
+		const inBuiltBucket = ({ name: n }) => {
+			for (let length = 1; length <= n.length; length++)
+				if (builtBuckets.has(n.slice(0, length))) return true;
+			return false;
+		};
+		const { root, chunks: mainChunks } = sceneFiles(
+			treeInfo,
+			o.hierarchyStep,
+			(chunk, text) => writeFileSync(join(staging, 'h', `${chunk}.x3d`), text),
+			inBuiltBucket,
 		);
+		const chunks = mainChunks + workerChunks;
 		writeFileSync(join(staging, `${name}.x3d`), root);
 		if (o.html)
 			writeFileSync(join(staging, `${name}.html`), htmlPage(o.title ?? name, `${name}.x3d`));
@@ -408,39 +426,4 @@ function commit(staging, out, name, html) {
 	// Partial folders of runs that were killed before they could clean up.
 	for (const f of readdirSync(out))
 		if (f.startsWith('.x3d-pack-partial-')) rmSync(join(out, f), { recursive: true, force: true });
-}
-
-/** Node summaries → a tree with subtree boxes and counts. */
-function assembleTree(nodes) {
-	const byName = new Map();
-	for (const n of nodes)
-		byName.set(n.name, {
-			...n,
-			children: [],
-			subtreeMin: [...n.min],
-			subtreeMax: [...n.max],
-			subtreePoints: n.count,
-		});
-	const names = [...byName.keys()].sort((a, b) => b.length - a.length || (a < b ? -1 : 1));
-	let depth = 0;
-	for (const name of names) {
-		const node = byName.get(name);
-		depth = Math.max(depth, name.length - 1);
-		if (name === 'r') continue;
-		const parentName = name.slice(0, -1);
-		const parent = byName.get(parentName);
-		if (!parent) {
-			throw new Error(`x3d-pack: internal error: node ${name} has no parent ${parentName}`);
-		}
-		parent.children.push(node);
-		parent.subtreePoints += node.subtreePoints;
-		for (let k = 0; k < 3; k++) {
-			parent.subtreeMin[k] = Math.min(parent.subtreeMin[k], node.subtreeMin[k]);
-			parent.subtreeMax[k] = Math.max(parent.subtreeMax[k], node.subtreeMax[k]);
-		}
-	}
-	for (const node of byName.values()) node.children.sort((a, b) => (a.name < b.name ? -1 : 1));
-	const root = byName.get('r');
-	if (!root) throw new Error('x3d-pack: internal error: no root node');
-	return { root, depth };
 }

@@ -1,6 +1,8 @@
 // A worker thread of x3d-pack: decodes chunks into spill buckets, splits
 // buckets, builds the subtrees of buckets and finishes nodes. Every task's
 // state is in its message and in files; see pack.js for the passes.
+import { writeFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { parentPort, workerData } from 'node:worker_threads';
 import { columnSpecs } from './columns.js';
 import { decodeChunk, decodeRecords } from './inputs/decode.js';
@@ -10,6 +12,8 @@ import { colorTable, writeNode } from './node-files.js';
 import { bucketRows, buildBucket, levelOrderOf, pointRanks, setColorTable } from './kernels.js';
 import { rowCodec, rowWords } from './rows.js';
 import { lap, stageTimes, startTask, timeStages } from './stages.js';
+import { assembleTree } from './tree.js';
+import { chunkFiles } from './x3d.js';
 
 const { index } = workerData;
 let job = null;
@@ -133,7 +137,9 @@ const handlers = {
 		lap('build: ancestors spill');
 		for (const [name, { count: n, file }] of Object.entries(writer.take()))
 			ancestors[name] = { count: n, file };
-		return { nodes, ancestors };
+		const chunks = nodes.length && job.scene ? bucketChunks(bucket, nodes, cube) : 0;
+		lap('build: hierarchy chunks');
+		return { nodes, ancestors, chunks };
 	},
 
 	finish({ name, files, count, cube, levels }) {
@@ -152,6 +158,24 @@ const handlers = {
 		return { nodes: [writeNode(job, name, order)] };
 	},
 };
+
+/**
+ * The hierarchy chunks below a bucket's node (x3d.js, chunkFiles), written here as soon as the
+ * bucket is built: its subtree is final, and the main thread then writes only those above the
+ * buckets (pack.js). The chunk roots are every `step` levels from the root, so the first below the
+ * bucket is at the next multiple of `step`. Returns how many were written.
+ */
+function bucketChunks(bucket, nodes, cube) {
+	const { step, spacing } = job.scene;
+	const depth = bucket.length - 1;
+	const first = Math.max(step, Math.ceil(depth / step) * step);
+	let roots = [assembleTree(nodes, bucket).root];
+	for (let d = depth; d < first; d++) roots = roots.flatMap((node) => node.children);
+	const tree = { cube, spacing, layout: 'octree', attributes: job.schema.attributes };
+	return chunkFiles(tree, step, roots, (name, text) =>
+		writeFileSync(join(job.outDir, 'h', `${name}.x3d`), text),
+	);
+}
 
 /**
  * Points far outside the header's bounds in a LAZ chunk: decoded past the end

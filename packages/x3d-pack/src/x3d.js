@@ -161,10 +161,11 @@ const HEAD = `<?xml version="1.0" encoding="UTF-8"?>
  * @param {number} step  levels per file
  * @param {(name: string, text: string) => void} writeChunk  called for each chunk as it is made
  *   (so that the text of all of them is never in memory at once)
- * @returns {{ root: string, chunks: number }}
+ * @param {(node: TreeNode) => boolean} [elsewhere]  chunks (with all below them) another writer
+ *   makes: the workers write those below their buckets (worker.js, build)
+ * @returns {{ root: string, chunks: number }}  chunks: how many this call wrote
  */
-export function sceneFiles(tree, step, writeChunk) {
-	let chunks = 0;
+export function sceneFiles(tree, step, writeChunk, elsewhere = () => false) {
 	const pending = [];
 	const attributes = attributeEntries(tree.attributes);
 	const spacing = spacingTexts(tree.cube.size);
@@ -173,20 +174,7 @@ export function sceneFiles(tree, step, writeChunk) {
 		tree.layout === 'single'
 			? shape(tree.root, tree, state, '   ', true)
 			: group(tree.root, tree, state, step, pending, '   ');
-	while (pending.length) {
-		const node = pending.pop();
-		// URLs are relative to the file that holds them: chunks are in h/.
-		const local = { appearance: false, nodes: '../n/', chunks: '', attributes, spacing };
-		const depth = node.name.length - 1;
-		const children = [];
-		const text = group(node, tree, local, depth + step, children, '  ');
-		pending.push(...children);
-		chunks++;
-		writeChunk(
-			node.name,
-			`${HEAD}<X3D profile='Interchange' version='4.0'>\n <head><meta name='generator' content='x3d-pack ${VERSION}'/></head>\n <Scene>\n${text} </Scene>\n</X3D>\n`,
-		);
-	}
+	const chunks = chunkFiles(tree, step, pending, writeChunk, elsewhere);
 	const { origin, root } = tree;
 	const center = centerOf(root.subtreeMin, root.subtreeMax);
 	const size = sizeOf(root.subtreeMin, root.subtreeMax);
@@ -232,6 +220,38 @@ ${m}${body}  </Transform>
 </X3D>
 `;
 	return { root: rootText, chunks };
+}
+
+/**
+ * The hierarchy chunks rooted at `roots` and at the chunk roots below them (every `step` levels),
+ * but those `elsewhere` says another writer makes; each written by writeChunk as it is made.
+ * `tree` needs { cube: { size }, spacing, layout, attributes }. Returns how many it wrote.
+ * @param {object} tree
+ * @param {number} step
+ * @param {TreeNode[]} roots
+ * @param {(name: string, text: string) => void} writeChunk
+ * @param {(node: TreeNode) => boolean} [elsewhere]
+ */
+export function chunkFiles(tree, step, roots, writeChunk, elsewhere = () => false) {
+	const attributes = attributeEntries(tree.attributes);
+	const spacing = spacingTexts(tree.cube.size);
+	const pending = roots.filter((node) => !elsewhere(node));
+	let chunks = 0;
+	while (pending.length) {
+		const node = pending.pop();
+		// URLs are relative to the file that holds them: chunks are in h/.
+		const local = { appearance: false, nodes: '../n/', chunks: '', attributes, spacing };
+		const depth = node.name.length - 1;
+		const children = [];
+		const text = group(node, tree, local, depth + step, children, '  ');
+		pending.push(...children.filter((child) => !elsewhere(child)));
+		chunks++;
+		writeChunk(
+			node.name,
+			`${HEAD}<X3D profile='Interchange' version='4.0'>\n <head><meta name='generator' content='x3d-pack ${VERSION}'/></head>\n <Scene>\n${text} </Scene>\n</X3D>\n`,
+		);
+	}
+	return chunks;
 }
 
 /** An X3DOM page that shows the root scene. */
