@@ -183,8 +183,7 @@ export async function pack(input, options = {}) {
 		// 2. build
 		const nodes = [];
 		const ancestors = new Map();
-		const builtBuckets = new Set(); // their hierarchy chunks are written already
-		let workerChunks = 0;
+		const workerChunks = new Set(); // hierarchy chunks the workers wrote (worker.js, bucketChunks)
 		let built = 0;
 		let tag = 0;
 		let largestBucket = 0; // points, of the largest bucket a worker loaded
@@ -248,8 +247,7 @@ export async function pack(input, options = {}) {
 				});
 				removeFiles(bucket.files);
 				nodes.push(...r.nodes);
-				builtBuckets.add(bucket.name);
-				workerChunks += r.chunks;
+				for (const chunk of r.chunks) workerChunks.add(chunk);
 				for (const [ancestor, { count, file }] of Object.entries(r.ancestors))
 					addBucket(ancestors, ancestor, count, file);
 				built += bucket.count;
@@ -299,19 +297,13 @@ export async function pack(input, options = {}) {
 			source: info.file,
 			title: o.title ?? name,
 		};
-		// A chunk below a built bucket (its name starts with the bucket's) was written by its worker.
-		const inBuiltBucket = ({ name: n }) => {
-			for (let length = 1; length <= n.length; length++)
-				if (builtBuckets.has(n.slice(0, length))) return true;
-			return false;
-		};
 		const { root, chunks: mainChunks } = sceneFiles(
 			treeInfo,
 			o.hierarchyStep,
 			(chunk, text) => writeFileSync(join(staging, 'h', `${chunk}.x3d`), text),
-			inBuiltBucket,
+			workerChunks,
 		);
-		const chunks = mainChunks + workerChunks;
+		const chunks = mainChunks + workerChunks.size;
 		writeFileSync(join(staging, `${name}.x3d`), root);
 		if (o.html)
 			writeFileSync(join(staging, `${name}.html`), htmlPage(o.title ?? name, `${name}.x3d`));

@@ -137,7 +137,7 @@ const handlers = {
 		lap('build: ancestors spill');
 		for (const [name, { count: n, file }] of Object.entries(writer.take()))
 			ancestors[name] = { count: n, file };
-		const chunks = nodes.length && job.scene ? bucketChunks(bucket, nodes, cube) : 0;
+		const chunks = nodes.length && job.scene ? bucketChunks(bucket, nodes, cube) : [];
 		lap('build: hierarchy chunks');
 		return { nodes, ancestors, chunks };
 	},
@@ -163,7 +163,7 @@ const handlers = {
  * The hierarchy chunks below a bucket's node (x3d.js, chunkFiles), written here as soon as the
  * bucket is built: its subtree is final, and the main thread then writes only those above the
  * buckets (pack.js). The chunk roots are every `step` levels from the root, so the first below the
- * bucket is at the next multiple of `step`. Returns how many were written.
+ * bucket is at the next multiple of `step`. Returns their names (pack.js skips them).
  */
 function bucketChunks(bucket, nodes, cube) {
 	const { step, spacing } = job.scene;

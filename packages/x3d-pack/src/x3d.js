@@ -161,20 +161,19 @@ const HEAD = `<?xml version="1.0" encoding="UTF-8"?>
  * @param {number} step  levels per file
  * @param {(name: string, text: string) => void} writeChunk  called for each chunk as it is made
  *   (so that the text of all of them is never in memory at once)
- * @param {(node: TreeNode) => boolean} [elsewhere]  chunks (with all below them) another writer
- *   makes: the workers write those below their buckets (worker.js, build)
+ * @param {Set<string>} [written]  chunks (with all below them) written already: the workers'
+ *   (worker.js, bucketChunks)
  * @returns {{ root: string, chunks: number }}  chunks: how many this call wrote
  */
-export function sceneFiles(tree, step, writeChunk, elsewhere = () => false) {
+export function sceneFiles(tree, step, writeChunk, written = new Set()) {
 	const pending = [];
-	const attributes = attributeEntries(tree.attributes);
-	const spacing = spacingTexts(tree.cube.size);
-	const state = { appearance: false, nodes: 'n/', chunks: 'h/', attributes, spacing };
+	const texts = sceneTexts(tree);
+	const state = { appearance: false, nodes: 'n/', chunks: 'h/', ...texts };
 	const body =
 		tree.layout === 'single'
 			? shape(tree.root, tree, state, '   ', true)
 			: group(tree.root, tree, state, step, pending, '   ');
-	const chunks = chunkFiles(tree, step, pending, writeChunk, elsewhere);
+	const chunks = writeChunks(tree, step, pending, writeChunk, written, texts).length;
 	const { origin, root } = tree;
 	const center = centerOf(root.subtreeMin, root.subtreeMax);
 	const size = sizeOf(root.subtreeMin, root.subtreeMax);
@@ -222,36 +221,45 @@ ${m}${body}  </Transform>
 	return { root: rootText, chunks };
 }
 
+/** What every Shape of a scene shares: its attributes' metadata text, its spacings' text. */
+const sceneTexts = (tree) => ({
+	attributes: attributeEntries(tree.attributes),
+	spacing: spacingTexts(tree.cube.size),
+});
+
 /**
  * The hierarchy chunks rooted at `roots` and at the chunk roots below them (every `step` levels),
- * but those `elsewhere` says another writer makes; each written by writeChunk as it is made.
- * `tree` needs { cube: { size }, spacing, layout, attributes }. Returns how many it wrote.
+ * each written by writeChunk as it is made. `tree` needs { cube: { size }, spacing, layout,
+ * attributes }. Returns the names of the chunks written.
  * @param {object} tree
  * @param {number} step
  * @param {TreeNode[]} roots
  * @param {(name: string, text: string) => void} writeChunk
- * @param {(node: TreeNode) => boolean} [elsewhere]
+ * @returns {string[]}
  */
-export function chunkFiles(tree, step, roots, writeChunk, elsewhere = () => false) {
-	const attributes = attributeEntries(tree.attributes);
-	const spacing = spacingTexts(tree.cube.size);
-	const pending = roots.filter((node) => !elsewhere(node));
-	let chunks = 0;
+export function chunkFiles(tree, step, roots, writeChunk) {
+	return writeChunks(tree, step, roots, writeChunk, new Set(), sceneTexts(tree));
+}
+
+/** chunkFiles, but for the chunks `written` already (and those below them). */
+function writeChunks(tree, step, roots, writeChunk, written, texts) {
+	const pending = roots.filter((node) => !written.has(node.name));
+	const names = [];
 	while (pending.length) {
 		const node = pending.pop();
 		// URLs are relative to the file that holds them: chunks are in h/.
-		const local = { appearance: false, nodes: '../n/', chunks: '', attributes, spacing };
+		const local = { appearance: false, nodes: '../n/', chunks: '', ...texts };
 		const depth = node.name.length - 1;
 		const children = [];
 		const text = group(node, tree, local, depth + step, children, '  ');
-		pending.push(...children.filter((child) => !elsewhere(child)));
-		chunks++;
+		pending.push(...children.filter((child) => !written.has(child.name)));
+		names.push(node.name);
 		writeChunk(
 			node.name,
 			`${HEAD}<X3D profile='Interchange' version='4.0'>\n <head><meta name='generator' content='x3d-pack ${VERSION}'/></head>\n <Scene>\n${text} </Scene>\n</X3D>\n`,
 		);
 	}
-	return chunks;
+	return names;
 }
 
 /** An X3DOM page that shows the root scene. */
