@@ -1,7 +1,7 @@
 // Spill files: points on disk between the passes, in blocks of rows (./rows.js;
 // a block: count (u32), 4 zero bytes, then count rows). Writers buffer up to a
-// byte budget and append; readers read a bucket's blocks straight into one
-// buffer of rows.
+// byte budget and append (a budget of 0: each block written as it comes);
+// readers read a bucket's blocks straight into one buffer of rows.
 import { closeSync, openSync, readSync, fstatSync } from 'node:fs';
 import { join } from 'node:path';
 import { gatherRows } from './rows.js';
@@ -62,9 +62,7 @@ export class SpillWriter {
 			this.block(bucket, count).set(rows, 8);
 			return;
 		}
-		const head = new Uint8Array(8);
-		new DataView(head.buffer).setUint32(0, count, true);
-		writeParts(this.fdOf(bucket), [head, rows]);
+		writeParts(this.fdOf(bucket), [writeHead(Buffer.allocUnsafe(8), count), rows]);
 		this.counts.set(bucket, (this.counts.get(bucket) ?? 0) + count);
 	}
 
@@ -78,9 +76,7 @@ export class SpillWriter {
 			this.staging = Buffer.allocUnsafeSlow(capacity); // not pooled: byte offset 0, for Uint32 views
 			this.used = 0;
 		}
-		const block = this.staging.subarray(this.used, this.used + size);
-		block.writeUInt32LE(count, 0);
-		block.writeUInt32LE(0, 4);
+		const block = writeHead(this.staging.subarray(this.used, this.used + size), count);
 		this.used += size;
 		this.pendingBytes += size;
 		if (!this.pending.has(bucket)) this.pending.set(bucket, []);
@@ -119,6 +115,13 @@ export class SpillWriter {
 		this.counts.clear();
 		return out;
 	}
+}
+
+/** A block's head at the start of `block` (a Buffer): its row count (u32) and 4 zero bytes. */
+function writeHead(block, count) {
+	block.writeUInt32LE(count, 0);
+	block.writeUInt32LE(0, 4);
+	return block;
 }
 
 /**
