@@ -15,6 +15,25 @@ beforeAll(async () => {
 });
 afterAll(() => site?.close());
 
+/** The density tree the cloud last gave its material: `watchDensityTree(cloud)()`. */
+function watchDensityTree(cloud) {
+	let tree;
+	const setDensityTree = cloud.material.setDensityTree.bind(cloud.material);
+	cloud.material.setDensityTree = (root, matrix) => {
+		tree = root;
+		return setDensityTree(root, matrix);
+	};
+	return () => tree;
+}
+
+/** A camera `height` above the origin, looking down at it. */
+function cameraAbove(height) {
+	const camera = new PerspectiveCamera(45, 1, 0.1, 1000);
+	camera.position.set(0, 0, height);
+	camera.lookAt(0, 0, 0);
+	return camera;
+}
+
 const settle = async (cloud, camera, frames = 200) => {
 	let stats;
 	for (let i = 0; i < frames; i++) {
@@ -119,22 +138,15 @@ describe('density-following sizes: the tree the material gets', () => {
 			.setOptions({ pointBudget: 1e9, densitySize: true, streaming: { minNodePixels: 0 } })
 			.loadAsync(`${site.url}g/plane.x3d`);
 		const cloud = result.pointClouds[0];
-		let tree;
-		const setDensityTree = cloud.material.setDensityTree.bind(cloud.material);
-		cloud.material.setDensityTree = (root, matrix) => {
-			tree = root;
-			return setDensityTree(root, matrix);
-		};
-		const camera = new PerspectiveCamera(45, 1, 0.1, 1000);
-		camera.position.set(0, 0, 150);
-		camera.lookAt(0, 0, 0);
+		const densityTree = watchDensityTree(cloud);
+		const camera = cameraAbove(150);
 		const entries = (node, list = []) => {
 			list.push(node);
 			for (const child of node.children ?? []) entries(child, list);
 			return list;
 		};
 		expect((await settle(cloud, camera)).shown).toBe(40000);
-		const full = entries(tree);
+		const full = entries(densityTree());
 		expect(full.length).toBe(octree.nodes.size);
 		for (const entry of full) expect(entry.growth).toBe(1);
 
@@ -144,14 +156,16 @@ describe('density-following sizes: the tree the material gets', () => {
 		const shown = Math.floor(root.count / 4);
 		cloud.pointBudget = shown;
 		expect(cloud.update(camera, null).shown).toBe(shown);
-		expect(tree.growth).toBeCloseTo(Math.sqrt(root.count / shown), 12);
-		expect(tree.growth).toBeCloseTo(2, 3);
+		expect(densityTree().growth).toBeCloseTo(Math.sqrt(root.count / shown), 12);
+		expect(densityTree().growth).toBeCloseTo(2, 3);
 		const children = [...octree.nodes.values()].filter((n) => n.depth === 1);
-		expect(tree.children.map((c) => c.octant).sort()).toEqual(
-			children.map((c) => Number(c.name.at(-1))).sort(),
-		);
+		expect(
+			densityTree()
+				.children.map((c) => c.octant)
+				.sort(),
+		).toEqual(children.map((c) => Number(c.name.at(-1))).sort());
 		const below = 40000 - root.count;
-		for (const entry of tree.children) {
+		for (const entry of densityTree().children) {
 			const child = children.find((c) => Number(c.name.at(-1)) === entry.octant);
 			const subtree = [...octree.nodes.values()]
 				.filter((n) => n.name.startsWith(child.name))
@@ -193,20 +207,16 @@ describe('the spacing of a prefix', () => {
 			.setOptions({ pointBudget: 2999, densitySize: true, streaming: { minNodePixels: 0 } })
 			.loadAsync(`${site.url}p/plane.x3d`);
 		const cloud = result.pointClouds[0];
-		let tree;
-		const setDensityTree = cloud.material.setDensityTree.bind(cloud.material);
-		cloud.material.setDensityTree = (root, matrix) => {
-			tree = root;
-			return setDensityTree(root, matrix);
-		};
-		const camera = new PerspectiveCamera(45, 1, 0.1, 1000);
-		camera.position.set(0, 0, 150);
-		camera.lookAt(0, 0, 0);
+		const densityTree = watchDensityTree(cloud);
+		const camera = cameraAbove(150);
 		expect((await settle(cloud, camera)).shown).toBe(2999);
 		const root = cloud.root;
 		expect(root.levelSpacing.length).toBeGreaterThan(7);
 		expect(root.levelCounts[6]).toBeLessThan(2999);
-		expect(tree.spacing).toBeCloseTo(root.spacing * cloud.matrixWorld.getMaxScaleOnAxis(), 12);
+		expect(densityTree().spacing).toBeCloseTo(
+			root.spacing * cloud.matrixWorld.getMaxScaleOnAxis(),
+			12,
+		);
 		cloud.dispose();
 	});
 });
@@ -240,9 +250,7 @@ describe('point octrees, static and chunked', () => {
 			.setOptions({ pointBudget: 1e6, streaming: { minNodePixels: 0 } })
 			.loadAsync(`${site.url}c/plane.x3d`);
 		const cloud = result.pointClouds[0];
-		const camera = new PerspectiveCamera(45, 1, 0.1, 1000);
-		camera.position.set(0, 0, 120);
-		camera.lookAt(0, 0, 0);
+		const camera = cameraAbove(120);
 		const stats = await settle(cloud, camera);
 		expect(result.warnings.map(String)).toEqual([]);
 		expect(stats.shown).toBe(30000);
