@@ -176,7 +176,7 @@ describe('x3d-pack: bad input', { timeout: 60_000 }, () => {
 		let filled = false;
 		const bucket = {
 			count: 30_000_000,
-			codec: { stride: 36, fields: [], rowPositions: {} },
+			codec: { stride: 24, fields: [], rowPositions: {} }, // rows of x y z (Float64)
 			box: { min: [0, 0, 0], size: 1 },
 			depth: 17,
 			maxDepth: 17,
@@ -197,7 +197,7 @@ describe('x3d-pack: bad input', { timeout: 60_000 }, () => {
 		const nodes = [];
 		buildBucket(
 			{ ...bucket, count: 2, depth: 0, maxDepth: 17 },
-			(rows, p) => p.set(positions),
+			(rows) => new Float64Array(rows.buffer, rows.byteOffset, 6).set(positions),
 			(e) => nodes.push([e.depth, Array.from(e.indices)]),
 		);
 		expect(nodes).toEqual([[0, [0, 1]]]);

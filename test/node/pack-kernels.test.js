@@ -108,8 +108,21 @@ function referenceBuild(positions, bucket, limits) {
 const byDepthAndName = (emits) =>
 	[...emits].sort((a, b) => a.depth - b.depth || (a.name < b.name ? -1 : a.name > b.name ? 1 : 0));
 
-/** Rows of one 32-bit word and no value columns (rows.js, RowCodec). */
-const rowsOnly = { stride: 4, fields: [], rowPositions: {} };
+/**
+ * Rows of a point's x y z (three Float64s, as rows.js lays out columns) and its index (a Uint32
+ * after them, to see the order the kernels sort the rows into), no value columns.
+ */
+const rowsOnly = { stride: 32, fields: [], rowPositions: {} };
+
+/** `positions` into rows of rowsOnly, each with its point's index. */
+function writeRows(rows, positions) {
+	const xyz = new Float64Array(rows.buffer, rows.byteOffset, rows.byteLength / 8);
+	const words = new Uint32Array(rows.buffer, rows.byteOffset, rows.byteLength / 4);
+	for (let i = 0; i < positions.length / 3; i++) {
+		xyz.set(positions.subarray(i * 3, i * 3 + 3), i * 4);
+		words[i * 8 + 6] = i;
+	}
+}
 
 /** The kernels' build of the same bucket (src/kernels.js, buildBucket). */
 function kernelBuild(positions, bucket, limits) {
@@ -118,13 +131,10 @@ function kernelBuild(positions, bucket, limits) {
 	let rowOrder;
 	buildBucket(
 		{ count: n, codec: rowsOnly, box: nodeBox(cube, bucket), depth: bucket.length - 1, ...limits },
-		(rows, p) => {
-			// Each row holds its point's index, to see the order the kernels sorted the rows into.
-			new Uint32Array(rows.buffer, rows.byteOffset, n).forEach((_, i, a) => (a[i] = i));
-			p.set(positions);
-		},
+		(rows) => writeRows(rows, positions),
 		({ depth, prefix, indices, rows, node }) => {
-			rowOrder ??= Array.from(new Uint32Array(rows.buffer, rows.byteOffset, n));
+			const words = new Uint32Array(rows.buffer, rows.byteOffset, n * 8);
+			rowOrder ??= Array.from({ length: n }, (_, j) => words[j * 8 + 6]);
 			let digits = '';
 			for (let i = depth - bucket.length; i >= 0; i--) digits += Math.floor(prefix / 8 ** i) % 8;
 			const name = node ? bucket + digits : bucket.slice(0, depth + 1);
@@ -225,12 +235,12 @@ describe('x3d-pack kernels against the JavaScript implementation', () => {
 				box,
 				levels,
 			);
-			const kernels = levelOrderOf(n, rowsOnly, (rows, p) => p.set(positions), box, levels);
+			const kernels = levelOrderOf(n, rowsOnly, (rows) => writeRows(rows, positions), box, levels);
 			expect(Array.from(kernels.source), `levels ${levels}`).toEqual(Array.from(reference.source));
 			expect(Array.from(kernels.target), `levels ${levels}`).toEqual(Array.from(reference.target));
 			expect(kernels.levelCounts).toEqual(reference.levelCounts);
 		}
-		expect(Array.from(kernelRanks(n, rowsOnly, (rows, p) => p.set(positions)))).toEqual(
+		expect(Array.from(kernelRanks(n, rowsOnly, (rows) => writeRows(rows, positions)))).toEqual(
 			Array.from(pointRanks(positions, n)),
 		);
 	});

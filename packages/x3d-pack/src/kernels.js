@@ -133,15 +133,14 @@ export function setColorTable(table) {
 }
 
 /**
- * The build of one bucket (worker.js, build): `fill(rows, positions, fromRows)` writes the
- * bucket's rows (of the codec, rows.js) and their x y z, or calls fromRows() to have them made
- * of the rows written (kernels.c, positions_of); then the rows are sorted into Morton order over `box`, sampled into the nodes
- * of every depth, and each node of the bucket's subtree given its level order (kernels.c,
- * sample_bucket). `emit` is called once per node and depth, with views valid until it returns.
+ * The build of one bucket (worker.js, build): `fill(rows)` writes the bucket's rows (of the
+ * codec, rows.js), whose x y z are then made of them (kernels.c, positions_of); then the rows are
+ * sorted into Morton order over `box`, sampled into the nodes of every depth, and each node of
+ * the bucket's subtree given its level order (kernels.c, sample_bucket). `emit` is called once per node and depth, with views valid until it returns.
  * @param {{ count: number, codec: import('./rows.js').RowCodec, box: { min: number[], size: number },
  *   depth: number, maxDepth: number, leafPoints: number, minChildPoints: number }} bucket
  *   depth: the bucket's; leafPoints, minChildPoints: see kernels.c, sample_bucket
- * @param {(rows: Uint8Array, positions: Float64Array, fromRows: () => void) => void} fill
+ * @param {(rows: Uint8Array) => void} fill
  * @param {(e: { depth: number, prefix: number, indices: Uint32Array, rows: Uint8Array,
  *   node: NodeOrder | null }) => void} emit
  *   indices: the points (rows of `rows`, which are in Morton order); prefix: the node's Morton
@@ -181,9 +180,8 @@ export function buildBucket(
 	);
 	const { ptr, view } = memory;
 	const sortedRows = view(Uint8Array, 'sortedRows', rowBytes);
-	fill(view(Uint8Array, 'rows', rowBytes), view(Float64Array, 'positions', n * 3), () =>
-		positionsOf(memory, codec, ptr('rows'), n, 'positions'),
-	);
+	fill(view(Uint8Array, 'rows', rowBytes));
+	positionsOf(memory, codec, ptr('rows'), n, 'positions');
 	lap('build: reading the spill');
 	const { min, size } = box;
 	kernels.morton_order(
@@ -224,11 +222,11 @@ export function buildBucket(
 
 /**
  * The level order of `count` points in any order (kernels.c, level_order_of): the single
- * layout's node, and the ancestors of the buckets. `fill(rows, positions, fromRows)` writes
- * their rows (of the codec, rows.js) and x y z, as buildBucket's.
+ * layout's node, and the ancestors of the buckets. `fill(rows)` writes their rows (of the
+ * codec, rows.js), as buildBucket's.
  * @param {number} count
  * @param {import('./rows.js').RowCodec} codec
- * @param {(rows: Uint8Array, positions: Float64Array, fromRows: () => void) => void} fill
+ * @param {(rows: Uint8Array) => void} fill
  * @param {{ min: number[], size: number }} box  the node's
  * @param {number} levels  sub-levels, ≤ KEY_BITS
  * @returns {NodeOrder}
@@ -243,9 +241,8 @@ export function levelOrderOf(count, codec, fill, { min, size }, levels) {
 		...nodeRegions(n, codec),
 	]);
 	const { ptr, view } = memory;
-	fill(view(Uint8Array, 'rows', codec.stride * n), view(Float64Array, 'positions', n * 3), () =>
-		positionsOf(memory, codec, ptr('rows'), n, 'positions'),
-	);
+	fill(view(Uint8Array, 'rows', codec.stride * n));
+	positionsOf(memory, codec, ptr('rows'), n, 'positions');
 	const used = kernels.level_order_of(
 		...[ptr('positions'), n, min[0], min[1], min[2], size, levels],
 		...['keys', 'keys2', 'order', 'order2', 'ranks', 'level', 'target', 'levelCounts'].map(ptr),
@@ -323,10 +320,10 @@ export function bucketRows(rows, count, codec, cells, exclude) {
 
 /**
  * The rank of each of `count` points (kernels.c, point_rank): a cell keeps its point of lowest
- * rank. `fill(rows, positions, fromRows)` writes their rows and x y z, as buildBucket's.
+ * rank. `fill(rows)` writes their rows, as buildBucket's.
  * @param {number} count
  * @param {import('./rows.js').RowCodec} codec
- * @param {(rows: Uint8Array, positions: Float64Array, fromRows: () => void) => void} fill
+ * @param {(rows: Uint8Array) => void} fill
  * @returns {Uint32Array} a view valid until the next task
  */
 export function pointRanks(count, codec, fill) {
@@ -338,11 +335,8 @@ export function pointRanks(count, codec, fill) {
 		['box', 6 * 8],
 	]);
 	const { ptr, view } = memory;
-	fill(
-		view(Uint8Array, 'rows', codec.stride * count),
-		view(Float64Array, 'positions', count * 3),
-		() => positionsOf(memory, codec, ptr('rows'), count, 'positions'),
-	);
+	fill(view(Uint8Array, 'rows', codec.stride * count));
+	positionsOf(memory, codec, ptr('rows'), count, 'positions');
 	kernels.point_ranks(ptr('positions'), count, ptr('ranks'));
 	return view(Uint32Array, 'ranks', count);
 }

@@ -119,10 +119,7 @@ const handlers = {
 				leafPoints,
 				minChildPoints,
 			},
-			(rows, positions, fromRows) => {
-				readSpill(files, codec.stride, count, rows);
-				fromRows();
-			},
+			(rows) => readSpill(files, codec.stride, count, rows),
 			({ depth, prefix, indices, rows, node }) => {
 				lap('build: sampling and level orders');
 				if (node) nodes.push(writeNode(job, bucket + digits(prefix, depth - bucketDepth), node));
@@ -147,10 +144,7 @@ const handlers = {
 		const order = levelOrderOf(
 			count,
 			codec,
-			(rows, positions, fromRows) => {
-				readSpill(files, codec.stride, count, rows);
-				fromRows();
-			},
+			(rows) => readSpill(files, codec.stride, count, rows),
 			nodeBox(cube, name),
 			levels,
 		);
@@ -201,10 +195,7 @@ function lowestRankOf(files) {
 	let best = null;
 	let bestRank = Infinity;
 	forEachBlock(files, job.codec.stride, (rows, count, block) => {
-		const ranks = pointRanks(count, job.codec, (into, positions, fromRows) => {
-			into.set(rows);
-			fromRows();
-		});
+		const ranks = pointRanks(count, job.codec, (into) => into.set(rows));
 		for (let i = 0; i < count; i++) {
 			const rank = ranks[i];
 			if (rank < bestRank) {
